@@ -1,0 +1,31 @@
+# Common compile settings for every fracopt target.
+add_library(fracopt_options INTERFACE)
+target_compile_options(fracopt_options INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_definitions(fracopt_options INTERFACE JSON_DIAGNOSTICS=1
+                           FRACOPT_VERSION="${PROJECT_VERSION}")
+target_include_directories(fracopt_options INTERFACE ${PROJECT_SOURCE_DIR}/include)
+if(FRACOPT_NATIVE)
+  target_compile_options(fracopt_options INTERFACE -march=native)
+endif()
+if(FRACOPT_SANITIZE)
+  target_compile_options(fracopt_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(fracopt_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# fracopt_module(NAME SOURCES a.cpp b.cpp DEPS fracopt_x Eigen3::Eigen ...)
+# One static library per module folder: fracopt_<NAME>.
+function(fracopt_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(fracopt_${name} STATIC ${M_SOURCES})
+  target_link_libraries(fracopt_${name} PUBLIC fracopt_options ${M_DEPS})
+endfunction()
+
+# fracopt_test(NAME SOURCES a_test.cpp DEPS fracopt_x)
+function(fracopt_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE fracopt_options ${T_DEPS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE FRACOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             FRACOPT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()

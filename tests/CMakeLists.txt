@@ -1,0 +1,5 @@
+foreach(m design physics dem cfd metrics sim field io optimize report cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
+    add_subdirectory(${m})
+  endif()
+endforeach()
