@@ -1,27 +1,53 @@
-#include <cxxopts.hpp>
-
+// `fracopt validate`: check design files and list every problem. Reads only; writes nothing.
 #include <iostream>
 
+#include <cxxopts.hpp>
+
 #include "fracopt/design/errors.hpp"
+#include "fracopt/design/load.hpp"
+
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
 namespace fracopt::cli {
 
 int cmd_validate(int argc, char** argv) {
-  cxxopts::Options opts(argv[0], "Check design files; list every error with its JSON pointer.");
+  cxxopts::Options opts(argv[0],
+                        "Check design files (fracopt.design/1); list every error with its JSON "
+                        "pointer. Design files are plain JSON: comments are not accepted. Nothing "
+                        "is written.");
   // clang-format off
   opts.add_options()
     ("designs", "design files (JSON)", cxxopts::value<std::vector<std::string>>())
     ("describe", "print every design key with its default, unit and meaning")
     ("h,help", "show this help");
   // clang-format on
+  opts.parse_positional({"designs"});
+  opts.positional_help("DESIGN.json [DESIGN.json ...]");
   const auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << '\n';
     return kOk;
   }
-  throw NotImplemented("the validate engine arrives with its issue");
+  if (args.count("describe")) {
+    std::cout << design::describe_keys();
+    return kOk;
+  }
+  if (!args.count("designs")) {
+    std::cerr << argv[0] << ": give one or more design files (or --describe)\n";
+    return kBadInput;
+  }
+  int status = kOk;
+  for (const auto& file : args["designs"].as<std::vector<std::string>>()) {
+    try {
+      design::load_design_file(file);
+      std::cout << file << ": ok\n";
+    } catch (const InputError& e) {
+      for (const auto& m : e.messages()) std::cerr << m << '\n';
+      status = kBadInput;
+    }
+  }
+  return status;
 }
 
 }  // namespace fracopt::cli

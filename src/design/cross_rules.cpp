@@ -1,0 +1,182 @@
+#include "cross_rules.hpp"
+
+#include <cmath>
+
+namespace fracopt::design::detail {
+namespace {
+
+using nlohmann::json;
+
+std::string mm(double m) {
+  return format_number(m * 1e3);
+}
+
+bool present(const json& root, const std::string& pointer) {
+  return root.contains(json::json_pointer(pointer));
+}
+
+}  // namespace
+
+void check_cross_rules(const Design& d, const json& root, const std::set<std::string>& invalid,
+                       std::vector<Issue>& out) {
+  auto ok = [&](std::initializer_list<const char*> pointers) {
+    for (const char* p : pointers) {
+      for (const auto& bad : invalid) {
+        if (bad.rfind(p, 0) == 0) return false;
+      }
+    }
+    return true;
+  };
+
+  if (ok({"/proppant/diameter_mm", "/slot/width_mm"}) && d.proppant.diameter_m >= d.slot.width_m) {
+    out.push_back({"/proppant/diameter_mm", "must be < /slot/width_mm (" + mm(d.slot.width_m) +
+                                                "), got " + mm(d.proppant.diameter_m)});
+  }
+  if (ok({"/proppant/coating/reference_overlap_um", "/proppant/diameter_mm"}) &&
+      d.proppant.coating.reference_overlap_m >= d.proppant.diameter_m) {
+    // K of eq (9) divides by pi (R* d - d^2/4), which is positive only for d < 4 R* = diameter.
+    out.push_back({"/proppant/coating/reference_overlap_um",
+                   "must be < /proppant/diameter_mm (" +
+                       format_number(d.proppant.diameter_m * 1e6) +
+                       " um) so that K of eq (9) is positive, got " +
+                       format_number(d.proppant.coating.reference_overlap_m * 1e6)});
+  }
+  const auto& sof = d.proppant.coating.softening;
+  if (d.proppant.coating.enabled &&
+      ok({"/proppant/coating/softening/a", "/proppant/coating/softening/b",
+          "/proppant/coating/softening/saturation_min"})) {
+    const double p_max = sof.a * std::log(sof.saturation_min) + sof.b;
+    if (!(p_max > 0)) {
+      out.push_back({"/proppant/coating/softening/saturation_min",
+                     "P_max = a ln(saturation_min) + b must be > 0, got " + format_number(p_max)});
+    }
+  }
+
+  const auto& in = d.injection.inlet;
+  if (ok({"/injection/inlet/y_min_mm", "/injection/inlet/y_max_mm"}) && in.y_min_m >= in.y_max_m) {
+    out.push_back({"/injection/inlet/y_max_mm", "must be > /injection/inlet/y_min_mm (" +
+                                                    mm(in.y_min_m) + "), got " + mm(in.y_max_m)});
+  }
+  if (ok({"/injection/inlet/y_max_mm", "/slot/height_mm"}) && in.y_max_m > d.slot.height_m) {
+    out.push_back(
+        {"/injection/inlet/y_max_mm",
+         "must be <= /slot/height_mm (" + mm(d.slot.height_m) + "), got " + mm(in.y_max_m)});
+  }
+
+  const auto& sch = d.injection.schedule;
+  if (ok({"/injection/schedule/mode"})) {
+    if (sch.mode == ScheduleMode::kContinuous) {
+      for (const char* p : {"/injection/schedule/pulse_s", "/injection/schedule/gap_s"}) {
+        if (present(root, p)) {
+          out.push_back({p,
+                         "applies only to /injection/schedule/mode \"pulsed\", got mode "
+                         "\"continuous\" (remove it or make the schedule pulsed)"});
+        }
+      }
+      const bool opt_gap = d.optimization && d.optimization->variables.gap_s;
+      const bool sweep_gap = d.sweep && d.sweep->vary.gap_s;
+      if (opt_gap) {
+        out.push_back({"/optimization/variables/gap_s",
+                       "needs /injection/schedule/mode \"pulsed\", got \"continuous\""});
+      }
+      if (sweep_gap) {
+        out.push_back(
+            {"/sweep/vary/gap_s", "needs /injection/schedule/mode \"pulsed\", got \"continuous\""});
+      }
+    } else if (ok({"/injection/schedule/pulse_s", "/injection/schedule/duration_s"}) &&
+               sch.pulse_s >= sch.duration_s) {
+      out.push_back({"/injection/schedule/pulse_s",
+                     "must be < /injection/schedule/duration_s (" + format_number(sch.duration_s) +
+                         ") for a pulsed schedule to have a gap, got " +
+                         format_number(sch.pulse_s)});
+    }
+  }
+
+  const auto& fill = d.initial.fill;
+  if (ok({"/initial/fill/count"}) && fill.count > 0) {
+    struct Axis {
+      const char* pointer;
+      const std::array<double, 2>& range;
+      double extent;
+      const char* slot_key;
+    };
+    for (const Axis& a :
+         {Axis{"/initial/fill/x_mm", fill.x_m, d.slot.length_m, "/slot/length_mm"},
+          Axis{"/initial/fill/y_mm", fill.y_m, d.slot.height_m, "/slot/height_mm"}}) {
+      if (!ok({a.pointer, a.slot_key})) continue;
+      const std::string got = std::string("[") + mm(a.range[0]) + ", " + mm(a.range[1]) + "]";
+      if (a.range[0] >= a.range[1]) {
+        out.push_back({a.pointer, "must be [lo, hi] with lo < hi, got " + got});
+      } else if (a.range[1] > a.extent) {
+        out.push_back({a.pointer, std::string("must lie inside [0, ") + a.slot_key + "] = [0, " +
+                                      mm(a.extent) + "], got " + got});
+      }
+    }
+  }
+
+  if (ok({"/numerics/cell_mm", "/slot/length_mm", "/slot/height_mm", "/slot/width_mm"})) {
+    const double extents[3] = {d.slot.length_m, d.slot.height_m, d.slot.width_m};
+    const char* names[3] = {"/slot/length_mm", "/slot/height_mm", "/slot/width_mm"};
+    for (int i = 0; i < 3; ++i) {
+      if (d.numerics.cell_m[i] > extents[i]) {
+        out.push_back({"/numerics/cell_mm/" + std::to_string(i),
+                       std::string("must be <= ") + names[i] + " (" + mm(extents[i]) + "), got " +
+                           mm(d.numerics.cell_m[i])});
+      }
+    }
+  }
+
+  if (d.optimization) {
+    bool any = false;
+    for (DesignVariable v : kAllVariables) {
+      const auto& b = d.optimization->variables[v];
+      if (!b) continue;
+      any = true;
+      const std::string p = "/optimization/variables/" + std::string(to_string(v));
+      if (ok({p.c_str()}) && !((*b)[0] < (*b)[1])) {
+        out.push_back({p, "must be [lo, hi] with lo < hi, got [" + format_number((*b)[0]) + ", " +
+                              format_number((*b)[1]) + "]"});
+      }
+    }
+    if (!any && ok({"/optimization/variables"})) {
+      out.push_back({"/optimization/variables",
+                     "must give [lo, hi] for at least one of velocity_m_s, viscosity_mPa_s, "
+                     "concentration, gap_s"});
+    }
+  }
+  if (d.sweep) {
+    bool any = false;
+    for (DesignVariable v : kAllVariables) any = any || d.sweep->vary[v].has_value();
+    if (!any && ok({"/sweep/vary"})) {
+      out.push_back({"/sweep/vary",
+                     "must list values for at least one of velocity_m_s, viscosity_mPa_s, "
+                     "concentration, gap_s"});
+    }
+  }
+
+  if (d.stage) {
+    const auto& s = *d.stage;
+    if (ok({"/stage/fracture_width_mm", "/slot/width_mm"}) &&
+        std::abs(s.fracture_width_m - d.slot.width_m) > 1e-9) {
+      out.push_back({"/stage/fracture_width_mm",
+                     "must equal /slot/width_mm (" + mm(d.slot.width_m) +
+                         "): the similarity keeps the field's fracture width in the model, got " +
+                         mm(s.fracture_width_m)});
+    }
+    if (ok({"/stage/horizontal_length_m", "/stage/measured_depth_m"}) &&
+        s.horizontal_length_m > s.measured_depth_m) {
+      out.push_back({"/stage/horizontal_length_m",
+                     "must be <= /stage/measured_depth_m (" + format_number(s.measured_depth_m) +
+                         "), got " + format_number(s.horizontal_length_m)});
+    }
+    if (ok({"/stage/pump_rate_limits_m3_min"}) &&
+        !(s.pump_rate_limits_m3_s[0] < s.pump_rate_limits_m3_s[1])) {
+      out.push_back({"/stage/pump_rate_limits_m3_min",
+                     "must be [lo, hi] with lo < hi, got [" +
+                         format_number(s.pump_rate_limits_m3_s[0] * 60) + ", " +
+                         format_number(s.pump_rate_limits_m3_s[1] * 60) + "]"});
+    }
+  }
+}
+
+}  // namespace fracopt::design::detail
