@@ -5,6 +5,11 @@
 
 #include "keys.hpp"
 
+// The same GCC 12 -Warray-bounds false positive as in keys.cpp (json built in inlined code).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#endif
+
 namespace fracopt::design {
 
 using nlohmann::json;
