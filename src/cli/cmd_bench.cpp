@@ -1,29 +1,75 @@
 #include <cxxopts.hpp>
 
+#include <cstdio>
 #include <iostream>
+#include <string>
 
+#include "fracopt/dem/bench.hpp"
 #include "fracopt/design/errors.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
 namespace fracopt::cli {
 
+namespace {
+
+std::string bench_json(const dem::BenchResult& r) {
+  std::string s = "{\"code\":\"fracopt\",\"scenario\":\"" + r.scenario +
+                  "\",\"particles\":" + std::to_string(r.particles) +
+                  ",\"threads\":" + std::to_string(r.threads) + ",\"segments\":[";
+  char buf[512];
+  for (std::size_t k = 0; k < r.segments.size(); ++k) {
+    const auto& g = r.segments[k];
+    std::snprintf(buf, sizeof buf,
+                  "%s{\"name\":\"%s\",\"steps\":%llu,\"seconds\":%.4f,\"contacts\":%zu,"
+                  "\"particles_at_end\":%zu,\"particle_steps_per_s_per_core\":%.4g}",
+                  k ? "," : "", g.name.c_str(), static_cast<unsigned long long>(g.steps),
+                  g.seconds, g.contacts, g.particles_at_end, g.particle_steps_per_s_per_core);
+    s += buf;
+  }
+  std::snprintf(buf, sizeof buf, "],\"dt\":%.4g,\"max_overlap_ratio\":%.4g}", r.dt,
+                r.max_overlap_ratio);
+  return s + buf;
+}
+
+}  // namespace
+
 int cmd_bench(int argc, char** argv) {
   cxxopts::Options opts(argv[0], "Benchmark an engine and print one JSON line.");
   // clang-format off
   opts.add_options()
     ("engine", "dem | cfd", cxxopts::value<std::string>())
-    ("scenario", "upper | dense", cxxopts::value<std::string>())
-    ("particles", "number of particles", cxxopts::value<int>())
-    ("threads", "OpenMP threads", cxxopts::value<int>())
+    ("scenario", "upper | dense", cxxopts::value<std::string>()->default_value("upper"))
+    ("particles", "number of particles", cxxopts::value<int>()->default_value("20000"))
+    ("threads", "OpenMP threads", cxxopts::value<int>()->default_value("1"))
+    ("seed", "fill seed", cxxopts::value<int>()->default_value("1"))
+    ("dt", "time step [s]", cxxopts::value<double>()->default_value("3e-6"))
     ("h,help", "show this help");
   // clang-format on
+  opts.parse_positional({"engine"});
+  opts.positional_help("ENGINE");
   const auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << '\n';
     return kOk;
   }
-  throw NotImplemented("the bench engine arrives with its issue");
+  if (!args.count("engine")) throw InputError("fracopt bench: an engine is required (dem | cfd)");
+  const std::string engine = args["engine"].as<std::string>();
+  if (engine == "cfd") throw NotImplemented("the cfd bench has no benchmark function yet");
+  if (engine != "dem") throw InputError("fracopt bench: engine must be dem or cfd, got " + engine);
+  const std::string sc = args["scenario"].as<std::string>();
+  if (sc != "upper" && sc != "dense")
+    throw InputError("fracopt bench: --scenario must be upper or dense, got " + sc);
+  const int n = args["particles"].as<int>();
+  const int t = args["threads"].as<int>();
+  const double dt = args["dt"].as<double>();
+  if (n <= 0) throw InputError("fracopt bench: --particles must be > 0, got " + std::to_string(n));
+  if (t <= 0) throw InputError("fracopt bench: --threads must be > 0, got " + std::to_string(t));
+  if (!(dt > 0)) throw InputError("fracopt bench: --dt must be > 0");
+  const auto r = dem::run_bench(sc, static_cast<std::size_t>(n), t,
+                                static_cast<std::uint64_t>(args["seed"].as<int>()), dt);
+  std::cout << bench_json(r) << '\n';
+  return kOk;
 }
 
 }  // namespace fracopt::cli

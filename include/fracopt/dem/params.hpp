@@ -1,0 +1,63 @@
+#pragma once
+/// @file
+/// @brief Plain parameter structs of the DEM engine (SI units). The sim module maps a Design onto
+/// these; the DEM knows nothing of the design file.
+
+#include <array>
+#include <cstdint>
+
+#include "fracopt/physics/adhesion.hpp"
+#include "fracopt/physics/rolling.hpp"
+#include "fracopt/physics/softening.hpp"
+
+namespace fracopt::dem {
+
+/// @brief Elastic material of particles or walls.
+struct Material {
+  double youngs = 2.5e8;  ///< E [Pa] (E = 2G(1+ν))
+  double poisson = 0.25;  ///< ν
+};
+
+/// @brief Contact coefficients of one pair kind (particle–particle or particle–wall).
+struct ContactCoefficients {
+  double restitution = 0.3;       ///< e, 0 < e ≤ 1
+  double static_friction = 0.5;   ///< μ_s
+  double rolling_friction = 0.1;  ///< μ_r
+};
+
+/// @brief Coating adhesion (paper eqs (8)–(9)).
+struct Adhesion {
+  bool enabled = false;  ///< coating on (coated proppant) or off (conventional sand)
+  double k = 0.0;        ///< K [Pa]; see physics::adhesion_k_from_max
+  physics::AdhesionArea area = physics::AdhesionArea::kPaper;
+  bool wall = false;     ///< particle–wall adhesion (area π(R δ − δ²/4) with R* = R_i, same K)
+  bool softening = true; ///< scale by P/P_max of the pair (false: P/P_max = 1, as sjkr)
+  physics::SofteningLaw law{};
+};
+
+/// @brief One face of the slot box [0,Lx]×[0,Ly]×[0,Lz]. Index: 0 x=0, 1 x=Lx, 2 y=0, 3 y=Ly,
+/// 4 z=0, 5 z=Lz.
+enum class Face : int { kXMin = 0, kXMax, kYMin, kYMax, kZMin, kZMax };
+
+/// @brief Everything the engine needs besides the particles.
+struct Params {
+  std::array<double, 3> box{0.3, 0.06, 0.002};     ///< slot extent Lx, Ly, Lz [m]
+  std::array<bool, 6> open{};                       ///< per Face: open (removes particles) or solid
+  std::array<double, 3> gravity{0.0, -9.81, 0.0};  ///< [m/s²]
+  double particle_density = 2200;                   ///< ρ_p [kg/m³]
+  Material particle{};
+  Material wall{1.7584e10, 0.12};
+  ContactCoefficients pp{0.3, 0.5, 0.1};
+  ContactCoefficients pw{0.24, 0.194, 0.005};
+  physics::RollingModel rolling = physics::RollingModel::kCdt;
+  Adhesion adhesion{};
+  double dt = 0.0;               ///< fixed time step [s]; 0: chosen by choose_time_step
+  double dt_radius = 2e-4;       ///< smallest particle radius for the automatic step [m]
+  double dt_impact_speed = 1.0;  ///< fastest expected impact for the automatic step [m/s]
+  double skin = 0.0;             ///< Verlet skin [m]; 0: 0.25 × max_radius (docs/dem.md)
+  double max_radius = 2e-4;      ///< largest radius the scene will hold (sets the cell size) [m]
+  int threads = 1;               ///< OpenMP threads (results deterministic for a fixed count)
+  int softening_update_steps = 100;  ///< steps between refreshes of each particle's P/P_max
+};
+
+}  // namespace fracopt::dem

@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// @brief Structure-of-arrays particle store. Indices change when the System re-sorts or removes
+/// particles; `id` is the permanent name of a particle. Add and remove through dem::System so that
+/// the contact history follows the particles.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "fracopt/dem/column.hpp"
+
+namespace fracopt::dem {
+
+/// @brief A particle to add: position [m], velocity [m/s], radius [m], wetted age [s].
+struct ParticleInit {
+  double x = 0, y = 0, z = 0;
+  double vx = 0, vy = 0, vz = 0;
+  double radius = 2e-4;
+  double age_s = 0;
+};
+
+/// @brief The particle arrays. Every per-particle quantity is one contiguous double array.
+class Particles {
+ public:
+  Particles();
+
+  std::size_t size() const { return id.size(); }
+
+  Column<std::uint64_t> id;        ///< permanent particle id
+  Column<double> x, y, z;          ///< position [m]
+  Column<double> vx, vy, vz;       ///< velocity [m/s]
+  Column<double> wx, wy, wz;       ///< angular velocity [rad/s]
+  Column<double> fx, fy, fz;       ///< contact + adhesion force of the last step [N]
+  Column<double> tx, ty, tz;       ///< contact torque of the last step [N m]
+  Column<double> radius;           ///< [m]
+  Column<double> mass;             ///< [kg]
+  Column<double> age;              ///< wetted age [s] (advances with model time)
+  Column<std::uint8_t> sleeping;   ///< 1: not integrated (velocity held at zero)
+  // Coupling arrays, zero in dry scenes (set by the fluid coupling before each step).
+  Column<double> drag_k;           ///< drag exchange coefficient V_p β/(1−ε) [kg/s]
+  Column<double> ufx, ufy, ufz;    ///< fluid velocity at the particle [m/s]
+  Column<double> fext_x, fext_y, fext_z;  ///< external force (pressure gradient, buoyancy) [N]
+  Column<double> jx, jy, jz;       ///< drag impulse accumulated since reset_drag_impulse [N s]
+  // Per-particle wall contact history, one per Face (internal to the System).
+  Column<double> wall_xi[6][3];    ///< tangential displacement [m]
+  Column<double> wall_roll[6][3];  ///< epsd2 rolling torque [N m]
+  Column<double> x_ref, y_ref, z_ref;  ///< positions at the last neighbour-list build
+
+  /// @brief Sets the drag impulse accumulators to zero.
+  void reset_drag_impulse();
+
+ private:
+  friend class System;
+  void append(const ParticleInit& p, std::uint64_t new_id, double density);
+  /// @brief Reorder: new index k holds old index order[k] (order may drop indices).
+  void permute(const std::vector<std::uint32_t>& order);
+  template <class F>
+  void for_each_column(F&& f);
+};
+
+}  // namespace fracopt::dem

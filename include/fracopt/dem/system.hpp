@@ -1,0 +1,189 @@
+#pragma once
+/// @file
+/// @brief The DEM engine: particles in the slot box, Hertz–Mindlin contacts with history, coating
+/// adhesion, rolling resistance, plane walls, injection, outlet removal (DESIGN.md §2).
+///
+/// One step (symplectic Euler with the exact exponential drag update):
+///   forces F_c(x_n, v_n) (contacts, adhesion) → v_{n+1} = implicit_drag_velocity(v_n, u_f,
+///   F_c + m g + f_ext, drag_k, m, dt) → x_{n+1} = x_n + v_{n+1} dt, ω_{n+1} = ω_n + T dt/I →
+///   remove particles through open faces → inject.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "fracopt/dem/column.hpp"
+#include "fracopt/dem/params.hpp"
+#include "fracopt/dem/particles.hpp"
+
+namespace fracopt::dem {
+
+/// @brief Injection through the inlet span on the left face (x = 0).
+struct InjectorSpec {
+  bool pulsed = false;       ///< false: continuous
+  double pulse_s = 0.5;      ///< sand-laden pulse length [s] (pulsed)
+  double gap_s = 0.5;        ///< clean-fluid gap [s] (pulsed)
+  double start_s = 0.0;      ///< model time the schedule starts [s]
+  double duration_s = 1.0;   ///< schedule length [s]
+  double y_min = 0.0;        ///< inlet span bottom [m]
+  double y_max = 0.06;       ///< inlet span top [m]
+  double velocity = 0.27;    ///< slurry velocity; particles enter at (v, 0, 0) [m/s]
+  double concentration = 0.08;  ///< particle volume / slurry volume
+  double radius = 2e-4;      ///< mean radius [m]
+  double size_spread = 0.0;  ///< relative standard deviation of the radius (clipped to ±3σ, >0.5R)
+  double age_s = 0.0;        ///< wetted age at entry [s] (the softening offset lives in the law)
+  double interval_s = 0.0;   ///< time between insertion batches; 0: one diameter of slurry travel
+  std::uint64_t seed = 1;
+};
+
+/// @brief Random non-overlapping particles at rest in an axis-aligned box (centres keep one radius
+/// from the box faces).
+struct FillSpec {
+  std::size_t count = 0;
+  std::array<double, 3> lo{0, 0, 0};  ///< [m]
+  std::array<double, 3> hi{0, 0, 0};  ///< [m]
+  double radius = 2e-4;               ///< mean radius [m]
+  double size_spread = 0.0;
+  double age_s = 0.0;
+  std::uint64_t seed = 1;
+  std::size_t max_tries_per_particle = 10000;
+};
+
+/// @brief One current particle–particle contact (δ > 0).
+struct ContactInfo {
+  std::uint32_t i, j;         ///< current indices
+  std::uint64_t id_i, id_j;   ///< permanent ids
+  double overlap;             ///< δ [m]
+};
+
+/// @brief Connected components of the adhesive contact graph.
+struct Clusters {
+  std::vector<std::uint32_t> label;  ///< per current particle index; clusters numbered from 0
+  std::vector<std::uint32_t> sizes;  ///< particles per cluster (singletons included)
+};
+
+/// @brief Instability and energy diagnostics of the current state.
+struct Diagnostics {
+  double max_overlap_ratio = 0;  ///< max δ/R_min over pair and wall contacts of the last step
+  double kinetic_energy = 0;     ///< translational [J]
+  double rotational_energy = 0;  ///< [J]
+  std::size_t contacts = 0;      ///< particle–particle contacts of the last step
+  std::size_t wall_contacts = 0;
+  bool finite = true;            ///< every position and velocity finite
+};
+
+/// @brief Counts of particles that entered and left.
+struct FlowCounts {
+  std::uint64_t injected = 0;
+  std::uint64_t deferred = 0;             ///< insertions waiting for free room at the inlet
+  std::array<std::uint64_t, 6> exited{};  ///< per Face (open faces only)
+};
+
+class System {
+ public:
+  explicit System(Params params);
+
+  const Params& params() const { return p_; }
+  double dt() const { return dt_; }
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+
+  /// @brief The particle arrays. Velocities, ages, sleeping flags and coupling arrays may be
+  /// written directly between steps; add and remove only through this System.
+  Particles& particles() { return pa_; }
+  const Particles& particles() const { return pa_; }
+
+  /// @brief Append a particle; returns its permanent id.
+  std::uint64_t add_particle(const ParticleInit& p);
+  /// @brief Remove particles by current index (any order, duplicates allowed). Re-indexes the rest;
+  /// contact histories follow.
+  void remove_particles(std::vector<std::uint32_t> indices);
+  /// @brief Random non-overlapping fill (also against particles already present); returns how many
+  /// were placed (fewer than asked only when the box is too full).
+  std::size_t fill_random(const FillSpec& spec);
+
+  /// @brief Install (or replace) the injector.
+  void set_injector(const InjectorSpec& spec);
+  /// @brief Whether the injector's schedule is sand-laden at model time t [s].
+  static bool injector_active(const InjectorSpec& spec, double t);
+  /// @brief Injection rate c v (y_max − y_min) L_z / V_p [particles/s] of a spec.
+  double injection_rate(const InjectorSpec& spec) const;
+
+  /// @brief Accumulate the drag impulse J = m(v1 − v0) − F dt into particles().jx.. each step.
+  void set_accumulate_drag_impulse(bool on) { accumulate_j_ = on; }
+
+  /// @brief Advance one DEM step.
+  void step();
+  /// @brief Advance n steps.
+  void run(std::uint64_t n) {
+    for (std::uint64_t k = 0; k < n; ++k) step();
+  }
+
+  const FlowCounts& flow() const { return flow_; }
+  /// @brief Particle–particle contacts (δ > 0) at the current positions.
+  std::vector<ContactInfo> contacts() const;
+  /// @brief Number of particle–particle contacts in the last force evaluation.
+  std::size_t contact_count() const { return last_contacts_; }
+  /// @brief Connected components of the graph of adhesive contacts (coating on, δ > 0, pair
+  /// P/P_max > 0) at the current positions.
+  Clusters clusters() const;
+  Diagnostics diagnostics() const;
+  /// @brief Tangential history of the contact between two particles (ids), or zeros: for tests.
+  std::array<double, 3> contact_history(std::uint64_t id_a, std::uint64_t id_b) const;
+  std::size_t list_builds() const { return list_builds_; }
+
+ private:
+  void rebuild(const std::vector<std::uint32_t>* drop);
+  void compute_forces();
+  void integrate();
+  void remove_outside();
+  void inject();
+  void refresh_softening();
+  void update_pair_constants();
+
+  Params p_;
+  Particles pa_;
+  double dt_ = 0;
+  double time_ = 0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t next_id_ = 0;
+  bool accumulate_j_ = false;
+  bool stale_ = true;
+  bool need_rebuild_ = true;
+  double skin_ = 0;
+  double cell_ = 0;
+  std::array<int, 3> ncell_{1, 1, 1};
+  std::size_t list_builds_ = 0;
+  std::size_t last_contacts_ = 0;
+  std::size_t last_wall_contacts_ = 0;
+  double last_max_overlap_ = 0;
+
+  // Half neighbour list (j > i) in CSR form, with per-entry contact history.
+  std::vector<std::uint32_t> nb_start_;
+  Column<std::uint32_t> nb_j_;
+  Column<double> hxi_[3];    ///< tangential displacement ξ of i relative to j [m]
+  Column<double> hroll_[3];  ///< epsd2 rolling torque history [N m]
+  std::vector<std::uint32_t> cell_start_;
+
+  // Thread blocks: thread t owns particles [block_[t], block_[t+1]); forces on higher-index
+  // partners outside the block go to that thread's buffer, summed in thread order.
+  std::vector<std::uint32_t> block_;
+  std::vector<std::uint32_t> block_reach_;
+  std::vector<std::array<Column<double>, 6>> foreign_;
+
+  Column<double> p_ratio_;  ///< per particle P/P_max (1 when softening is off)
+
+  // Precomputed material constants.
+  double e_pp_ = 0, g_pp_ = 0, beta_pp_ = 0, e_pw_ = 0, g_pw_ = 0, beta_pw_ = 0;
+
+  bool has_injector_ = false;
+  InjectorSpec inj_{};
+  double inj_owed_ = 0;
+  double inj_next_batch_ = 0;
+  std::mt19937_64 inj_rng_{1};
+  FlowCounts flow_{};
+};
+
+}  // namespace fracopt::dem

@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// @brief Coating adhesion (paper eqs (8)–(9)), a contact-area cohesion like LIGGGHTS `cohesion
+/// sjkr` (cohesion_model_sjkr.h).
+///
+/// Paper:  F_vis = K π (R* δ − δ²/4) · P/P_max, attractive along the normal, while δ > 0,
+///         K = F_vis,max / (π (R*_max δ_n,max − δ_n,max²/4)).
+/// sjkr:   F = k A, A = π a² the area of the circle where the undeformed spheres intersect:
+///         A = −π/4 (r−R_i−R_j)(r+R_i−R_j)(r−R_i+R_j)(r+R_i+R_j)/r²  (equal radii: π(Rδ − δ²/4));
+///         wall: A = π(2Rδ − δ²).
+/// The paper's area uses R* = R/2 for equal spheres where sjkr uses R, so K_paper ≈ 2 k_sjkr
+/// (exact to O(δ/R)); `AdhesionArea::kSjkrLens` reproduces sjkr exactly for comparisons.
+
+#include <numbers>
+
+namespace fracopt::physics {
+
+/// @brief Which contact area the adhesion multiplies.
+enum class AdhesionArea {
+  kPaper,     ///< π (R* δ − δ²/4), Du et al. 2025 eq (8)
+  kSjkrLens,  ///< the geometric intersection area of the undeformed spheres (LIGGGHTS sjkr)
+};
+
+/// @brief Paper contact area π (R* δ − δ²/4) [m²], never negative.
+inline double paper_adhesion_area(double r_star, double overlap) {
+  const double a = std::numbers::pi * (r_star * overlap - 0.25 * overlap * overlap);
+  return a > 0.0 ? a : 0.0;
+}
+
+/// @brief sjkr intersection area of two spheres R_i, R_j [m] at centre distance r [m].
+inline double sjkr_lens_area(double r_i, double r_j, double r) {
+  const double a = -0.25 * std::numbers::pi * (r - r_i - r_j) * (r + r_i - r_j) *
+                   (r - r_i + r_j) * (r + r_i + r_j) / (r * r);
+  return a > 0.0 ? a : 0.0;
+}
+
+/// @brief sjkr wall area π(2Rδ − δ²) [m²].
+inline double sjkr_wall_area(double radius, double overlap) {
+  const double a = std::numbers::pi * (2.0 * radius * overlap - overlap * overlap);
+  return a > 0.0 ? a : 0.0;
+}
+
+/// @brief Coating stiffness K [Pa] from the maximum adhesion force F_vis,max [N] reached at the
+/// reference overlap δ_n,max [m] of the pair with the largest R*_max [m] (paper eq (9)).
+inline double adhesion_k_from_max(double f_vis_max, double r_star_max, double overlap_max) {
+  return f_vis_max / paper_adhesion_area(r_star_max, overlap_max);
+}
+
+/// @brief Paper adhesion magnitude K π (R* δ − δ²/4) P/P_max [N] (attractive).
+inline double paper_adhesion_force(double k, double r_star, double overlap, double p_ratio) {
+  return k * paper_adhesion_area(r_star, overlap) * p_ratio;
+}
+
+}  // namespace fracopt::physics

@@ -1,0 +1,77 @@
+#include "fracopt/dem/particles.hpp"
+
+#include <numbers>
+
+namespace fracopt::dem {
+
+namespace {
+// Stagger indices: each column gets its own 4 KiB offset class.
+std::size_t g_stagger = 0;
+}  // namespace
+
+Particles::Particles()
+    : id(g_stagger++), x(g_stagger++), y(g_stagger++), z(g_stagger++), vx(g_stagger++),
+      vy(g_stagger++), vz(g_stagger++), wx(g_stagger++), wy(g_stagger++), wz(g_stagger++),
+      fx(g_stagger++), fy(g_stagger++), fz(g_stagger++), tx(g_stagger++), ty(g_stagger++),
+      tz(g_stagger++), radius(g_stagger++), mass(g_stagger++), age(g_stagger++),
+      sleeping(g_stagger++), drag_k(g_stagger++), ufx(g_stagger++), ufy(g_stagger++),
+      ufz(g_stagger++), fext_x(g_stagger++), fext_y(g_stagger++), fext_z(g_stagger++),
+      jx(g_stagger++), jy(g_stagger++), jz(g_stagger++), x_ref(g_stagger++), y_ref(g_stagger++),
+      z_ref(g_stagger++) {
+  for (auto& f : wall_xi)
+    for (auto& c : f) c = Column<double>(g_stagger++);
+  for (auto& f : wall_roll)
+    for (auto& c : f) c = Column<double>(g_stagger++);
+}
+
+template <class F>
+void Particles::for_each_column(F&& f) {
+  f(id);
+  for (auto* c : {&x,      &y,      &z,      &vx,     &vy,  &vz,  &wx,    &wy,    &wz,
+                  &fx,     &fy,     &fz,     &tx,     &ty,  &tz,  &radius, &mass, &age,
+                  &drag_k, &ufx,    &ufy,    &ufz,    &fext_x, &fext_y, &fext_z, &jx, &jy,
+                  &jz,     &x_ref,  &y_ref,  &z_ref})
+    f(*c);
+  f(sleeping);
+  for (auto& w : wall_xi)
+    for (auto& c : w) f(c);
+  for (auto& w : wall_roll)
+    for (auto& c : w) f(c);
+}
+
+void Particles::append(const ParticleInit& p, std::uint64_t new_id, double density) {
+  const std::size_t n = size();
+  for_each_column([n](auto& c) { c.resize(n + 1); });
+  id[n] = new_id;
+  x[n] = p.x;
+  y[n] = p.y;
+  z[n] = p.z;
+  vx[n] = p.vx;
+  vy[n] = p.vy;
+  vz[n] = p.vz;
+  radius[n] = p.radius;
+  mass[n] = density * 4.0 / 3.0 * std::numbers::pi * p.radius * p.radius * p.radius;
+  age[n] = p.age_s;
+  x_ref[n] = p.x;
+  y_ref[n] = p.y;
+  z_ref[n] = p.z;
+}
+
+void Particles::permute(const std::vector<std::uint32_t>& order) {
+  const std::size_t m = order.size();
+  for_each_column([&](auto& c) {
+    using T = std::remove_reference_t<decltype(c[0])>;
+    std::vector<T> tmp(m);
+    for (std::size_t k = 0; k < m; ++k) tmp[k] = c[order[k]];
+    c.resize(m);
+    for (std::size_t k = 0; k < m; ++k) c[k] = tmp[k];
+  });
+}
+
+void Particles::reset_drag_impulse() {
+  jx.fill(0.0);
+  jy.fill(0.0);
+  jz.fill(0.0);
+}
+
+}  // namespace fracopt::dem

@@ -1,0 +1,186 @@
+#include "fracopt/dem/system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "fracopt/dem/timestep.hpp"
+#include "fracopt/physics/hertz_mindlin.hpp"
+#include "fracopt/physics/implicit_drag.hpp"
+
+namespace fracopt::dem {
+
+namespace ph = fracopt::physics;
+
+System::System(Params params) : p_(params) {
+  if (p_.threads < 1) p_.threads = 1;
+  dt_ = choose_time_step(p_, p_.dt_radius, p_.dt_impact_speed).chosen_s;
+  skin_ = p_.skin > 0 ? p_.skin : 0.25 * p_.max_radius;
+  cell_ = 2.0 * p_.max_radius + skin_;
+  for (int d = 0; d < 3; ++d)
+    ncell_[d] = std::max(1, static_cast<int>(std::floor(p_.box[d] / cell_)));
+  update_pair_constants();
+  for (int c = 0; c < 3; ++c) {
+    hxi_[c] = Column<double>(40 + c);
+    hroll_[c] = Column<double>(43 + c);
+  }
+  nb_j_ = Column<std::uint32_t>(46);
+  p_ratio_ = Column<double>(47);
+  foreign_.resize(p_.threads);
+  for (int t = 0; t < p_.threads; ++t)
+    for (int c = 0; c < 6; ++c) foreign_[t][c] = Column<double>(48 + 6 * t + c);
+}
+
+void System::update_pair_constants() {
+  const auto& a = p_.particle;
+  const auto& w = p_.wall;
+  e_pp_ = ph::effective_youngs(a.youngs, a.poisson, a.youngs, a.poisson);
+  g_pp_ = ph::effective_shear(a.youngs, a.poisson, a.youngs, a.poisson);
+  e_pw_ = ph::effective_youngs(a.youngs, a.poisson, w.youngs, w.poisson);
+  g_pw_ = ph::effective_shear(a.youngs, a.poisson, w.youngs, w.poisson);
+  beta_pp_ = ph::restitution_beta(p_.pp.restitution);
+  beta_pw_ = ph::restitution_beta(p_.pw.restitution);
+}
+
+std::uint64_t System::add_particle(const ParticleInit& p) {
+  if (!(p.radius > 0) || p.radius > p_.max_radius * (1 + 1e-12))
+    throw std::invalid_argument("dem: particle radius must be in (0, max_radius]");
+  const std::uint64_t id = next_id_++;
+  pa_.append(p, id, p_.particle_density);
+  const double r = p_.adhesion.softening ? ph::penetration_ratio(p_.adhesion.law, p.age_s) : 1.0;
+  p_ratio_.push_back(r);
+  stale_ = true;
+  return id;
+}
+
+void System::remove_particles(std::vector<std::uint32_t> indices) {
+  if (indices.empty()) return;
+  std::sort(indices.begin(), indices.end());
+  indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
+  rebuild(&indices);
+}
+
+void System::refresh_softening() {
+  const std::size_t n = pa_.size();
+  p_ratio_.resize(n);
+  if (!p_.adhesion.softening) {
+    p_ratio_.fill(1.0);
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    p_ratio_[i] = ph::penetration_ratio(p_.adhesion.law, pa_.age[i]);
+}
+
+void System::step() {
+  if (stale_ || need_rebuild_) rebuild(nullptr);
+  if (p_.adhesion.enabled && p_.adhesion.softening && p_.softening_update_steps > 0 &&
+      steps_ % static_cast<std::uint64_t>(p_.softening_update_steps) == 0)
+    refresh_softening();
+  compute_forces();
+  integrate();
+  time_ += dt_;
+  ++steps_;
+  remove_outside();
+  if (has_injector_) inject();
+}
+
+void System::integrate() {
+  const std::size_t n = pa_.size();
+  const double dt = dt_;
+  const double gx = p_.gravity[0], gy = p_.gravity[1], gz = p_.gravity[2];
+  const double half_skin2 = 0.25 * skin_ * skin_;
+  double* x = pa_.x.data();
+  double* y = pa_.y.data();
+  double* z = pa_.z.data();
+  double* vx = pa_.vx.data();
+  double* vy = pa_.vy.data();
+  double* vz = pa_.vz.data();
+  double* wx = pa_.wx.data();
+  double* wy = pa_.wy.data();
+  double* wz = pa_.wz.data();
+  const double* fx = pa_.fx.data();
+  const double* fy = pa_.fy.data();
+  const double* fz = pa_.fz.data();
+  const double* tx = pa_.tx.data();
+  const double* ty = pa_.ty.data();
+  const double* tz = pa_.tz.data();
+  const double* m = pa_.mass.data();
+  const double* rad = pa_.radius.data();
+  const double* k = pa_.drag_k.data();
+  const double* ux = pa_.ufx.data();
+  const double* uy = pa_.ufy.data();
+  const double* uz = pa_.ufz.data();
+  const double* ex = pa_.fext_x.data();
+  const double* ey = pa_.fext_y.data();
+  const double* ez = pa_.fext_z.data();
+  double* age = pa_.age.data();
+  const std::uint8_t* sleep = pa_.sleeping.data();
+  const double* xr = pa_.x_ref.data();
+  const double* yr = pa_.y_ref.data();
+  const double* zr = pa_.z_ref.data();
+  double* jx = pa_.jx.data();
+  double* jy = pa_.jy.data();
+  double* jz = pa_.jz.data();
+  const bool acc_j = accumulate_j_;
+  int moved = 0;
+#pragma omp parallel for num_threads(p_.threads) schedule(static) reduction(| : moved)
+  for (std::size_t i = 0; i < n; ++i) {
+    age[i] += dt;
+    if (sleep[i]) {
+      vx[i] = vy[i] = vz[i] = 0.0;
+      wx[i] = wy[i] = wz[i] = 0.0;
+      continue;
+    }
+    const double mi = m[i];
+    const double Fx = fx[i] + mi * gx + ex[i];
+    const double Fy = fy[i] + mi * gy + ey[i];
+    const double Fz = fz[i] + mi * gz + ez[i];
+    const double v1x = ph::implicit_drag_velocity(vx[i], ux[i], Fx, k[i], mi, dt);
+    const double v1y = ph::implicit_drag_velocity(vy[i], uy[i], Fy, k[i], mi, dt);
+    const double v1z = ph::implicit_drag_velocity(vz[i], uz[i], Fz, k[i], mi, dt);
+    if (acc_j) {
+      jx[i] += mi * (v1x - vx[i]) - Fx * dt;
+      jy[i] += mi * (v1y - vy[i]) - Fy * dt;
+      jz[i] += mi * (v1z - vz[i]) - Fz * dt;
+    }
+    vx[i] = v1x;
+    vy[i] = v1y;
+    vz[i] = v1z;
+    x[i] += v1x * dt;
+    y[i] += v1y * dt;
+    z[i] += v1z * dt;
+    const double inv_i = dt / (0.4 * mi * rad[i] * rad[i]);
+    wx[i] += tx[i] * inv_i;
+    wy[i] += ty[i] * inv_i;
+    wz[i] += tz[i] * inv_i;
+    const double dx = x[i] - xr[i], dy = y[i] - yr[i], dz = z[i] - zr[i];
+    moved |= (dx * dx + dy * dy + dz * dz > half_skin2) ? 1 : 0;
+  }
+  if (moved) need_rebuild_ = true;
+}
+
+void System::remove_outside() {
+  bool any_open = false;
+  for (bool o : p_.open) any_open |= o;
+  if (!any_open) return;
+  std::vector<std::uint32_t> gone;
+  const std::size_t n = pa_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double c[3] = {pa_.x[i], pa_.y[i], pa_.z[i]};
+    for (int f = 0; f < 6; ++f) {
+      if (!p_.open[f]) continue;
+      const int d = f / 2;
+      const bool out = (f % 2 == 0) ? c[d] < 0.0 : c[d] > p_.box[d];
+      if (out) {
+        gone.push_back(static_cast<std::uint32_t>(i));
+        ++flow_.exited[f];
+        break;
+      }
+    }
+  }
+  remove_particles(std::move(gone));
+}
+
+}  // namespace fracopt::dem

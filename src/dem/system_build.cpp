@@ -1,0 +1,195 @@
+// Neighbour-list rebuild: re-sort particles by cell, rebuild the half list, carry the contact
+// history over by particle identity.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fracopt/dem/system.hpp"
+
+namespace fracopt::dem {
+
+namespace {
+
+constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
+
+struct OldContact {
+  std::uint32_t a, b;  // new indices; a owns the history (relative to b)
+  double xi[3];
+  double roll[3];
+};
+
+}  // namespace
+
+void System::rebuild(const std::vector<std::uint32_t>* drop) {
+  const std::size_t n_old = pa_.size();
+  const std::size_t listed = nb_start_.empty() ? 0 : nb_start_.size() - 1;
+  const bool epsd2 = p_.rolling == physics::RollingModel::kEpsd2;
+
+  // 1. Which particles stay, in cell order.
+  std::vector<std::uint8_t> keep(n_old, 1);
+  if (drop)
+    for (std::uint32_t i : *drop)
+      if (i < n_old) keep[i] = 0;
+  const int nx = ncell_[0], ny = ncell_[1], nz = ncell_[2];
+  const double inv[3] = {nx / p_.box[0], ny / p_.box[1], nz / p_.box[2]};
+  const std::size_t ncells = static_cast<std::size_t>(nx) * ny * nz;
+  auto cell_of = [&](double px, double py, double pz) {
+    auto c = [](double v, double s, int m) {
+      const int k = static_cast<int>(std::floor(v * s));
+      return std::clamp(k, 0, m - 1);
+    };
+    return (static_cast<std::size_t>(c(px, inv[0], nx)) * ny + c(py, inv[1], ny)) * nz +
+           c(pz, inv[2], nz);
+  };
+  std::vector<std::uint32_t> cell(n_old);
+  std::vector<std::uint32_t> count(ncells + 1, 0);
+  for (std::size_t i = 0; i < n_old; ++i) {
+    if (!keep[i]) continue;
+    cell[i] = static_cast<std::uint32_t>(cell_of(pa_.x[i], pa_.y[i], pa_.z[i]));
+    ++count[cell[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncells; ++c) count[c + 1] += count[c];
+  cell_start_ = count;
+  const std::size_t n = count[ncells];
+  std::vector<std::uint32_t> order(n);
+  std::vector<std::uint32_t> new_index(n_old, kGone);
+  {
+    std::vector<std::uint32_t> pos(count.begin(), count.end() - 1);
+    for (std::size_t i = 0; i < n_old; ++i) {
+      if (!keep[i]) continue;
+      const std::uint32_t k = pos[cell[i]]++;
+      order[k] = static_cast<std::uint32_t>(i);
+      new_index[i] = k;
+    }
+  }
+
+  // 2. Contact history of the old list, renamed to new indices (owner = smaller index).
+  std::vector<OldContact> old;
+  for (std::size_t i = 0; i < listed; ++i) {
+    for (std::uint32_t k = nb_start_[i]; k < nb_start_[i + 1]; ++k) {
+      const bool has_xi = hxi_[0][k] != 0.0 || hxi_[1][k] != 0.0 || hxi_[2][k] != 0.0;
+      const bool has_r =
+          epsd2 && (hroll_[0][k] != 0.0 || hroll_[1][k] != 0.0 || hroll_[2][k] != 0.0);
+      if (!has_xi && !has_r) continue;
+      const std::uint32_t a = new_index[i], b = new_index[nb_j_[k]];
+      if (a == kGone || b == kGone) continue;
+      const double s = a < b ? 1.0 : -1.0;
+      OldContact oc{std::min(a, b), std::max(a, b),
+                    {s * hxi_[0][k], s * hxi_[1][k], s * hxi_[2][k]},
+                    {0, 0, 0}};
+      if (epsd2)
+        for (int c = 0; c < 3; ++c) oc.roll[c] = s * hroll_[c][k];
+      old.push_back(oc);
+    }
+  }
+  std::vector<std::uint32_t> old_start(n + 1, 0);
+  for (const auto& oc : old) ++old_start[oc.a + 1];
+  for (std::size_t i = 0; i < n; ++i) old_start[i + 1] += old_start[i];
+  std::vector<std::uint32_t> old_sorted(old.size());
+  {
+    std::vector<std::uint32_t> pos(old_start.begin(), old_start.end() - 1);
+    for (std::uint32_t q = 0; q < old.size(); ++q) old_sorted[pos[old[q].a]++] = q;
+  }
+
+  // 3. Move the particles.
+  {
+    bool identity = n == n_old;
+    for (std::size_t k = 0; identity && k < n; ++k) identity = order[k] == k;
+    if (!identity) {
+      pa_.permute(order);
+      std::vector<double> tmp(n);
+      for (std::size_t k = 0; k < n; ++k) tmp[k] = p_ratio_[order[k]];
+      p_ratio_.resize(n);
+      for (std::size_t k = 0; k < n; ++k) p_ratio_[k] = tmp[k];
+    }
+  }
+
+  // 4. The half list: every j > i within R_i + R_j + skin, over the forward cell stencil.
+  const double* x = pa_.x.data();
+  const double* y = pa_.y.data();
+  const double* z = pa_.z.data();
+  const double* rad = pa_.radius.data();
+  nb_start_.assign(n + 1, 0);
+  nb_j_.clear();
+  for (int c = 0; c < 3; ++c) {
+    hxi_[c].clear();
+    hroll_[c].clear();
+  }
+  std::vector<std::uint32_t> found;
+  for (int ix = 0; ix < nx; ++ix)
+    for (int iy = 0; iy < ny; ++iy)
+      for (int iz = 0; iz < nz; ++iz) {
+        const std::size_t c0 = (static_cast<std::size_t>(ix) * ny + iy) * nz + iz;
+        for (std::uint32_t i = cell_start_[c0]; i < cell_start_[c0 + 1]; ++i) {
+          found.clear();
+          for (int a = 0; a <= 1; ++a)
+            for (int b = (a == 0 ? 0 : -1); b <= 1; ++b)
+              for (int d = ((a == 0 && b == 0) ? 0 : -1); d <= 1; ++d) {
+                const int jx = ix + a, jy = iy + b, jz = iz + d;
+                if (jx >= nx || jy < 0 || jy >= ny || jz < 0 || jz >= nz) continue;
+                const std::size_t c1 = (static_cast<std::size_t>(jx) * ny + jy) * nz + jz;
+                const std::uint32_t lo = (c1 == c0) ? i + 1 : cell_start_[c1];
+                for (std::uint32_t j = lo; j < cell_start_[c1 + 1]; ++j) {
+                  const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+                  const double cut = rad[i] + rad[j] + skin_;
+                  if (dx * dx + dy * dy + dz * dz < cut * cut) found.push_back(j);
+                }
+              }
+          std::sort(found.begin(), found.end());
+          for (std::uint32_t j : found) {
+            nb_j_.push_back(j);
+            double xi[3] = {0, 0, 0}, ro[3] = {0, 0, 0};
+            for (std::uint32_t q = old_start[i]; q < old_start[i + 1]; ++q) {
+              const OldContact& oc = old[old_sorted[q]];
+              if (oc.b != j) continue;
+              for (int c = 0; c < 3; ++c) {
+                xi[c] = oc.xi[c];
+                ro[c] = oc.roll[c];
+              }
+              break;
+            }
+            for (int c = 0; c < 3; ++c) {
+              hxi_[c].push_back(xi[c]);
+              hroll_[c].push_back(ro[c]);
+            }
+          }
+          nb_start_[i + 1] = static_cast<std::uint32_t>(nb_j_.size());
+        }
+      }
+  // Cells are visited in linear order and particles are sorted by cell, so nb_start_ is filled
+  // for every i in increasing order.
+
+  // 5. Reference positions, thread blocks (balanced by list entries) and their reach.
+  for (std::size_t i = 0; i < n; ++i) {
+    pa_.x_ref[i] = x[i];
+    pa_.y_ref[i] = y[i];
+    pa_.z_ref[i] = z[i];
+  }
+  const int nt = p_.threads;
+  block_.assign(nt + 1, 0);
+  block_reach_.assign(nt, 0);
+  const std::size_t entries = nb_j_.size();
+  {
+    std::size_t i = 0;
+    for (int t = 1; t < nt; ++t) {
+      const double target = static_cast<double>(t) / nt;
+      while (i < n && (static_cast<double>(nb_start_[i]) + 2.0 * i) <
+                          target * (static_cast<double>(entries) + 2.0 * n))
+        ++i;
+      block_[t] = static_cast<std::uint32_t>(i);
+    }
+    block_[nt] = static_cast<std::uint32_t>(n);
+  }
+  for (int t = 0; t < nt; ++t) {
+    std::uint32_t reach = block_[t + 1];
+    for (std::uint32_t i = block_[t]; i < block_[t + 1]; ++i)
+      if (nb_start_[i + 1] > nb_start_[i]) reach = std::max(reach, nb_j_[nb_start_[i + 1] - 1] + 1);
+    block_reach_[t] = reach;
+    for (auto& col : foreign_[t]) col.resize(n);
+  }
+  stale_ = false;
+  need_rebuild_ = false;
+  ++list_builds_;
+}
+
+}  // namespace fracopt::dem

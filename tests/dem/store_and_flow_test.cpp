@@ -1,0 +1,255 @@
+// The particle store, contact history across re-sorting and removal, determinism, walls,
+// injection, outlet, drag coupling and energy.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fracopt/physics/implicit_drag.hpp"
+#include "test_scenes.hpp"
+
+namespace fd = fracopt::dem;
+namespace ph = fracopt::physics;
+using namespace fracopt::dem::testing;
+
+namespace {
+
+fd::Params small_slot(int threads) {
+  fd::Params p;
+  p.box = {0.01, 0.01, 0.002};
+  p.dt = 1e-6;
+  p.threads = threads;
+  p.adhesion.enabled = true;
+  p.adhesion.k = 3e5;
+  p.adhesion.softening = false;
+  return p;
+}
+
+// Elastic Hertz energy 8/15 E* √R* δ^{5/2} of every contact plus kinetic and potential.
+double total_energy(const fd::System& s) {
+  const auto& pa = s.particles();
+  const auto d = s.diagnostics();
+  double e = d.kinetic_energy + d.rotational_energy;
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    e += pa.mass[i] * 9.81 * pa.y[i];
+    const double dist[6] = {pa.x[i], 0.01 - pa.x[i], pa.y[i], 0.01 - pa.y[i], pa.z[i],
+                            0.002 - pa.z[i]};
+    for (double w : dist)
+      if (w < pa.radius[i])
+        e += 8.0 / 15.0 * e_star_pw() * std::sqrt(pa.radius[i]) *
+             std::pow(pa.radius[i] - w, 2.5);
+  }
+  for (const auto& c : s.contacts())
+    e += 8.0 / 15.0 * e_star_pp() * std::sqrt(kR / 2) * std::pow(c.overlap, 2.5);
+  return e;
+}
+
+}  // namespace
+
+TEST(Store, ArraysAreContiguousAlignedAndOffPageAligned) {
+  fd::System s(small_slot(1));
+  s.add_particle(at(0.005, 0.005, 0.001));
+  const auto& pa = s.particles();
+  const auto off = [](const double* p) { return reinterpret_cast<std::uintptr_t>(p) % 4096; };
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(pa.x.data()) % 64, 0u);
+  EXPECT_NE(off(pa.x.data()), off(pa.vx.data()));
+  EXPECT_NE(off(pa.vx.data()), off(pa.fx.data()));
+  EXPECT_EQ(pa.drag_k[0], 0.0);
+  EXPECT_EQ(pa.fext_y[0], 0.0);
+}
+
+TEST(Store, TangentialHistorySurvivesResortAndRemoval) {
+  // An oblique, sticking contact; a far particle is added and removed mid-contact, which
+  // re-indexes and re-sorts. The pair's history and motion must be unchanged.
+  auto run = [](bool disturb) {
+    fd::Params p = free_space(2e-8);
+    p.pp.static_friction = 10.0;  // stick
+    fd::System s(p);
+    s.add_particle(at(0.0050, 0.005, 0.005, 0.02, 0.01, 0));
+    s.add_particle(at(0.0050 + 2 * kR + 1e-9, 0.005 + 1e-5, 0.005, -0.02, 0.0, 0));
+    if (disturb) s.add_particle(at(0.001, 0.001, 0.001));
+    s.run(200);
+    std::array<double, 3> h_mid = s.contact_history(0, 1);
+    if (disturb) {
+      s.add_particle(at(0.0015, 0.001, 0.001));
+      for (std::uint32_t i = 0; i < s.particles().size(); ++i)
+        if (s.particles().id[i] == 2) s.remove_particles({i});
+    }
+    EXPECT_EQ(s.contact_history(0, 1), h_mid);
+    s.run(200);
+    std::array<double, 4> out{};
+    for (std::uint32_t i = 0; i < s.particles().size(); ++i)
+      if (s.particles().id[i] == 0)
+        out = {s.particles().x[i], s.particles().vx[i], s.particles().vy[i], s.particles().wz[i]};
+    const auto h = s.contact_history(0, 1);
+    EXPECT_NE(h[1], 0.0);
+    return out;
+  };
+  const auto a = run(false), b = run(true);
+  for (int c = 0; c < 4; ++c) EXPECT_DOUBLE_EQ(a[c], b[c]);
+}
+
+TEST(Store, FillIsNonOverlappingInsideTheBox) {
+  fd::System s(small_slot(1));
+  fd::FillSpec f;
+  f.count = 600;
+  f.lo = {0, 0, 0};
+  f.hi = {0.01, 0.004, 0.002};
+  f.seed = 7;
+  ASSERT_EQ(s.fill_random(f), 600u);
+  const auto& pa = s.particles();
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    ASSERT_GE(pa.y[i], kR);
+    ASSERT_LE(pa.y[i], 0.004 - kR);
+    for (std::size_t j = i + 1; j < pa.size(); ++j) {
+      const double dx = pa.x[i] - pa.x[j], dy = pa.y[i] - pa.y[j], dz = pa.z[i] - pa.z[j];
+      ASSERT_GE(dx * dx + dy * dy + dz * dz, 4 * kR * kR);
+    }
+  }
+}
+
+// A settling pack (coating off) never gains energy: kinetic + potential + elastic only falls.
+TEST(Energy, SettlingPackGainsNoEnergy) {
+  fd::Params p = small_slot(1);
+  p.adhesion.enabled = false;
+  fd::System s(p);
+  fd::FillSpec f;
+  f.count = 400;
+  f.lo = {0, 0, 0};
+  f.hi = {0.01, 0.006, 0.002};
+  s.fill_random(f);
+  const double e0 = total_energy(s);
+  double prev = e0;
+  for (int k = 0; k < 30; ++k) {
+    s.run(500);
+    const double e = total_energy(s);
+    EXPECT_LE(e, prev + 1e-4 * e0) << "block " << k;
+    prev = e;
+  }
+  EXPECT_LT(prev, e0);
+  EXPECT_TRUE(s.diagnostics().finite);
+}
+
+TEST(Determinism, FixedThreadCountGivesIdenticalResults) {
+  auto run = [](int threads) {
+    fd::System s(small_slot(threads));
+    fd::FillSpec f;
+    f.count = 250;
+    f.hi = {0.01, 0.0015, 0.002};  // a dense layer on the floor, stirred: many collisions
+    s.fill_random(f);
+    auto& pa = s.particles();
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      pa.vx[i] = 0.05 * std::sin(1.0 + i);
+      pa.vy[i] = 0.05 * std::cos(2.0 * i);
+      pa.vz[i] = 0.05 * std::sin(3.0 * i);
+    }
+    s.run(1000);
+    std::vector<double> y(s.particles().y.data(), s.particles().y.data() + s.particles().size());
+    return std::make_pair(y, s.contact_count());
+  };
+  const auto a = run(2), b = run(2), c = run(1);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_GT(a.second, 0u);  // collisions happened
+  // Other thread counts sum forces in another order: equal to round-off growth only.
+  double diff = 0;
+  for (std::size_t i = 0; i < a.first.size(); ++i)
+    diff = std::max(diff, std::fabs(a.first[i] - c.first[i]));
+  EXPECT_LT(diff, 2 * kR);
+}
+
+TEST(Injector, ContinuousRateVelocityAndSpan) {
+  fd::Params p = small_slot(1);
+  p.box = {0.05, 0.01, 0.002};
+  p.gravity = {0, 0, 0};
+  p.adhesion.enabled = false;
+  fd::System s(p);
+  fd::InjectorSpec in;
+  in.velocity = 0.2;
+  in.concentration = 0.05;
+  in.y_min = 0.002;
+  in.y_max = 0.008;
+  in.duration_s = 0.02;
+  s.set_injector(in);
+  const double rate = s.injection_rate(in);
+  EXPECT_NEAR(rate, 0.05 * 0.2 * 0.006 * 0.002 / (4.0 / 3.0 * M_PI * 8e-12), 1e-9 * rate);
+  s.run(20000);  // 0.02 s
+  // Batches every 2R/v: the count lags the schedule by at most one batch.
+  const double expected = rate * 0.02;
+  const double batch = rate * 2 * kR / 0.2;
+  EXPECT_LE(static_cast<double>(s.flow().injected), expected + 1);
+  EXPECT_GE(static_cast<double>(s.flow().injected), expected - batch - 1);
+  const auto& pa = s.particles();
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    ASSERT_GE(pa.y[i], 0.002 + kR - 1e-6);
+    ASSERT_LE(pa.y[i], 0.008 - kR + 1e-6);
+    ASSERT_NEAR(pa.vx[i], 0.2, 0.05);  // they may have touched a neighbour
+  }
+}
+
+TEST(Injector, PulsedScheduleInjectsOnlyInPulses) {
+  fd::InjectorSpec in;
+  in.pulsed = true;
+  in.pulse_s = 0.5;
+  in.gap_s = 0.25;
+  in.duration_s = 2.0;
+  EXPECT_TRUE(fd::System::injector_active(in, 0.1));
+  EXPECT_FALSE(fd::System::injector_active(in, 0.6));
+  EXPECT_TRUE(fd::System::injector_active(in, 0.8));
+  EXPECT_FALSE(fd::System::injector_active(in, 2.1));
+  fd::Params p = small_slot(1);
+  p.box = {0.05, 0.01, 0.002};
+  p.gravity = {0, 0, 0};
+  fd::System s(p);
+  in.pulse_s = 0.005;
+  in.gap_s = 0.005;
+  in.duration_s = 0.02;
+  in.velocity = 0.2;
+  in.concentration = 0.05;
+  in.y_min = 0.0;
+  in.y_max = 0.01;
+  s.set_injector(in);
+  const double batch = s.injection_rate(in) * 2 * kR / 0.2 + 1;
+  s.run(5000);
+  const auto after_pulse = s.flow().injected;
+  EXPECT_GT(after_pulse, 0u);
+  s.run(4500);  // inside the gap (5 ms to 9.5 ms): at most the pulse's last batch
+  const auto after_gap = s.flow().injected;
+  EXPECT_LE(static_cast<double>(after_gap), after_pulse + batch);
+  s.run(10500);  // a second pulse and gap
+  const double per_pulse = s.injection_rate(in) * 0.005;
+  EXPECT_NEAR(static_cast<double>(s.flow().injected), 2 * per_pulse, batch);
+}
+
+TEST(Outlet, OpenFaceRemovesAndCountsParticles) {
+  fd::Params p = small_slot(1);
+  p.open[static_cast<int>(fd::Face::kXMax)] = true;
+  p.gravity = {0, 0, 0};
+  fd::System s(p);
+  for (int i = 0; i < 5; ++i) s.add_particle(at(0.009, 0.001 + 0.0015 * i, 0.001, 0.5, 0, 0));
+  s.add_particle(at(0.002, 0.005, 0.001, -0.01, 0, 0));
+  s.run(4000);
+  EXPECT_EQ(s.flow().exited[static_cast<int>(fd::Face::kXMax)], 5u);
+  EXPECT_EQ(s.particles().size(), 1u);
+}
+
+// The velocity update is the exact exponential drag solution; the accumulated impulse
+// J = m(v1 − v0) − F dt is what the fluid must receive.
+TEST(Coupling, DragImpulseIsExactAndTerminalVelocityReached) {
+  fd::Params p = small_slot(1);
+  p.adhesion.enabled = false;
+  fd::System s(p);
+  s.add_particle(at(0.005, 0.008, 0.001));
+  const double m = s.particles().mass[0];
+  s.particles().drag_k[0] = 1e-4;  // relaxation time m/k ≈ 0.7 ms
+  s.particles().ufx[0] = 0.05;
+  s.particles().fext_y[0] = 0.3 * m * 9.81;  // buoyancy-like
+  s.set_accumulate_drag_impulse(true);
+  const double v0 = s.particles().vy[0];
+  s.run(3000);
+  const auto& pa = s.particles();
+  const double F = -m * 9.81 + 0.3 * m * 9.81;
+  EXPECT_NEAR(pa.jy[0], m * (pa.vy[0] - v0) - F * 3000 * s.dt(), 1e-20);
+  EXPECT_NEAR(pa.vx[0], 0.05 * (1 - std::exp(-1e-4 * 3e-3 / m)), 1e-12);
+  EXPECT_NEAR(pa.vy[0], F / 1e-4 * (1 - std::exp(-1e-4 * 3e-3 / m)), 1e-12);
+  // Drag impulse balances: J_x = m v_x (no other x force).
+  EXPECT_NEAR(pa.jx[0], m * pa.vx[0], 1e-20);
+}
