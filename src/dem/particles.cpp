@@ -17,7 +17,7 @@ Particles::Particles()
       sleeping(g_stagger++), drag_k(g_stagger++), ufx(g_stagger++), ufy(g_stagger++),
       ufz(g_stagger++), fext_x(g_stagger++), fext_y(g_stagger++), fext_z(g_stagger++),
       jx(g_stagger++), jy(g_stagger++), jz(g_stagger++), x_ref(g_stagger++), y_ref(g_stagger++),
-      z_ref(g_stagger++) {
+      z_ref(g_stagger++), wall_touch(g_stagger++) {
   for (auto& f : wall_xi)
     for (auto& c : f) c = Column<double>(g_stagger++);
   for (auto& f : wall_roll)
@@ -33,6 +33,7 @@ void Particles::for_each_column(F&& f) {
                   &jz,     &x_ref,  &y_ref,  &z_ref})
     f(*c);
   f(sleeping);
+  f(wall_touch);
   for (auto& w : wall_xi)
     for (auto& c : w) f(c);
   for (auto& w : wall_roll)

@@ -120,45 +120,78 @@ void System::integrate() {
   const double* xr = pa_.x_ref.data();
   const double* yr = pa_.y_ref.data();
   const double* zr = pa_.z_ref.data();
-  double* jx = pa_.jx.data();
+  double* jx = pa_.jx.data();  // NOLINT
   double* jy = pa_.jy.data();
   double* jz = pa_.jz.data();
-  const bool acc_j = accumulate_j_;
   int moved = 0;
+  if (!coupling_ && steps_ % 1000 == 0) check_coupling_arrays_zero();
+  if (coupling_) {
 #pragma omp parallel for num_threads(p_.threads) schedule(static) reduction(| : moved)
-  for (std::size_t i = 0; i < n; ++i) {
-    age[i] += dt;
-    if (sleep[i]) {
-      vx[i] = vy[i] = vz[i] = 0.0;
-      wx[i] = wy[i] = wz[i] = 0.0;
-      continue;
-    }
-    const double mi = m[i];
-    const double Fx = fx[i] + mi * gx + ex[i];
-    const double Fy = fy[i] + mi * gy + ey[i];
-    const double Fz = fz[i] + mi * gz + ez[i];
-    const double v1x = ph::implicit_drag_velocity(vx[i], ux[i], Fx, k[i], mi, dt);
-    const double v1y = ph::implicit_drag_velocity(vy[i], uy[i], Fy, k[i], mi, dt);
-    const double v1z = ph::implicit_drag_velocity(vz[i], uz[i], Fz, k[i], mi, dt);
-    if (acc_j) {
+    for (std::size_t i = 0; i < n; ++i) {
+      age[i] += dt;
+      if (sleep[i]) {
+        vx[i] = vy[i] = vz[i] = 0.0;
+        wx[i] = wy[i] = wz[i] = 0.0;
+        continue;
+      }
+      const double mi = m[i];
+      const double Fx = fx[i] + mi * gx + ex[i];
+      const double Fy = fy[i] + mi * gy + ey[i];
+      const double Fz = fz[i] + mi * gz + ez[i];
+      const double v1x = ph::implicit_drag_velocity(vx[i], ux[i], Fx, k[i], mi, dt);
+      const double v1y = ph::implicit_drag_velocity(vy[i], uy[i], Fy, k[i], mi, dt);
+      const double v1z = ph::implicit_drag_velocity(vz[i], uz[i], Fz, k[i], mi, dt);
       jx[i] += mi * (v1x - vx[i]) - Fx * dt;
       jy[i] += mi * (v1y - vy[i]) - Fy * dt;
       jz[i] += mi * (v1z - vz[i]) - Fz * dt;
+      vx[i] = v1x;
+      vy[i] = v1y;
+      vz[i] = v1z;
+      x[i] += v1x * dt;
+      y[i] += v1y * dt;
+      z[i] += v1z * dt;
+      const double inv_i = dt / (0.4 * mi * rad[i] * rad[i]);
+      wx[i] += tx[i] * inv_i;
+      wy[i] += ty[i] * inv_i;
+      wz[i] += tz[i] * inv_i;
+      const double dx = x[i] - xr[i], dy = y[i] - yr[i], dz = z[i] - zr[i];
+      moved |= (dx * dx + dy * dy + dz * dz > half_skin2) ? 1 : 0;
     }
-    vx[i] = v1x;
-    vy[i] = v1y;
-    vz[i] = v1z;
-    x[i] += v1x * dt;
-    y[i] += v1y * dt;
-    z[i] += v1z * dt;
-    const double inv_i = dt / (0.4 * mi * rad[i] * rad[i]);
-    wx[i] += tx[i] * inv_i;
-    wy[i] += ty[i] * inv_i;
-    wz[i] += tz[i] * inv_i;
-    const double dx = x[i] - xr[i], dy = y[i] - yr[i], dz = z[i] - zr[i];
-    moved |= (dx * dx + dy * dy + dz * dz > half_skin2) ? 1 : 0;
+  } else {
+    // Dry: the same update with k = 0, u = 0, f_ext = 0 (implicit_drag_velocity's k → 0 limit).
+#pragma omp parallel for num_threads(p_.threads) schedule(static) reduction(| : moved)
+    for (std::size_t i = 0; i < n; ++i) {
+      age[i] += dt;
+      const double mi = m[i];
+      const double awake = sleep[i] ? 0.0 : 1.0;
+      const double v1x = awake * ph::implicit_drag_velocity(vx[i], 0.0, fx[i] + mi * gx, 0.0, mi, dt);
+      const double v1y = awake * ph::implicit_drag_velocity(vy[i], 0.0, fy[i] + mi * gy, 0.0, mi, dt);
+      const double v1z = awake * ph::implicit_drag_velocity(vz[i], 0.0, fz[i] + mi * gz, 0.0, mi, dt);
+      vx[i] = v1x;
+      vy[i] = v1y;
+      vz[i] = v1z;
+      x[i] += v1x * dt;
+      y[i] += v1y * dt;
+      z[i] += v1z * dt;
+      const double inv_i = awake * dt / (0.4 * mi * rad[i] * rad[i]);
+      wx[i] = awake * wx[i] + tx[i] * inv_i;
+      wy[i] = awake * wy[i] + ty[i] * inv_i;
+      wz[i] = awake * wz[i] + tz[i] * inv_i;
+      const double dx = x[i] - xr[i], dy = y[i] - yr[i], dz = z[i] - zr[i];
+      moved |= (dx * dx + dy * dy + dz * dz > half_skin2) ? 1 : 0;
+    }
   }
   if (moved) need_rebuild_ = true;
+}
+
+void System::check_coupling_arrays_zero() const {
+  const std::size_t n = pa_.size();
+  double acc = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    acc += std::fabs(pa_.drag_k[i]) + std::fabs(pa_.fext_x[i]) + std::fabs(pa_.fext_y[i]) +
+           std::fabs(pa_.fext_z[i]);
+  if (acc != 0.0)
+    throw std::logic_error("dem::System: coupling arrays are set but set_coupling(true) was not called");
 }
 
 void System::remove_outside() {

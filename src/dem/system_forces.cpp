@@ -58,6 +58,9 @@ void System::compute_forces() {
   const double mu_pp = p_.pp.static_friction, mur_pp = p_.pp.rolling_friction;
   const double mu_pw = p_.pw.static_friction, mur_pw = p_.pw.rolling_friction;
   std::size_t contacts = 0, wall_contacts = 0;
+  std::uint8_t* wtouch = pa_.wall_touch.data();
+  bool solid[6];
+  for (int f = 0; f < 6; ++f) solid[f] = !p_.open[f];
   double max_ov = 0.0;
 
 #pragma omp parallel num_threads(nt) reduction(+ : contacts, wall_contacts) reduction(max : max_ov)
@@ -163,22 +166,26 @@ void System::compute_forces() {
       // Walls: planes of the box, R* = R_i, m* = m_i.
       const double pos[3] = {xi, yi, zi};
       const double vi[3] = {vx[i], vy[i], vz[i]};
+      const std::uint8_t was = wtouch[i];
+      std::uint8_t now = 0;
       for (int face = 0; face < 6; ++face) {
-        if (p_.open[face]) continue;
+        if (!solid[face]) continue;
         const int d = face / 2;
         const double sgn = (face % 2 == 0) ? 1.0 : -1.0;
         const double dist = (face % 2 == 0) ? pos[d] : p_.box[d] - pos[d];
         const double delta = ri - dist;
-        double* wh[3] = {pa_.wall_xi[face][0].data(), pa_.wall_xi[face][1].data(),
-                         pa_.wall_xi[face][2].data()};
         if (delta <= 0.0) {
-          if (wh[0][i] != 0.0 || wh[1][i] != 0.0 || wh[2][i] != 0.0)
-            wh[0][i] = wh[1][i] = wh[2][i] = 0.0;
-          if (epsd2) {
-            for (int c = 0; c < 3; ++c) pa_.wall_roll[face][c][i] = 0.0;
+          if (was & (1u << face)) {
+            for (int c = 0; c < 3; ++c) {
+              pa_.wall_xi[face][c][i] = 0.0;
+              if (epsd2) pa_.wall_roll[face][c][i] = 0.0;
+            }
           }
           continue;
         }
+        now |= static_cast<std::uint8_t>(1u << face);
+        double* wh[3] = {pa_.wall_xi[face][0].data(), pa_.wall_xi[face][1].data(),
+                         pa_.wall_xi[face][2].data()};
         ++wall_contacts;
         max_ov = std::max(max_ov, delta / ri);
         double en[3] = {0, 0, 0};
@@ -225,6 +232,7 @@ void System::compute_forces() {
           for (int c = 0; c < 3; ++c) ti[c] += mr[c];
         }
       }
+      wtouch[i] = now;
       F[0][i] += fi[0];
       F[1][i] += fi[1];
       F[2][i] += fi[2];

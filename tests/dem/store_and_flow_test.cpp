@@ -242,7 +242,7 @@ TEST(Coupling, DragImpulseIsExactAndTerminalVelocityReached) {
   s.particles().drag_k[0] = 1e-4;  // relaxation time m/k ≈ 0.7 ms
   s.particles().ufx[0] = 0.05;
   s.particles().fext_y[0] = 0.3 * m * 9.81;  // buoyancy-like
-  s.set_accumulate_drag_impulse(true);
+  s.set_coupling(true);
   const double v0 = s.particles().vy[0];
   s.run(3000);
   const auto& pa = s.particles();
@@ -252,4 +252,11 @@ TEST(Coupling, DragImpulseIsExactAndTerminalVelocityReached) {
   EXPECT_NEAR(pa.vy[0], F / 1e-4 * (1 - std::exp(-1e-4 * 3e-3 / m)), 1e-12);
   // Drag impulse balances: J_x = m v_x (no other x force).
   EXPECT_NEAR(pa.jx[0], m * pa.vx[0], 1e-20);
+}
+
+TEST(Coupling, ArraysSetWithoutCouplingOnFailLoudly) {
+  fd::System s(small_slot(1));
+  s.add_particle(at(0.005, 0.008, 0.001));
+  s.particles().drag_k[0] = 1e-4;
+  EXPECT_THROW(s.step(), std::logic_error);
 }

@@ -111,8 +111,12 @@ class System {
   /// @brief Injection rate c v (y_max − y_min) L_z / V_p [particles/s] of a spec.
   double injection_rate(const InjectorSpec& spec) const;
 
-  /// @brief Accumulate the drag impulse J = m(v1 − v0) − F dt into particles().jx.. each step.
-  void set_accumulate_drag_impulse(bool on) { accumulate_j_ = on; }
+  /// @brief Read the coupling arrays (drag_k, uf*, fext_*) in the velocity update and accumulate
+  /// the drag impulse J = m(v1 − v0) − F dt into particles().jx.. each step. Off by default (dry
+  /// scenes skip those arrays); while off, every 1000th step checks that they are all zero and
+  /// throws std::logic_error if not, so a coupling that forgot to switch this on fails loudly.
+  void set_coupling(bool on) { coupling_ = on; }
+  bool coupling() const { return coupling_; }
 
   /// @brief Advance one DEM step.
   void step();
@@ -141,6 +145,7 @@ class System {
   void remove_outside();
   void inject();
   void refresh_softening();
+  void check_coupling_arrays_zero() const;
   void update_pair_constants();
 
   Params p_;
@@ -149,7 +154,7 @@ class System {
   double time_ = 0;
   std::uint64_t steps_ = 0;
   std::uint64_t next_id_ = 0;
-  bool accumulate_j_ = false;
+  bool coupling_ = false;
   bool stale_ = true;
   bool need_rebuild_ = true;
   double skin_ = 0;
