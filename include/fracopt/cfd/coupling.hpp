@@ -1,0 +1,97 @@
+#pragma once
+/// @file
+/// @brief Two-way particle–fluid coupling on plain particle arrays (DESIGN.md §2 "Coupling").
+///
+/// One coupled step (the sim's loop), with the fluid step dt_f = cfd_dt:
+///   1. `void_fraction(particles, eps)`; `fluid.set_void_fraction(eps)`
+///   2. `particle_terms(fluid, particles, terms)`: per particle k_i, the fluid velocity at the
+///      particle (depth-averaged: 1.5 ū (1 − (2ζ/w)²) at its offset ζ from the mid-plane) and
+///      the pressure force −V_p ∇p (buoyancy included)
+///   3. `exchange_fields(particles, terms, fields)`: K = Σ w k_i φ_i / V on the fluid's momentum
+///      diagonal, Σ w k_i v_i / V explicit (CFDEMcoupling's implicit K_sl)
+///   4. `fluid.step(dt_f, fields)`; then step 2 again for the new fluid velocity
+///   5. DEM sub-steps: v ← physics::implicit_drag_velocity(v, u_i, F_other + F_pressure, k_i, m,
+///      dt_dem); J_i += m (v1 − v0) − F dt_dem
+///   6. `spread_reaction(particles, J, dt_f, fields.force)` when the fluid is to take exactly the
+///      particles' drag impulse (the explicit or the momentum-corrected scheme, docs/cfd.md).
+/// The same trilinear stencil (grid.hpp) serves void fraction, sampling and spreading.
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "fracopt/cfd/fluid.hpp"
+#include "fracopt/physics/drag.hpp"
+
+namespace fracopt::cfd {
+
+/// @brief Particle state as the DEM store holds it: structure of arrays, SI units.
+struct ParticleArrays {
+  std::span<const double> x, y, z;     ///< centre [m]
+  std::span<const double> vx, vy, vz;  ///< velocity [m/s]
+  std::span<const double> radius;      ///< [m]
+  /// @brief Number of particles.
+  std::size_t size() const { return x.size(); }
+};
+
+/// @brief Coupling settings.
+struct CouplingParams {
+  physics::DragLaw drag = physics::DragLaw::gidaspow;
+  double void_fraction_floor = 0.35;  ///< ε_l is clamped up to this [-]
+  double fluid_density = 1000.0;      ///< ρ_f [kg/m³]
+  double viscosity = 0.02;            ///< μ [Pa s]
+};
+
+/// @brief What the void-fraction pass saw.
+struct VoidFractionStats {
+  int clamped_cells = 0;      ///< cells raised to the floor this call
+  double min_raw = 1.0;       ///< smallest ε before the clamp [-]
+  double solid_volume = 0.0;  ///< Σ V_p spread [m³]
+};
+
+/// @brief Per-particle coupling terms, one entry per particle in each vector.
+struct ParticleTerms {
+  std::vector<double> k;                              ///< drag coefficient k_i [kg/s]
+  std::array<std::vector<double>, 3> fluid_velocity;  ///< u at the particle [m/s]
+  std::array<std::vector<double>, 3> pressure_force;  ///< −V_p ∇p, buoyancy included [N]
+  std::vector<double> shape;                          ///< φ_i, the z-profile factor (1 in 3-D) [-]
+  std::vector<double> void_fraction;                  ///< ε_l at the particle [-]
+};
+
+/// @brief The coupling operator for one fluid grid.
+class Coupling {
+ public:
+  /// @brief Bind to a fluid (its grid, model and gap) with the given closures.
+  Coupling(const Fluid& fluid, const CouplingParams& params);
+
+  /// @brief Void fraction per cell by the trilinear (cell-volume-weight) kernel, clamped to the
+  /// floor. @param eps resized to the cell count.
+  VoidFractionStats void_fraction(const ParticleArrays& p, std::vector<double>& eps) const;
+
+  /// @brief Fluid velocity, drag coefficient and pressure force for every particle, from the
+  /// fluid's current state (its ε included).
+  void particle_terms(const Fluid& fluid, const ParticleArrays& p, ParticleTerms& out) const;
+
+  /// @brief The fluid's implicit (K) and explicit (Σ k v) exchange fields, spread with the same
+  /// kernel; `fields.force` is zeroed.
+  void exchange_fields(const ParticleArrays& p, const ParticleTerms& terms,
+                       ExchangeFields& fields) const;
+
+  /// @brief Spread the particles' drag impulses J_i [N s] over a fluid step dt [s] as the
+  /// reaction force density −Σ w J_i / (V dt) [N/m³]: Σ_cells V f dt = −Σ_i J_i to round-off.
+  /// @param force three per-cell fields, overwritten (resized to the cell count)
+  void spread_reaction(const ParticleArrays& p, std::span<const double> jx,
+                       std::span<const double> jy, std::span<const double> jz, double dt,
+                       std::array<std::vector<double>, 3>& force) const;
+
+  /// @brief The z-profile factor φ(z) = 1.5 (1 − (2ζ/w)²) of the depth-averaged model (1 in 3-D).
+  double profile_factor(double z) const;
+
+ private:
+  Grid grid_;
+  CouplingParams params_;
+  bool depth_averaged_;
+  double gap_, z_mid_;
+};
+
+}  // namespace fracopt::cfd

@@ -1,0 +1,120 @@
+#include "fracopt/cfd/coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "fracopt/design/errors.hpp"
+
+namespace fracopt::cfd {
+
+Coupling::Coupling(const Fluid& fluid, const CouplingParams& params)
+    : grid_(fluid.grid()),
+      params_(params),
+      depth_averaged_(fluid.params().model == FluidModel::depth_averaged),
+      gap_(fluid.params().width),
+      z_mid_(fluid.params().z_min + 0.5 * fluid.params().width) {
+  if (!(params.void_fraction_floor > 0.0 && params.void_fraction_floor < 1.0)) {
+    throw InputError("cfd: void fraction floor must lie in (0, 1)");
+  }
+}
+
+double Coupling::profile_factor(double z) const {
+  if (!depth_averaged_) return 1.0;
+  const double s = 2.0 * (z - z_mid_) / gap_;
+  return std::max(0.0, 1.5 * (1.0 - s * s));
+}
+
+VoidFractionStats Coupling::void_fraction(const ParticleArrays& p, std::vector<double>& eps) const {
+  const int n = grid_.cells();
+  std::vector<double> solid(n, 0.0);
+  VoidFractionStats stats;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius[i];
+    const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    stats.solid_volume += vp;
+    const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
+    for (int q = 0; q < st.size; ++q) solid[st.cell[q]] += st.weight[q] * vp;
+  }
+  eps.resize(n);
+  const double inv_v = 1.0 / grid_.cell_volume();
+  for (int c = 0; c < n; ++c) {
+    const double e = 1.0 - solid[c] * inv_v;
+    stats.min_raw = std::min(stats.min_raw, e);
+    if (e < params_.void_fraction_floor) {
+      ++stats.clamped_cells;
+      eps[c] = params_.void_fraction_floor;
+    } else {
+      eps[c] = e;
+    }
+  }
+  return stats;
+}
+
+void Coupling::particle_terms(const Fluid& fluid, const ParticleArrays& p,
+                              ParticleTerms& out) const {
+  const std::size_t np = p.size();
+  out.k.resize(np);
+  out.shape.resize(np);
+  out.void_fraction.resize(np);
+  for (int a = 0; a < 3; ++a) {
+    out.fluid_velocity[a].resize(np);
+    out.pressure_force[a].resize(np);
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const FluidSample s = fluid.sample(p.x[i], p.y[i], p.z[i]);
+    const double phi = profile_factor(p.z[i]);
+    const std::array<double, 3> u{phi * s.velocity[0], phi * s.velocity[1],
+                                  depth_averaged_ ? 0.0 : s.velocity[2]};
+    const std::array<double, 3> v{p.vx[i], p.vy[i], p.vz[i]};
+    const double r = p.radius[i];
+    const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    double slip2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      out.fluid_velocity[a][i] = u[a];
+      out.pressure_force[a][i] = -vp * s.pressure_gradient[a];
+      slip2 += (u[a] - v[a]) * (u[a] - v[a]);
+    }
+    const double eps = std::max(s.void_fraction, params_.void_fraction_floor);
+    out.void_fraction[i] = eps;
+    out.shape[i] = phi;
+    out.k[i] = physics::drag_coefficient(
+        params_.drag, {eps, std::sqrt(slip2), 2.0 * r, params_.fluid_density, params_.viscosity});
+  }
+}
+
+void Coupling::exchange_fields(const ParticleArrays& p, const ParticleTerms& terms,
+                               ExchangeFields& fields) const {
+  const int n = grid_.cells();
+  fields.reset(n);
+  const double inv_v = 1.0 / grid_.cell_volume();
+  const std::array<std::span<const double>, 3> v{p.vx, p.vy, p.vz};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
+    const double k = terms.k[i];
+    for (int q = 0; q < st.size; ++q) {
+      const double w = st.weight[q] * inv_v;
+      const int c = st.cell[q];
+      fields.k[c] += w * k * terms.shape[i];
+      for (int a = 0; a < 3; ++a) fields.kv[a][c] += w * k * v[a][i];
+    }
+  }
+}
+
+void Coupling::spread_reaction(const ParticleArrays& p, std::span<const double> jx,
+                               std::span<const double> jy, std::span<const double> jz, double dt,
+                               std::array<std::vector<double>, 3>& force) const {
+  const int n = grid_.cells();
+  for (int a = 0; a < 3; ++a) force[a].assign(n, 0.0);
+  const double scale = -1.0 / (grid_.cell_volume() * dt);
+  const std::array<std::span<const double>, 3> j{jx, jy, jz};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
+    for (int q = 0; q < st.size; ++q) {
+      const double w = st.weight[q] * scale;
+      for (int a = 0; a < 3; ++a) force[a][st.cell[q]] += w * j[a][i];
+    }
+  }
+}
+
+}  // namespace fracopt::cfd

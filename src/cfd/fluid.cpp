@@ -1,0 +1,484 @@
+#include "fracopt/cfd/fluid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+
+#include "fracopt/design/errors.hpp"
+
+namespace fracopt::cfd {
+
+void ExchangeFields::reset(int n) {
+  k.assign(n, 0.0);
+  for (int a = 0; a < 3; ++a) {
+    kv[a].assign(n, 0.0);
+    force[a].assign(n, 0.0);
+  }
+}
+
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using Triplet = Eigen::Triplet<double>;
+
+// Staggered faces of one velocity component: their shape, which are unknowns, and what touches
+// each unknown. Built once; the coefficients are refilled every step.
+struct FaceSet {
+  int axis = 0;
+  std::array<int, 3> shape{};  // faces along x, y, z
+  std::vector<double> value;   // velocity on every face (Dirichlet faces hold their value)
+  std::vector<int> row;        // face -> unknown row, −1 for a Dirichlet face
+  std::vector<int> face;       // unknown row -> face
+  std::vector<int> cell_minus, cell_plus;     // per unknown: the cells on each side (−1: none)
+  std::vector<double> volume;                 // per unknown: control volume [m³]
+  std::vector<double> area;                   // per unknown: face area normal to the axis [m²]
+  std::vector<double> eps, diag, k;           // per unknown, this step
+  std::array<std::vector<double>, 3> extent;  // per unknown: control-volume size along each axis
+
+  int index(int i, int j, int k) const { return i + shape[0] * (j + shape[1] * k); }
+};
+
+}  // namespace
+
+struct Fluid::Impl {
+  std::array<FaceSet, 3> faces;
+  int components = 2;
+  SpMat pressure_matrix;
+  Eigen::SimplicialLDLT<SpMat> pressure_solver;
+  bool pattern_ready = false;
+  std::vector<Triplet> triplets;
+};
+
+namespace {
+
+void check_positive(double v, const char* what) {
+  if (!(v > 0.0) || !std::isfinite(v)) {
+    throw InputError(std::string("cfd: ") + what + " must be > 0, got " + std::to_string(v));
+  }
+}
+
+int cells_along(double extent, double cell) {
+  return std::max(1, static_cast<int>(std::lround(extent / cell)));
+}
+
+}  // namespace
+
+Fluid::Fluid(const FluidParams& params) : params_(params), impl_(std::make_unique<Impl>()) {
+  check_positive(params.length, "slot length");
+  check_positive(params.height, "slot height");
+  check_positive(params.width, "slot width");
+  check_positive(params.viscosity, "viscosity");
+  check_positive(params.density, "fluid density");
+  check_positive(params.cell[0], "cell size x");
+  check_positive(params.cell[1], "cell size y");
+  if (params.inlet_y_max < params.inlet_y_min) {
+    throw InputError("cfd: inlet span y_max must be >= y_min");
+  }
+  const bool three_d = params.model == FluidModel::three_d;
+  if (three_d) check_positive(params.cell[2], "cell size z");
+  grid_.nx = cells_along(params.length, params.cell[0]);
+  grid_.ny = cells_along(params.height, params.cell[1]);
+  grid_.nz = three_d ? std::max(2, cells_along(params.width, params.cell[2])) : 1;
+  grid_.spacing = {params.length / grid_.nx, params.height / grid_.ny, params.width / grid_.nz};
+  grid_.origin = {0.0, 0.0, params.z_min};
+  params_.cell = grid_.spacing;
+
+  const int n = grid_.cells();
+  eps_.assign(n, 1.0);
+  eps_old_.assign(n, 1.0);
+  pressure_.assign(n, params.outlet_pressure);
+  for (int a = 0; a < 3; ++a) {
+    cell_velocity_[a].assign(n, 0.0);
+    cell_gradient_[a].assign(n, 0.0);
+  }
+
+  Impl& m = *impl_;
+  m.components = three_d ? 3 : 2;
+  const std::array<int, 3> nc{grid_.nx, grid_.ny, grid_.nz};
+  const auto& h = grid_.spacing;
+  for (int a = 0; a < m.components; ++a) {
+    FaceSet& fs = m.faces[a];
+    fs.axis = a;
+    fs.shape = nc;
+    fs.shape[a] += 1;
+    const int nf = fs.shape[0] * fs.shape[1] * fs.shape[2];
+    fs.value.assign(nf, 0.0);
+    fs.row.assign(nf, -1);
+    for (int k = 0; k < fs.shape[2]; ++k) {
+      for (int j = 0; j < fs.shape[1]; ++j) {
+        for (int i = 0; i < fs.shape[0]; ++i) {
+          const std::array<int, 3> ijk{i, j, k};
+          const int along = ijk[a];
+          const bool outlet = (a == 0 && along == nc[0]);
+          const bool unknown = (along >= 1 && along <= nc[a] - 1) || outlet;
+          const int f = fs.index(i, j, k);
+          if (!unknown) {
+            if (a == 0 && along == 0) {
+              // Flux-exact inlet: the part of this cell's height inside the span.
+              const double y0 = grid_.origin[1] + j * h[1];
+              const double overlap = std::max(
+                  0.0, std::min(y0 + h[1], params.inlet_y_max) - std::max(y0, params.inlet_y_min));
+              fs.value[f] = params.inlet_velocity * overlap / h[1];
+            }
+            continue;
+          }
+          fs.row[f] = static_cast<int>(fs.face.size());
+          fs.face.push_back(f);
+          std::array<int, 3> cm = ijk, cp = ijk;
+          cm[a] -= 1;
+          fs.cell_minus.push_back(grid_.index(cm[0], cm[1], cm[2]));
+          fs.cell_plus.push_back(outlet ? -1 : grid_.index(cp[0], cp[1], cp[2]));
+          std::array<double, 3> ext = h;
+          if (outlet) ext[0] *= 0.5;
+          for (int b = 0; b < 3; ++b) fs.extent[b].push_back(ext[b]);
+          fs.volume.push_back(ext[0] * ext[1] * ext[2]);
+          double area = 1.0;
+          for (int b = 0; b < 3; ++b) {
+            if (b != a) area *= h[b];
+          }
+          fs.area.push_back(area);
+        }
+      }
+    }
+    const std::size_t nu = fs.face.size();
+    fs.eps.assign(nu, 1.0);
+    fs.diag.assign(nu, 1.0);
+    fs.k.assign(nu, 0.0);
+  }
+  update_cell_fields();
+}
+
+Fluid::~Fluid() = default;
+Fluid::Fluid(Fluid&&) noexcept = default;
+Fluid& Fluid::operator=(Fluid&&) noexcept = default;
+
+void Fluid::set_void_fraction(std::span<const double> void_fraction) {
+  if (static_cast<int>(void_fraction.size()) != grid_.cells()) {
+    throw InputError("cfd: void fraction field has the wrong size");
+  }
+  eps_old_ = eps_;
+  eps_.assign(void_fraction.begin(), void_fraction.end());
+}
+
+void Fluid::reset_void_fraction(std::span<const double> void_fraction) {
+  set_void_fraction(void_fraction);
+  eps_old_ = eps_;
+}
+
+namespace {
+
+// Cell → unknown-face transfer weight: a cell gives half of its value to each of its two faces
+// along the axis, or all of it to the one face that is an unknown, so Σ_faces V_f q_f equals
+// Σ_cells V_c q_c exactly (the momentum balance).
+double transfer_weight(int cell_face_other_unknown) {
+  return cell_face_other_unknown >= 0 ? 0.5 : 1.0;
+}
+
+}  // namespace
+
+FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
+  check_positive(dt, "fluid time step");
+  Impl& m = *impl_;
+  const Grid& g = grid_;
+  const int n = g.cells();
+  const auto& h = g.spacing;
+  const double mu = params_.viscosity;
+  const double rho = params_.density;
+  const double vol_c = g.cell_volume();
+  const bool three_d = params_.model == FluidModel::three_d;
+  const double friction = three_d ? 0.0 : 12.0 * mu / (params_.width * params_.width);
+  const bool have_k = !ex.k.empty();
+  FluidStepReport report;
+
+  for (int a = 0; a < m.components; ++a) {
+    FaceSet& fs = m.faces[a];
+    const int nu = static_cast<int>(fs.face.size());
+    const bool have_kv = !ex.kv[a].empty();
+    const bool have_f = !ex.force[a].empty();
+
+    // Exchange terms, cell to face, and ε on the face.
+    std::vector<double> src(nu, 0.0), fexp(nu, 0.0);
+    for (int r = 0; r < nu; ++r) {
+      const int c0 = fs.cell_minus[r], c1 = fs.cell_plus[r];
+      fs.eps[r] = c1 >= 0 ? 0.5 * (eps_[c0] + eps_[c1]) : eps_[c0];
+      double kf = 0.0, kvf = 0.0, ff = 0.0;
+      const int f = fs.face[r];
+      for (int side = 0; side < 2; ++side) {
+        const int c = side == 0 ? c0 : c1;
+        if (c < 0) continue;
+        // The other face of cell c along this axis.
+        const int other_face =
+            side == 0 ? f - (a == 0 ? 1 : (a == 1 ? fs.shape[0] : fs.shape[0] * fs.shape[1]))
+                      : f + (a == 0 ? 1 : (a == 1 ? fs.shape[0] : fs.shape[0] * fs.shape[1]));
+        const double w = transfer_weight(fs.row[other_face]) * vol_c;
+        if (have_k) kf += w * ex.k[c];
+        if (have_kv) kvf += w * ex.kv[a][c];
+        if (have_f) ff += w * ex.force[a][c];
+      }
+      const double vf = fs.volume[r];
+      fs.k[r] = kf / vf;
+      src[r] = kvf + ff;  // already volume-integrated [N]
+      fexp[r] = ff;
+    }
+
+    // Momentum matrix: unsteady + drag + wall friction + diffusion, all implicit.
+    m.triplets.clear();
+    Eigen::VectorXd rhs(nu), guess(nu);
+    for (int r = 0; r < nu; ++r) {
+      const int f = fs.face[r];
+      const double vf = fs.volume[r];
+      const double ef = fs.eps[r];
+      // The local part of the diagonal (no diffusion) is what the pressure correction sees:
+      // that is Chorin's incremental projection, stable at any dt; the full SIMPLE diagonal
+      // under-predicts the velocity response and lets the pressure overshoot.
+      double diag = rho * ef * vf / dt + fs.k[r] * vf + friction * ef * vf;
+      fs.diag[r] = diag;
+      double b = rho * ef * vf / dt * fs.value[f] + src[r];
+      // Pressure: −ε A (p+ − p−), the outlet's p+ fixed.
+      const double p_minus = pressure_[fs.cell_minus[r]];
+      const double p_plus =
+          fs.cell_plus[r] >= 0 ? pressure_[fs.cell_plus[r]] : params_.outlet_pressure;
+      b -= ef * fs.area[r] * (p_plus - p_minus);
+
+      std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
+                             f / (fs.shape[0] * fs.shape[1])};
+      for (int bdir = 0; bdir < 3; ++bdir) {
+        if (bdir == 2 && !three_d) continue;  // the faces' friction replaces z diffusion
+        double area = 1.0;
+        for (int c = 0; c < 3; ++c) {
+          if (c != bdir) area *= fs.extent[c][r];
+        }
+        for (int s = -1; s <= 1; s += 2) {
+          std::array<int, 3> nb = ijk;
+          nb[bdir] += s;
+          const bool inside = nb[bdir] >= 0 && nb[bdir] < fs.shape[bdir];
+          if (bdir == a) {
+            if (!inside) continue;  // the outlet face: zero gradient downstream
+            const int fn = fs.index(nb[0], nb[1], nb[2]);
+            const int rn = fs.row[fn];
+            const double en = rn >= 0 ? fs.eps[rn] : ef;
+            const double coef = mu * 0.5 * (ef + en) * area / h[bdir];
+            diag += coef;
+            if (rn >= 0) {
+              m.triplets.emplace_back(r, rn, -coef);
+            } else {
+              b += coef * fs.value[fn];
+            }
+          } else {
+            if (!inside) {
+              // Tangential wall (or inlet, v = w = 0) half a cell away; the outlet: zero gradient.
+              if (bdir == 0 && s > 0) continue;
+              diag += mu * ef * area / (0.5 * h[bdir]);
+              continue;
+            }
+            const int fn = fs.index(nb[0], nb[1], nb[2]);
+            const int rn = fs.row[fn];
+            const double en = rn >= 0 ? fs.eps[rn] : ef;
+            // Distance to the neighbour: the outlet face's neighbours are outlet faces too.
+            const double coef = mu * 0.5 * (ef + en) * area / h[bdir];
+            diag += coef;
+            if (rn >= 0) {
+              m.triplets.emplace_back(r, rn, -coef);
+            } else {
+              b += coef * fs.value[fn];
+            }
+          }
+        }
+      }
+      m.triplets.emplace_back(r, r, diag);
+      rhs[r] = b;
+      guess[r] = fs.value[f];
+    }
+    SpMat A(nu, nu);
+    A.setFromTriplets(m.triplets.begin(), m.triplets.end());
+    Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper> cg;
+    cg.setTolerance(1e-12);
+    cg.compute(A);
+    const Eigen::VectorXd sol = cg.solveWithGuess(rhs, guess);
+    report.momentum_iterations += static_cast<int>(cg.iterations());
+    for (int r = 0; r < nu; ++r) {
+      const int f = fs.face[r];
+      fs.value[f] = sol[r];
+      const double vf = fs.volume[r];
+      const double kvf = src[r] - fexp[r];
+      report.coupling_impulse[a] += (kvf - fs.k[r] * vf * sol[r] + fexp[r]) * dt;
+      report.explicit_impulse[a] += fexp[r] * dt;
+    }
+  }
+
+  // Pressure correction: Σ_f (ε A)²/a_P (δp_P − δp_nb) = −∇·(ε u*) − V ∂ε/∂t.
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+  for (int c = 0; c < n; ++c) rhs[c] = -vol_c * (eps_[c] - eps_old_[c]) / dt;
+  m.triplets.clear();
+  for (int a = 0; a < m.components; ++a) {
+    const FaceSet& fs = m.faces[a];
+    // Fluxes through every face, Dirichlet ones included.
+    for (int f = 0; f < static_cast<int>(fs.value.size()); ++f) {
+      std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
+                             f / (fs.shape[0] * fs.shape[1])};
+      const int along = ijk[a];
+      const int r = fs.row[f];
+      std::array<int, 3> cm = ijk;
+      cm[a] -= 1;
+      const int c_minus = along >= 1 ? g.index(cm[0], cm[1], cm[2]) : -1;
+      const int c_plus = along < g.count(a) ? g.index(ijk[0], ijk[1], ijk[2]) : -1;
+      double area = 1.0;
+      for (int b = 0; b < 3; ++b) {
+        if (b != a) area *= h[b];
+      }
+      const double ef = r >= 0 ? fs.eps[r] : eps_[c_minus >= 0 ? c_minus : c_plus];
+      const double flux = ef * area * fs.value[f];
+      if (c_minus >= 0) rhs[c_minus] -= flux;
+      if (c_plus >= 0) rhs[c_plus] += flux;
+      if (r < 0) continue;
+      const double coef = (ef * area) * (ef * area) / fs.diag[r];
+      m.triplets.emplace_back(c_minus, c_minus, coef);
+      if (c_plus >= 0) {
+        m.triplets.emplace_back(c_plus, c_plus, coef);
+        m.triplets.emplace_back(c_minus, c_plus, -coef);
+        m.triplets.emplace_back(c_plus, c_minus, -coef);
+      }
+    }
+  }
+  m.pressure_matrix.resize(n, n);
+  m.pressure_matrix.setFromTriplets(m.triplets.begin(), m.triplets.end());
+  if (!m.pattern_ready) {
+    m.pressure_solver.analyzePattern(m.pressure_matrix);
+    m.pattern_ready = true;
+  }
+  m.pressure_solver.factorize(m.pressure_matrix);
+  const Eigen::VectorXd dp = m.pressure_solver.solve(rhs);
+  for (int c = 0; c < n; ++c) pressure_[c] += dp[c];
+  for (int a = 0; a < m.components; ++a) {
+    FaceSet& fs = m.faces[a];
+    for (int r = 0; r < static_cast<int>(fs.face.size()); ++r) {
+      const double dplus = fs.cell_plus[r] >= 0 ? dp[fs.cell_plus[r]] : 0.0;
+      const double dminus = dp[fs.cell_minus[r]];
+      fs.value[fs.face[r]] -= fs.eps[r] * fs.area[r] / fs.diag[r] * (dplus - dminus);
+    }
+  }
+
+  // Residual divergence, for the report.
+  std::vector<double> div(n, 0.0);
+  for (int c = 0; c < n; ++c) div[c] = vol_c * (eps_[c] - eps_old_[c]) / dt;
+  for (int a = 0; a < m.components; ++a) {
+    const FaceSet& fs = m.faces[a];
+    for (int f = 0; f < static_cast<int>(fs.value.size()); ++f) {
+      std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
+                             f / (fs.shape[0] * fs.shape[1])};
+      const int along = ijk[a];
+      const int r = fs.row[f];
+      std::array<int, 3> cm = ijk;
+      cm[a] -= 1;
+      const int c_minus = along >= 1 ? g.index(cm[0], cm[1], cm[2]) : -1;
+      const int c_plus = along < g.count(a) ? g.index(ijk[0], ijk[1], ijk[2]) : -1;
+      double area = 1.0;
+      for (int b = 0; b < 3; ++b) {
+        if (b != a) area *= h[b];
+      }
+      const double ef = r >= 0 ? fs.eps[r] : eps_[c_minus >= 0 ? c_minus : c_plus];
+      const double flux = ef * area * fs.value[f];
+      if (c_minus >= 0) div[c_minus] += flux;
+      if (c_plus >= 0) div[c_plus] -= flux;
+    }
+  }
+  for (double d : div) report.max_divergence = std::max(report.max_divergence, std::abs(d));
+  eps_old_ = eps_;
+  update_cell_fields();
+  return report;
+}
+
+void Fluid::update_cell_fields() {
+  const Impl& m = *impl_;
+  const Grid& g = grid_;
+  const double rho = params_.density;
+  for (int k = 0; k < g.nz; ++k) {
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const int c = g.index(i, j, k);
+        const std::array<int, 3> ijk{i, j, k};
+        for (int a = 0; a < 3; ++a) {
+          cell_velocity_[a][c] = 0.0;
+          cell_gradient_[a][c] = rho * params_.gravity[a];
+          if (a >= m.components) {
+            if (a == 2) cell_gradient_[a][c] = 0.0;  // depth-averaged: p is uniform across w
+            continue;
+          }
+          const FaceSet& fs = m.faces[a];
+          std::array<int, 3> up = ijk;
+          up[a] += 1;
+          const int f0 = fs.index(i, j, k), f1 = fs.index(up[0], up[1], up[2]);
+          cell_velocity_[a][c] = 0.5 * (fs.value[f0] + fs.value[f1]);
+          // Dynamic-pressure gradient: mean of the two faces' differences, one-sided at walls.
+          double sum = 0.0;
+          int count = 0;
+          for (int f : {f0, f1}) {
+            const int r = fs.row[f];
+            if (r < 0) continue;
+            const double pm = pressure_[fs.cell_minus[r]];
+            const double pp =
+                fs.cell_plus[r] >= 0 ? pressure_[fs.cell_plus[r]] : params_.outlet_pressure;
+            const double dist = fs.cell_plus[r] >= 0 ? g.spacing[a] : 0.5 * g.spacing[a];
+            sum += (pp - pm) / dist;
+            ++count;
+          }
+          if (count > 0) cell_gradient_[a][c] += sum / count;
+        }
+      }
+    }
+  }
+}
+
+FluidSample Fluid::sample(double x, double y, double z) const {
+  const Stencil st = trilinear_stencil(grid_, x, y, z);
+  FluidSample s;
+  s.void_fraction = 0.0;
+  for (int q = 0; q < st.size; ++q) {
+    const int c = st.cell[q];
+    const double w = st.weight[q];
+    for (int a = 0; a < 3; ++a) {
+      s.velocity[a] += w * cell_velocity_[a][c];
+      s.pressure_gradient[a] += w * cell_gradient_[a][c];
+    }
+    s.void_fraction += w * eps_[c];
+  }
+  return s;
+}
+
+std::vector<double> Fluid::cell_pressure() const {
+  std::vector<double> p(pressure_);
+  const Grid& g = grid_;
+  for (int k = 0; k < g.nz; ++k) {
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const double gr = params_.gravity[0] * (g.centre(0, i) - g.origin[0]) +
+                          params_.gravity[1] * (g.centre(1, j) - g.origin[1]);
+        p[g.index(i, j, k)] += params_.density * gr;
+      }
+    }
+  }
+  return p;
+}
+
+double Fluid::face_u(int i, int j, int k) const {
+  const FaceSet& fs = impl_->faces[0];
+  return fs.value[fs.index(i, j, k)];
+}
+
+double Fluid::face_flux_x(int i) const {
+  const FaceSet& fs = impl_->faces[0];
+  const Grid& g = grid_;
+  double flux = 0.0;
+  for (int k = 0; k < g.nz; ++k) {
+    for (int j = 0; j < g.ny; ++j) {
+      const int c = g.index(std::min(i, g.nx - 1), j, k);
+      flux += eps_[c] * fs.value[fs.index(i, j, k)];
+    }
+  }
+  return flux / (g.ny * g.nz);
+}
+
+}  // namespace fracopt::cfd

@@ -1,0 +1,5 @@
+file(GLOB cfd_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src IN LISTS cfd_tests)
+  get_filename_component(name ${src} NAME_WE)
+  fracopt_test(cfd_${name} SOURCES ${src} DEPS fracopt_cfd)
+endforeach()
