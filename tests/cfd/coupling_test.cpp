@@ -148,6 +148,14 @@ TEST_P(CouplingBothModels, DragMomentumBalancesEveryStep) {
       EXPECT_NEAR(spread, -gained, 1e-13 * scale) << "step " << step << " axis " << a;
       EXPECT_NEAR(rep.explicit_impulse[a], -gained, 1e-13 * scale) << "step " << step;
     }
+    // Volume-averaged continuity with the moving particles' ∂ε/∂t: the projection leaves no
+    // residual beyond round-off of the inlet flux.
+    const double inlet_flux = fp.inlet_velocity * fp.height * fp.width;
+    EXPECT_LT(rep.max_divergence, 1e-10 * inlet_flux) << "step " << step;
+    for (std::size_t i = 0; i < n; ++i) {
+      c.x[i] += c.vx[i] * dt_f;
+      c.y[i] += c.vy[i] * dt_f;
+    }
   }
 }
 
