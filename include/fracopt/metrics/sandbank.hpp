@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// @brief The sandbank envelope and its pore volume ratio, paper eqs (15)–(16) with DESIGN.md §2:
+///
+///   H_j = max over settled particles in column j of (y + r − floor),
+///   g_L, g_R = first and last column with H_j > d (one particle diameter),
+///   V_t = Σ_{j=g_L}^{g_R} l H_j w,
+///   V_p = Σ over settled particles with centre in columns g_L..g_R of (4/3) π r³,
+///   C = 1 − V_p / (V_t φ_pack).
+///
+/// Du et al., Processes 2025, 13(4), 1062, eqs (15)–(16). φ_pack is the packed solid fraction
+/// (the paper's "ε = 0.6"): a bank packed like a random close pack gives C = 0. See
+/// docs/metrics.md for every decision (column of a particle, no bank, C < 0).
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fracopt/metrics/particle_view.hpp"
+
+namespace fracopt::metrics {
+
+/// @brief The columns: the fluid grid's x cells and the slot's width.
+struct ColumnGrid {
+  double x0_m = 0.0;      ///< x of the left face of column 0 [m]
+  double dx_m = 3e-3;     ///< column width l, the fluid cell's dx [m]; > 0
+  std::size_t nx = 100;   ///< number of columns; > 0
+  double floor_y_m = 0;   ///< y of the slot floor; heights are measured from it [m]
+  double width_m = 2e-3;  ///< slot width w [m]; > 0
+};
+
+/// @brief Parameters of the bank evaluation.
+struct SandbankOptions {
+  double packed_solid_fraction = 0.6;  ///< φ_pack, /bank/packed_solid_fraction; in (0, 1]
+  /// One particle diameter d, the height a column must exceed to be bank [m]. 0: twice the mean
+  /// radius of the settled particles.
+  double particle_diameter_m = 0.0;
+};
+
+/// @brief The bank at one instant.
+struct Sandbank {
+  bool has_bank = false;                ///< some column exceeds one particle diameter
+  std::vector<double> columns_x_m;      ///< column centres [m], all nx columns
+  std::vector<double> height_m;         ///< H_j [m], 0 for a column with no settled particle
+  std::ptrdiff_t left_column = -1;      ///< g_L, −1 without a bank
+  std::ptrdiff_t right_column = -1;     ///< g_R, −1 without a bank
+  double left_m = 0.0;                  ///< left face of column g_L [m] (0 without a bank)
+  double right_m = 0.0;                 ///< right face of column g_R [m] (0 without a bank)
+  double length_m = 0.0;                ///< right_m − left_m [m]
+  double max_height_m = 0.0;            ///< max_j H_j over g_L..g_R [m]
+  double equilibrium_height_m = 0.0;    ///< median of H_j over bank columns with H_j > d [m]
+  double volume_m3 = 0.0;               ///< V_t [m³]
+  double particle_volume_m3 = 0.0;      ///< V_p [m³]
+  double settled_volume_m3 = 0.0;       ///< every settled particle in the grid [m³]
+  std::size_t settled_count = 0;        ///< settled particles inside the grid
+  std::size_t bank_particle_count = 0;  ///< settled particles in columns g_L..g_R
+  /// C = 1 − V_p/(V_t φ_pack), not clamped (negative when the bank is denser than φ_pack);
+  /// 0 without a bank.
+  double pore_volume_ratio = 0.0;
+  double diameter_threshold_m = 0.0;     ///< d actually used [m]
+  std::vector<std::string> diagnostics;  ///< why C is 0 or out of [0, 1), particles off-grid
+};
+
+/// @brief Evaluate the bank from the particles and their settled flags (1 = settled), e.g. from
+/// SettleTracker::update. Particles whose centre lies outside the columns are ignored and
+/// counted in a diagnostic. Throws std::invalid_argument on mismatched lengths or bad options.
+Sandbank compute_sandbank(const ParticleView& particles, std::span<const std::uint8_t> settled,
+                          const ColumnGrid& grid, const SandbankOptions& options = {});
+
+/// @brief Settled particle volume over injected particle volume, 0 when nothing was injected.
+double placed_fraction(double settled_volume_m3, double injected_volume_m3);
+
+}  // namespace fracopt::metrics

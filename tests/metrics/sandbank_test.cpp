@@ -1,0 +1,190 @@
+#include "fracopt/metrics/sandbank.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace fracopt::metrics {
+namespace {
+
+struct Particles {
+  std::vector<double> x, y, z, r;
+  std::vector<std::uint8_t> settled;
+  void add(double xi, double yi, double zi, double ri, bool s = true) {
+    x.push_back(xi);
+    y.push_back(yi);
+    z.push_back(zi);
+    r.push_back(ri);
+    settled.push_back(s ? 1 : 0);
+  }
+  ParticleView view() const { return {x, y, z, r}; }
+};
+
+double sphere(double r) {
+  return 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+// A block of spheres on a cubic lattice of spacing a, 8 sites per 3 mm column and 5 across the
+// slot (w = 5a), `layers` high, filling columns [c0, c0 + ncol). `hole` removes the sites with
+// i in [i0, i1) and k in [k0, k1) through the whole width.
+struct Hole {
+  int i0 = 0, i1 = 0, k0 = 0, k1 = 0;
+};
+Particles lattice_block(double a, double r, int c0, int ncol, int layers, Hole hole = {}) {
+  Particles p;
+  for (int i = 0; i < 8 * ncol; ++i)
+    for (int k = 0; k < layers; ++k)
+      for (int m = 0; m < 5; ++m) {
+        if (i >= hole.i0 && i < hole.i1 && k >= hole.k0 && k < hole.k1) continue;
+        p.add((8 * c0 + i + 0.5) * a, (k + 0.5) * a, (m + 0.5) * a, r);
+      }
+  return p;
+}
+
+ColumnGrid grid_for(double a) {
+  return {0.0, 8 * a, 20, 0.0, 5 * a};
+}
+
+TEST(Sandbank, SimpleCubicBlockAtItsOwnPackingGivesZero) {
+  // Touching spheres on a cubic lattice have solid fraction π/6, and the top sphere's crown is
+  // exactly the top of the lattice cells: C must vanish to round-off.
+  const double a = 0.375e-3, r = a / 2;
+  const Particles p = lattice_block(a, r, 2, 4, 16);
+  const Sandbank b = compute_sandbank(p.view(), p.settled, grid_for(a), {std::numbers::pi / 6, 0});
+  ASSERT_TRUE(b.has_bank);
+  EXPECT_EQ(b.left_column, 2);
+  EXPECT_EQ(b.right_column, 5);
+  EXPECT_NEAR(b.max_height_m, 16 * a, 1e-15);
+  EXPECT_NEAR(b.pore_volume_ratio, 0.0, 1e-12);
+  EXPECT_EQ(b.bank_particle_count, 8u * 4 * 16 * 5);
+}
+
+TEST(Sandbank, BlockWithKnownVoidGivesItsVoidShare) {
+  // Remove 8 × 8 × 5 of the 32 × 16 × 5 sites inside the block (top layer intact): C = 1/8.
+  const double a = 0.375e-3, r = a / 2;
+  const Particles p = lattice_block(a, r, 2, 4, 16, {8, 16, 4, 12});
+  const Sandbank b = compute_sandbank(p.view(), p.settled, grid_for(a), {std::numbers::pi / 6, 0});
+  EXPECT_NEAR(b.pore_volume_ratio, 0.125, 1e-12);
+}
+
+TEST(Sandbank, BlockAtDesignPackingGivesZeroWithinTheTopSurfaceOffset) {
+  // Exact-volume construction at φ_pack = 0.6: spheres of radius r on a lattice with
+  // (4/3)πr³ = 0.6 a³ (they overlap slightly, r > a/2). V_p / (V_t φ) = N a / H with
+  // H = N a + (r − a/2), the crown of the top sphere above its lattice cell, so
+  // C = (r − a/2) / H: the discretisation error of measuring H at a particle top, here 1.2e-3.
+  const double r = 0.2e-3;
+  const double a = r * std::cbrt(4.0 * std::numbers::pi / (3.0 * 0.6));
+  const int layers = 16;
+  const Particles p = lattice_block(a, r, 3, 5, layers);
+  const Sandbank b = compute_sandbank(p.view(), p.settled, grid_for(a));
+  const double h = layers * a + (r - a / 2);
+  EXPECT_NEAR(b.max_height_m, h, 1e-15);
+  const double expected = (r - a / 2) / h;
+  EXPECT_NEAR(b.pore_volume_ratio, expected, 1e-12);
+  EXPECT_LT(std::abs(b.pore_volume_ratio), 2e-3);
+  EXPECT_TRUE(b.diagnostics.empty());
+}
+
+TEST(Sandbank, EdgesHeightsAndVolumesOnHandBuiltColumns) {
+  const double r = 0.2e-3, d = 0.4e-3, dx = 3e-3, w = 2e-3;
+  const ColumnGrid g{0.0, dx, 10, 0.0, w};
+  Particles p;
+  auto stack = [&](int column, int count, double y0 = 0.0, bool settled = true) {
+    for (int k = 0; k < count; ++k) p.add((column + 0.5) * dx, y0 + r + k * d, 1e-3, r, settled);
+  };
+  stack(1, 1);              // H = d: not above one diameter, left of the bank
+  stack(2, 3);              // H = 3d
+  stack(4, 2);              // H = 2d; column 3 between them is an empty channel
+  stack(6, 5, 0.0, false);  // moving particles do not count
+  stack(7, 1, r);           // resting on something unsettled: H = 1.5 d
+  stack(9, 1);              // H = d, right of the bank
+  const Sandbank b = compute_sandbank(p.view(), p.settled, g, {0.6, d});
+  ASSERT_TRUE(b.has_bank);
+  const std::vector<double> h = {0, d, 3 * d, 0, 2 * d, 0, 0, 1.5 * d, 0, d};
+  for (std::size_t j = 0; j < h.size(); ++j) EXPECT_NEAR(b.height_m[j], h[j], 1e-18) << j;
+  EXPECT_NEAR(b.columns_x_m[4], 4.5 * dx, 1e-18);
+  EXPECT_EQ(b.left_column, 2);
+  EXPECT_EQ(b.right_column, 7);
+  EXPECT_NEAR(b.left_m, 2 * dx, 1e-18);
+  EXPECT_NEAR(b.right_m, 8 * dx, 1e-18);
+  EXPECT_NEAR(b.length_m, 6 * dx, 1e-18);
+  EXPECT_NEAR(b.max_height_m, 3 * d, 1e-18);
+  EXPECT_NEAR(b.equilibrium_height_m, 2 * d, 1e-18);  // median of 3d, 2d, 1.5d
+  const double vt = dx * w * (3 + 2 + 1.5) * d;
+  EXPECT_NEAR(b.volume_m3, vt, 1e-20);
+  EXPECT_NEAR(b.particle_volume_m3, 6 * sphere(r), 1e-22);
+  EXPECT_NEAR(b.settled_volume_m3, 8 * sphere(r), 1e-22);
+  EXPECT_EQ(b.settled_count, 8u);
+  EXPECT_EQ(b.bank_particle_count, 6u);
+  EXPECT_NEAR(b.pore_volume_ratio, 1.0 - 6 * sphere(r) / (vt * 0.6), 1e-12);
+}
+
+TEST(Sandbank, DefaultDiameterIsTwiceTheMeanSettledRadius) {
+  Particles p;
+  p.add(1e-3, 0.2e-3, 1e-3, 0.2e-3);
+  p.add(4e-3, 0.4e-3, 1e-3, 0.4e-3);
+  const Sandbank b = compute_sandbank(p.view(), p.settled, {0.0, 3e-3, 4, 0.0, 2e-3});
+  EXPECT_NEAR(b.diameter_threshold_m, 0.6e-3, 1e-18);
+  EXPECT_EQ(b.left_column, 1);  // H = 0.8 mm > 0.6 mm; column 0 has 0.4 mm
+}
+
+TEST(Sandbank, NoBankReportsZeroWithADiagnostic) {
+  Particles p;
+  p.add(1e-3, 0.2e-3, 1e-3, 0.2e-3);
+  p.add(5e-3, 3e-3, 1e-3, 0.2e-3, false);
+  const Sandbank b =
+      compute_sandbank(p.view(), p.settled, {0.0, 3e-3, 4, 0.0, 2e-3}, {0.6, 0.4e-3});
+  EXPECT_FALSE(b.has_bank);
+  EXPECT_EQ(b.pore_volume_ratio, 0.0);
+  EXPECT_EQ(b.left_column, -1);
+  ASSERT_FALSE(b.diagnostics.empty());
+  EXPECT_NE(b.diagnostics.back().find("no sandbank"), std::string::npos);
+
+  const Particles none;
+  EXPECT_FALSE(compute_sandbank(none.view(), none.settled, {0.0, 3e-3, 4, 0.0, 2e-3}).has_bank);
+}
+
+TEST(Sandbank, DenserThanPackedReportsNegativeUnclamped) {
+  const double a = 0.375e-3;
+  const Particles p = lattice_block(a, a / 2, 0, 2, 8);
+  const Sandbank b = compute_sandbank(p.view(), p.settled, grid_for(a), {0.3, 0});
+  EXPECT_NEAR(b.pore_volume_ratio, 1.0 - (std::numbers::pi / 6) / 0.3, 1e-12);
+  ASSERT_EQ(b.diagnostics.size(), 1u);
+  EXPECT_NE(b.diagnostics[0].find("unclamped"), std::string::npos);
+}
+
+TEST(Sandbank, OffGridParticlesAreIgnoredAndCounted) {
+  Particles p;
+  for (int k = 0; k < 3; ++k) p.add(1.5e-3, 0.2e-3 + k * 0.4e-3, 1e-3, 0.2e-3);
+  p.add(-1e-3, 5e-3, 1e-3, 0.2e-3);
+  p.add(13e-3, 5e-3, 1e-3, 0.2e-3);
+  const Sandbank b =
+      compute_sandbank(p.view(), p.settled, {0.0, 3e-3, 4, 0.0, 2e-3}, {0.6, 0.4e-3});
+  EXPECT_EQ(b.settled_count, 3u);
+  EXPECT_NEAR(b.max_height_m, 1.2e-3, 1e-18);
+  ASSERT_EQ(b.diagnostics.size(), 1u);
+  EXPECT_EQ(b.diagnostics[0].rfind("2 settled particles", 0), 0u);
+}
+
+TEST(Sandbank, FloorOffsetAndBadInput) {
+  Particles p;
+  p.add(1.5e-3, 1.0 + 0.6e-3, 1e-3, 0.2e-3);
+  const Sandbank b =
+      compute_sandbank(p.view(), p.settled, {0.0, 3e-3, 2, 1.0, 2e-3}, {0.6, 0.4e-3});
+  EXPECT_NEAR(b.height_m[0], 0.8e-3, 1e-12);
+  std::vector<std::uint8_t> short_flags;
+  EXPECT_THROW(compute_sandbank(p.view(), short_flags, {}), std::invalid_argument);
+  EXPECT_THROW(compute_sandbank(p.view(), p.settled, {0.0, 0.0, 2, 0.0, 2e-3}),
+               std::invalid_argument);
+  EXPECT_THROW(compute_sandbank(p.view(), p.settled, {}, {1.5, 0}), std::invalid_argument);
+}
+
+TEST(Sandbank, PlacedFraction) {
+  EXPECT_DOUBLE_EQ(placed_fraction(1.0, 4.0), 0.25);
+  EXPECT_EQ(placed_fraction(1.0, 0.0), 0.0);
+}
+
+}  // namespace
+}  // namespace fracopt::metrics
