@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// @brief The numerical knobs of one evaluation (DESIGN.md §3). A `Fidelity` is a plain value:
+/// a preset fills it, the design's `numerics` block overrides single knobs, and the summary and
+/// results file record every knob, so any number fracopt prints can be traced to the knobs that
+/// produced it.
+
+#include <array>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "fracopt/design/design.hpp"
+
+namespace fracopt::sim {
+
+/// @brief Every knob of the evaluator. Times in s, lengths in m.
+struct Fidelity {
+  design::FidelityPreset preset = design::FidelityPreset::kStandard;
+  design::FluidModel fluid_model = design::FluidModel::kDepthAveraged;
+  std::array<double, 3> cell_m{3e-3, 2e-3, 1e-3};  ///< fluid cell; z unused when depth-averaged
+  /// Multiplies the particle and wall shear moduli (1: the design's materials). The adhesion K is
+  /// scaled by stiffness_scale^(2/3) so that the force at the adhesive equilibrium overlap, where
+  /// Hertz repulsion balances the coating, stays the design's (docs/simulation.md).
+  double stiffness_scale = 1.0;
+  double dem_dt_s = 0.0;            ///< fixed DEM step; 0: from the Rayleigh and Hertz limits
+  double rayleigh_fraction = 0.3;   ///< share of the Rayleigh time allowed for the automatic step
+  double steps_per_contact = 10.0;  ///< steps resolving the Hertz contact at impact_speed
+  double impact_speed_m_s = 1.0;    ///< fastest expected impact for the automatic step
+  double cfd_dt_s = 3e-4;           ///< fluid step; the DEM sub-steps inside it
+  /// Stop early once the bank height and pore volume ratio have stayed within steady_tolerance
+  /// for steady_window_s after the injection schedule has ended.
+  bool steady_stop = false;
+  double steady_tolerance = 0.01;
+  double steady_window_s = 0.25;
+};
+
+/// @brief The preset's knobs, with the design's `numerics` overrides (fluid model, cell size,
+/// time steps) applied.
+Fidelity make_fidelity(const design::Design& design, design::FidelityPreset preset);
+
+/// @brief make_fidelity with the design's own preset.
+Fidelity make_fidelity(const design::Design& design);
+
+/// @brief Every knob, by name, for the summary JSON and the results file.
+nlohmann::json to_json(const Fidelity& fidelity);
+
+}  // namespace fracopt::sim

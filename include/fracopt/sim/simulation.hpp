@@ -1,0 +1,89 @@
+#pragma once
+/// @file
+/// @brief The coupled CFD-DEM time loop of one evaluation and what it hands back.
+///
+/// One fluid step of cfd_dt holds `substeps` DEM steps (DESIGN.md §2 "Coupling"):
+///   void fraction → fluid at the particles → exchange fields → fluid step (drag coefficient on
+///   the momentum diagonal) → fluid at the particles again → DEM sub-steps with the drag
+///   integrated exactly (physics::implicit_drag_velocity).
+/// Observers see the state every series interval (settling, bank, C) and every snapshot interval
+/// (particles and fluid). Nothing here prints: progress goes through a callback.
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fracopt/cfd/grid.hpp"
+#include "fracopt/metrics/clusters.hpp"
+#include "fracopt/metrics/sandbank.hpp"
+#include "fracopt/metrics/transport_stages.hpp"
+#include "fracopt/sim/scene.hpp"
+
+namespace fracopt::sim {
+
+/// @brief One row of the time series.
+struct SeriesPoint {
+  double time_s = 0.0;
+  std::uint64_t injected = 0, settled = 0, exited = 0, in_flight = 0;
+  double bank_height_m = 0.0;      ///< highest column of the bank [m]
+  double bank_length_m = 0.0;      ///< g_R − g_L extent [m]
+  double pore_volume_ratio = 0.0;  ///< C at this time
+  std::uint64_t contacts = 0;
+};
+
+/// @brief Particle and fluid state at one instant; spans valid only during the callback.
+struct SnapshotView {
+  double time_s = 0.0;
+  std::span<const double> x, y, z, vx, vy, vz, radius, age_s;
+  std::span<const std::int32_t> cluster;  ///< adhesive cluster label, −1 outside any cluster
+  bool has_fluid = false;
+  std::span<const double> ux, uy, uz, pressure, void_fraction;  ///< per fluid cell
+};
+
+/// @brief Receives observations as the run goes (e.g. the results-file writer).
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  /// @brief Before the first observation; `grid` is the fluid grid, null in a dry scene.
+  virtual void on_start(const cfd::Grid* grid) = 0;
+  virtual void on_series(const SeriesPoint& point) = 0;
+  virtual void on_snapshot(const SnapshotView& snapshot) = 0;
+};
+
+/// @brief What the progress line shows.
+struct Progress {
+  double time_s = 0.0;      ///< model time reached [s]
+  double duration_s = 0.0;  ///< model time to reach [s]
+  std::size_t particles = 0;
+  double wall_s = 0.0;  ///< wall time so far [s]
+  double eta_s = 0.0;   ///< estimated wall time left [s]
+};
+
+/// @brief The outcome of one evaluation.
+struct RunResult {
+  bool ok = true;
+  std::string failure;  ///< what failed and when (empty when ok)
+  double end_time_s = 0.0;
+  metrics::Sandbank bank;
+  metrics::ClusterStats clusters;  ///< adhesive clusters of ≥ 2 particles at the end
+  metrics::StageDetection stages;
+  std::vector<SeriesPoint> series;
+  std::uint64_t injected = 0, settled = 0, exited = 0, in_flight = 0;
+  double injected_volume_m3 = 0.0;
+  double placed_fraction = 0.0;  ///< settled / injected particle volume
+  double wall_time_s = 0.0;
+  std::uint64_t dem_steps = 0, cfd_steps = 0;
+  double dem_dt_s = 0.0, cfd_dt_s = 0.0;
+  std::uint64_t clamped_cell_steps = 0;  ///< fluid steps × cells where ε hit the floor
+  std::vector<std::string> diagnostics;
+};
+
+/// @brief Run the scene to its duration (or until it fails or, with steady_stop, is steady).
+/// @param observer  may be null
+/// @param progress  may be empty; called about once per wall-clock second
+RunResult run_simulation(const Scene& scene, Observer* observer,
+                         const std::function<void(const Progress&)>& progress = {});
+
+}  // namespace fracopt::sim

@@ -1,0 +1,68 @@
+#include "fracopt/sim/fidelity.hpp"
+
+namespace fracopt::sim {
+
+namespace {
+
+// Knob values per preset. `standard` keeps the paper's materials and runs at its DEM step
+// (3e-6 s for Table 1, 0.93 of the Rayleigh time) and fluid step (3e-4 s); `reference` resolves
+// contacts three times finer; `screening` softens the contacts fourfold, which doubles the
+// Rayleigh-limited step (T_R ∝ G^-1/2), and takes a longer fluid step.
+Fidelity preset_knobs(design::FidelityPreset preset) {
+  Fidelity f;
+  f.preset = preset;
+  switch (preset) {
+    case design::FidelityPreset::kReference:
+      f.rayleigh_fraction = 0.3;
+      f.steps_per_contact = 20.0;
+      f.cfd_dt_s = 1e-4;
+      break;
+    case design::FidelityPreset::kStandard:
+      f.rayleigh_fraction = 0.93;
+      f.steps_per_contact = 6.0;
+      f.cfd_dt_s = 3e-4;
+      break;
+    case design::FidelityPreset::kScreening:
+      f.stiffness_scale = 0.25;
+      f.rayleigh_fraction = 0.93;
+      f.steps_per_contact = 6.0;
+      f.cfd_dt_s = 5e-4;
+      break;
+  }
+  return f;
+}
+
+}  // namespace
+
+Fidelity make_fidelity(const design::Design& design, design::FidelityPreset preset) {
+  Fidelity f = preset_knobs(preset);
+  const auto& n = design.numerics;
+  if (n.fluid_model) f.fluid_model = *n.fluid_model;
+  f.cell_m = n.cell_m;
+  if (n.dem_dt_s) f.dem_dt_s = *n.dem_dt_s;
+  if (n.cfd_dt_s) f.cfd_dt_s = *n.cfd_dt_s;
+  return f;
+}
+
+Fidelity make_fidelity(const design::Design& design) {
+  return make_fidelity(design, design.numerics.fidelity);
+}
+
+nlohmann::json to_json(const Fidelity& f) {
+  return {
+      {"preset", design::to_string(f.preset)},
+      {"fluid_model", design::to_string(f.fluid_model)},
+      {"cell_m", f.cell_m},
+      {"stiffness_scale", f.stiffness_scale},
+      {"dem_dt_s", f.dem_dt_s},
+      {"rayleigh_fraction", f.rayleigh_fraction},
+      {"steps_per_contact", f.steps_per_contact},
+      {"impact_speed_m_s", f.impact_speed_m_s},
+      {"cfd_dt_s", f.cfd_dt_s},
+      {"steady_stop", f.steady_stop},
+      {"steady_tolerance", f.steady_tolerance},
+      {"steady_window_s", f.steady_window_s},
+  };
+}
+
+}  // namespace fracopt::sim

@@ -1,0 +1,196 @@
+#include "fracopt/sim/scene.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "fracopt/dem/timestep.hpp"
+#include "fracopt/physics/adhesion.hpp"
+
+namespace fracopt::sim {
+
+namespace {
+
+double youngs_from_shear(double shear_modulus, double poisson) {
+  return 2.0 * shear_modulus * (1.0 + poisson);
+}
+
+physics::RollingModel rolling_model(design::RollingModel m) {
+  switch (m) {
+    case design::RollingModel::kCdt:
+      return physics::RollingModel::kCdt;
+    case design::RollingModel::kEpsd2:
+      return physics::RollingModel::kEpsd2;
+    case design::RollingModel::kNone:
+      return physics::RollingModel::kNone;
+  }
+  return physics::RollingModel::kNone;
+}
+
+physics::DragLaw drag_law(design::DragLaw d) {
+  switch (d) {
+    case design::DragLaw::kGidaspow:
+      return physics::DragLaw::gidaspow;
+    case design::DragLaw::kGidaspowBlend:
+      return physics::DragLaw::gidaspow_blend;
+    case design::DragLaw::kDiFelice:
+      return physics::DragLaw::di_felice;
+  }
+  return physics::DragLaw::gidaspow;
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed, int threads) {
+  Scene s;
+  s.name = d.name;
+  s.fidelity = f;
+  s.seed = seed;
+  s.duration_s = d.injection.schedule.duration_s;
+
+  const double radius = 0.5 * d.proppant.diameter_m;
+  const double r_max = radius * (1.0 + 3.0 * d.proppant.size_spread);
+  const double r_min = radius * std::max(0.5, 1.0 - 3.0 * d.proppant.size_spread);
+
+  // --- particles, walls, contacts ---------------------------------------------------------
+  dem::Params& p = s.dem;
+  p.box = {d.slot.length_m, d.slot.height_m, d.slot.width_m};
+  p.particle_density = d.proppant.density_kg_m3;
+  p.particle = {youngs_from_shear(d.proppant.shear_modulus_Pa * f.stiffness_scale,
+                                  d.proppant.poisson_ratio),
+                d.proppant.poisson_ratio};
+  p.wall = {youngs_from_shear(d.wall.shear_modulus_Pa * f.stiffness_scale, d.wall.poisson_ratio),
+            d.wall.poisson_ratio};
+  const auto& cpp = d.contact.particle_particle;
+  const auto& cpw = d.contact.particle_wall;
+  p.pp = {cpp.restitution, cpp.static_friction, cpp.rolling_friction};
+  p.pw = {cpw.restitution, cpw.static_friction, cpw.rolling_friction};
+  p.rolling = rolling_model(d.contact.rolling_model);
+  p.max_radius = r_max;
+  p.dt_radius = r_min;
+  p.threads = threads > 0 ? threads : (d.numerics.threads > 0 ? d.numerics.threads
+                                                               : omp_get_max_threads());
+
+  const auto& coat = d.proppant.coating;
+  if (coat.enabled && coat.max_adhesion_force_N > 0.0) {
+    p.adhesion.enabled = true;
+    // K from F_vis,max at δ_n,max for the pair with the largest R* (eq (9)); two equal spheres
+    // of the largest radius give R*_max = r_max / 2.
+    const double k = physics::adhesion_k_from_max(coat.max_adhesion_force_N, 0.5 * r_max,
+                                                  coat.reference_overlap_m);
+    p.adhesion.k = k * std::pow(f.stiffness_scale, 2.0 / 3.0);
+    p.adhesion.wall = coat.wall_adhesion;
+    p.adhesion.softening = true;
+    p.adhesion.law = {coat.softening.a, coat.softening.b, coat.softening.saturation_min,
+                      coat.softening.time_scale, coat.softening.age_at_inlet_min};
+    s.notes.push_back("adhesion on: K = " + fmt(p.adhesion.k) + " Pa");
+  } else {
+    p.adhesion.enabled = false;
+    s.notes.push_back(coat.enabled ? "adhesion off: max_adhesion_force_N is 0"
+                                   : "adhesion off: uncoated proppant");
+  }
+
+  const bool flowing = d.injection.velocity_m_s > 0.0;
+  p.open = {};
+  p.open[static_cast<int>(dem::Face::kXMax)] = flowing;  // the outlet removes what leaves
+
+  // Impact speed for the Hertz limit: the slurry velocity or the fidelity's floor, whichever is
+  // faster (a dry fall from the slot's top reaches √(2 g H)).
+  const double fall_speed = std::sqrt(2.0 * 9.81 * d.slot.height_m);
+  p.dt_impact_speed = std::max({f.impact_speed_m_s, d.injection.velocity_m_s, fall_speed});
+  if (f.dem_dt_s > 0.0) {
+    p.dt = f.dem_dt_s;
+  } else {
+    p.dt = dem::choose_time_step(p, r_min, p.dt_impact_speed, f.rayleigh_fraction,
+                                 f.steps_per_contact)
+               .chosen_s;
+  }
+
+  // --- injection and initial fill ------------------------------------------------------------
+  const auto& inj = d.injection;
+  if (inj.velocity_m_s > 0.0 && inj.concentration > 0.0) {
+    dem::InjectorSpec is;
+    is.pulsed = inj.schedule.mode == design::ScheduleMode::kPulsed;
+    is.pulse_s = inj.schedule.pulse_s;
+    is.gap_s = inj.schedule.gap_s;
+    is.duration_s = inj.schedule.duration_s;
+    is.y_min = inj.inlet.y_min_m;
+    is.y_max = inj.inlet.y_max_m;
+    is.velocity = inj.velocity_m_s;
+    is.concentration = inj.concentration;
+    is.radius = radius;
+    is.size_spread = d.proppant.size_spread;
+    is.seed = seed;
+    s.injector = is;
+  }
+  if (d.initial.fill.count > 0) {
+    dem::FillSpec fs;
+    fs.count = static_cast<std::size_t>(d.initial.fill.count);
+    fs.lo = {d.initial.fill.x_m[0], d.initial.fill.y_m[0], 0.0};
+    fs.hi = {d.initial.fill.x_m[1], d.initial.fill.y_m[1], d.slot.width_m};
+    fs.radius = radius;
+    fs.size_spread = d.proppant.size_spread;
+    fs.age_s = d.initial.age_s;
+    fs.seed = seed ^ 0x9e3779b97f4a7c15ull;
+    s.fill = fs;
+  }
+
+  // --- fluid ---------------------------------------------------------------------------------
+  if (f.fluid_model == design::FluidModel::kNone) {
+    s.fluid_role = FluidRole::kNone;
+    s.notes.push_back("fluid off: dry granular scene");
+  } else if (!flowing) {
+    s.fluid_role = FluidRole::kStill;
+    s.notes.push_back("fluid still: drag and buoyancy in quiescent fluid, no fluid solve");
+  } else {
+    s.fluid_role = FluidRole::kSolved;
+  }
+  cfd::FluidParams& fp = s.fluid;
+  fp.model = f.fluid_model == design::FluidModel::k3d ? cfd::FluidModel::three_d
+                                                       : cfd::FluidModel::depth_averaged;
+  fp.length = d.slot.length_m;
+  fp.height = d.slot.height_m;
+  fp.width = d.slot.width_m;
+  fp.cell = f.cell_m;
+  fp.z_min = 0.0;  // the DEM box spans z ∈ [0, w]
+  fp.viscosity = d.fluid.viscosity_Pa_s;
+  fp.density = d.fluid.density_kg_m3;
+  fp.inlet_y_min = inj.inlet.y_min_m;
+  fp.inlet_y_max = inj.inlet.y_max_m;
+  fp.inlet_velocity = inj.velocity_m_s;
+  fp.gravity = p.gravity;
+  s.coupling.drag = drag_law(d.numerics.drag);
+  s.coupling.fluid_density = d.fluid.density_kg_m3;
+  s.coupling.viscosity = d.fluid.viscosity_Pa_s;
+
+  // Whole DEM steps per fluid step.
+  s.substeps = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(f.cfd_dt_s / p.dt)));
+  s.cfd_dt_s = static_cast<double>(s.substeps) * p.dt;
+
+  // --- observation ---------------------------------------------------------------------------
+  s.columns.x0_m = 0.0;
+  s.columns.dx_m = f.cell_m[0];
+  s.columns.nx = static_cast<std::size_t>(std::max(1.0, std::round(d.slot.length_m / f.cell_m[0])));
+  s.columns.dx_m = d.slot.length_m / static_cast<double>(s.columns.nx);
+  s.columns.floor_y_m = 0.0;
+  s.columns.width_m = d.slot.width_m;
+  s.bank.packed_solid_fraction = d.bank.packed_solid_fraction;
+  s.bank.particle_diameter_m = d.proppant.diameter_m;
+  s.settle.speed_m_s = d.bank.settle_speed_m_s;
+  s.settle.dwell_s = d.bank.settle_dwell_s;
+  s.series_interval_s = d.output.series_interval_s;
+  s.snapshot_interval_s = d.output.snapshot_interval_s;
+  s.fluid_snapshots = d.output.fluid_snapshots && s.fluid_role == FluidRole::kSolved;
+  return s;
+}
+
+}  // namespace fracopt::sim

@@ -1,0 +1,340 @@
+#include "fracopt/sim/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include "fracopt/cfd/coupling.hpp"
+#include "fracopt/cfd/fluid.hpp"
+#include "fracopt/dem/system.hpp"
+#include "fracopt/metrics/settle_tracker.hpp"
+
+namespace fracopt::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <class T>
+std::span<const T> view(const dem::Column<T>& c) {
+  return {c.data(), c.size()};
+}
+
+cfd::ParticleArrays particle_arrays(const dem::Particles& pa) {
+  return {view(pa.x), view(pa.y), view(pa.z), view(pa.vx), view(pa.vy), view(pa.vz),
+          view(pa.radius)};
+}
+
+double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+
+std::string at_time(double t) {
+  std::ostringstream s;
+  s.precision(4);
+  s << " at t = " << t << " s";
+  return s.str();
+}
+
+// The fluid's state handed to the particles: drag coefficient, fluid velocity, pressure force.
+void load_particle_terms(const cfd::ParticleTerms& terms, dem::Particles& pa) {
+  const std::size_t n = pa.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    pa.drag_k[i] = terms.k[i];
+    pa.ufx[i] = terms.fluid_velocity[0][i];
+    pa.ufy[i] = terms.fluid_velocity[1][i];
+    pa.ufz[i] = terms.fluid_velocity[2][i];
+    pa.fext_x[i] = terms.pressure_force[0][i];
+    pa.fext_y[i] = terms.pressure_force[1][i];
+    pa.fext_z[i] = terms.pressure_force[2][i];
+  }
+}
+
+// Still fluid: drag towards rest and buoyancy, with the void fraction of the particles.
+void load_still_fluid_terms(const cfd::Coupling& coupling, cfd::Fluid& fluid,
+                            std::vector<double>& eps, cfd::ParticleTerms& terms,
+                            dem::Particles& pa) {
+  const auto arrays = particle_arrays(pa);
+  coupling.void_fraction(arrays, eps);
+  fluid.set_void_fraction(eps);
+  coupling.particle_terms(fluid, arrays, terms);
+  load_particle_terms(terms, pa);
+}
+
+class Loop {
+ public:
+  Loop(const Scene& scene, Observer* observer, const std::function<void(const Progress&)>& cb)
+      : scene_(scene), observer_(observer), progress_(cb), system_(scene.dem),
+        tracker_(scene.settle) {
+    if (scene.fill) system_.fill_random(*scene.fill);
+    if (scene.injector) system_.set_injector(*scene.injector);
+    if (scene.fluid_role != FluidRole::kNone) {
+      fluid_ = std::make_unique<cfd::Fluid>(scene.fluid);
+      coupling_ = std::make_unique<cfd::Coupling>(*fluid_, scene.coupling);
+      system_.set_coupling(true);
+    }
+    result_.dem_dt_s = system_.dt();
+    result_.cfd_dt_s = scene.cfd_dt_s;
+    result_.diagnostics = scene.notes;
+    const double fall = std::sqrt(2.0 * 9.81 * scene.dem.box[1]);
+    speed_limit_ = 50.0 * std::max({fall, scene.injector ? scene.injector->velocity : 0.0, 0.1});
+  }
+
+  RunResult run() {
+    const auto start = Clock::now();
+    auto last_report = start;
+    double next_series = 0.0, next_snapshot = 0.0;
+    const double end = scene_.duration_s;
+    if (observer_) observer_->on_start(fluid_ ? &fluid_->grid() : nullptr);
+    observe(next_series, next_snapshot);
+    while (system_.time() < end - 0.5 * system_.dt()) {
+      if (!coupled_step()) break;
+      observe(next_series, next_snapshot);
+      if (steady()) {
+        result_.diagnostics.push_back("stopped early: bank steady" + at_time(system_.time()));
+        break;
+      }
+      const auto now = Clock::now();
+      if (progress_ && now - last_report > std::chrono::seconds(1)) {
+        last_report = now;
+        const double wall = std::chrono::duration<double>(now - start).count();
+        const double t = system_.time();
+        progress_({t, end, system_.particles().size(), wall, t > 0 ? wall * (end - t) / t : 0.0});
+      }
+    }
+    finish(std::chrono::duration<double>(Clock::now() - start).count());
+    return std::move(result_);
+  }
+
+ private:
+  // One fluid step with its DEM sub-steps; false when the run has failed.
+  bool coupled_step() {
+    auto& pa = system_.particles();
+    if (scene_.fluid_role == FluidRole::kSolved) {
+      const auto arrays = particle_arrays(pa);
+      const auto stats = coupling_->void_fraction(arrays, eps_);
+      result_.clamped_cell_steps += static_cast<std::uint64_t>(stats.clamped_cells);
+      fluid_->set_void_fraction(eps_);
+      coupling_->particle_terms(*fluid_, arrays, terms_);
+      coupling_->exchange_fields(arrays, terms_, fields_);
+      fluid_->step(scene_.cfd_dt_s, fields_);
+      ++result_.cfd_steps;
+      coupling_->particle_terms(*fluid_, arrays, terms_);
+      load_particle_terms(terms_, pa);
+    } else if (scene_.fluid_role == FluidRole::kStill) {
+      load_still_fluid_terms(*coupling_, *fluid_, eps_, terms_, pa);
+    }
+    for (std::uint64_t k = 0; k < scene_.substeps; ++k) system_.step();
+    result_.dem_steps += scene_.substeps;
+    return healthy();
+  }
+
+  bool healthy() {
+    const auto& pa = system_.particles();
+    const std::size_t n = pa.size();
+    double vmax2 = 0.0;
+    bool finite = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v2 = pa.vx[i] * pa.vx[i] + pa.vy[i] * pa.vy[i] + pa.vz[i] * pa.vz[i];
+      finite = finite && std::isfinite(v2) && std::isfinite(pa.x[i] + pa.y[i] + pa.z[i]);
+      vmax2 = std::max(vmax2, v2);
+    }
+    if (!finite) return fail("non-finite particle position or velocity");
+    if (vmax2 > speed_limit_ * speed_limit_) {
+      std::ostringstream s;
+      s << "particle speed " << std::sqrt(vmax2) << " m/s exceeds the blow-up bound "
+        << speed_limit_ << " m/s";
+      return fail(s.str());
+    }
+    if (fluid_ && scene_.fluid_role == FluidRole::kSolved) {
+      for (int a = 0; a < 3; ++a) {
+        for (double u : fluid_->cell_velocity(a)) {
+          if (!std::isfinite(u)) return fail("non-finite fluid velocity");
+        }
+      }
+    }
+    const auto d = system_.diagnostics();
+    if (d.max_overlap_ratio > kMaxOverlapRatio) {
+      std::ostringstream s;
+      s << "overlap " << d.max_overlap_ratio << " of the particle radius exceeds "
+        << kMaxOverlapRatio;
+      return fail(s.str());
+    }
+    return true;
+  }
+
+  bool fail(const std::string& what) {
+    result_.ok = false;
+    result_.failure = what + at_time(system_.time());
+    return false;
+  }
+
+  void observe(double& next_series, double& next_snapshot) {
+    const double t = system_.time();
+    const double eps_t = 0.5 * system_.dt();
+    const bool last = t >= scene_.duration_s - eps_t || !result_.ok;
+    if (t + eps_t >= next_series || last) {
+      record_series(t);
+      next_series += scene_.series_interval_s;
+      while (next_series <= t + eps_t) next_series += scene_.series_interval_s;
+    }
+    if (observer_ && (t + eps_t >= next_snapshot || last)) {
+      write_snapshot(t);
+      next_snapshot += scene_.snapshot_interval_s;
+      while (next_snapshot <= t + eps_t) next_snapshot += scene_.snapshot_interval_s;
+    }
+  }
+
+  void record_series(double t) {
+    const auto& pa = system_.particles();
+    const std::size_t n = pa.size();
+    ids_.resize(n);
+    settled_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) ids_[i] = static_cast<std::int64_t>(pa.id[i]);
+    const std::size_t settled =
+        tracker_.update(t, ids_, view(pa.vx), view(pa.vy), view(pa.vz), settled_);
+    const metrics::ParticleView pv{view(pa.x), view(pa.y), view(pa.z), view(pa.radius)};
+    bank_ = metrics::compute_sandbank(pv, settled_, scene_.columns, scene_.bank);
+    const auto& flow = system_.flow();
+    SeriesPoint row;
+    row.time_s = t;
+    row.injected = flow.injected;
+    row.exited = exited();
+    row.settled = settled;
+    row.in_flight = n - settled;
+    row.bank_height_m = bank_.max_height_m;
+    row.bank_length_m = bank_.length_m;
+    row.pore_volume_ratio = bank_.pore_volume_ratio;
+    row.contacts = system_.contact_count();
+    if (!result_.series.empty() && result_.series.back().time_s >= t) return;
+    result_.series.push_back(row);
+    if (observer_) observer_->on_series(row);
+  }
+
+  std::uint64_t exited() const {
+    std::uint64_t e = 0;
+    for (auto c : system_.flow().exited) e += c;
+    return e;
+  }
+
+  std::vector<std::int32_t> cluster_labels() const {
+    const auto c = system_.clusters();
+    std::vector<std::int32_t> labels(c.label.size(), -1);
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      if (c.sizes[c.label[i]] >= 2) labels[i] = static_cast<std::int32_t>(c.label[i]);
+    }
+    return labels;
+  }
+
+  void write_snapshot(double t) {
+    const auto& pa = system_.particles();
+    const auto labels = cluster_labels();
+    SnapshotView s;
+    s.time_s = t;
+    s.x = view(pa.x);
+    s.y = view(pa.y);
+    s.z = view(pa.z);
+    s.vx = view(pa.vx);
+    s.vy = view(pa.vy);
+    s.vz = view(pa.vz);
+    s.radius = view(pa.radius);
+    s.age_s = view(pa.age);
+    s.cluster = labels;
+    std::vector<double> pressure;
+    if (fluid_ && scene_.fluid_snapshots) {
+      pressure = fluid_->cell_pressure();
+      s.has_fluid = true;
+      s.ux = fluid_->cell_velocity(0);
+      s.uy = fluid_->cell_velocity(1);
+      s.uz = fluid_->cell_velocity(2);
+      s.pressure = pressure;
+      s.void_fraction = fluid_->void_fraction();
+    }
+    observer_->on_snapshot(s);
+  }
+
+  // Steady once the schedule has ended and H and C have held still over the window.
+  bool steady() const {
+    const auto& f = scene_.fidelity;
+    if (!f.steady_stop || result_.series.size() < 3) return false;
+    const double t = system_.time();
+    if (scene_.injector && t < scene_.injector->start_s + scene_.injector->duration_s) return false;
+    const auto& last = result_.series.back();
+    for (auto it = result_.series.rbegin(); it != result_.series.rend(); ++it) {
+      if (last.time_s - it->time_s > f.steady_window_s) return true;
+      const double dh = std::abs(it->bank_height_m - last.bank_height_m);
+      const double dc = std::abs(it->pore_volume_ratio - last.pore_volume_ratio);
+      if (dh > f.steady_tolerance * std::max(last.bank_height_m, 1e-9) ||
+          dc > f.steady_tolerance)
+        return false;
+    }
+    return false;
+  }
+
+  void finish(double wall) {
+    const auto& pa = system_.particles();
+    result_.end_time_s = system_.time();
+    result_.bank = bank_;
+    const auto labels = cluster_labels();
+    result_.clusters = metrics::cluster_statistics(labels);
+    std::vector<double> t, h, l;
+    for (const auto& r : result_.series) {
+      t.push_back(r.time_s);
+      h.push_back(r.bank_height_m);
+      l.push_back(r.bank_length_m);
+    }
+    if (t.size() >= 3) result_.stages = metrics::detect_transport_stages(t, h, l);
+    result_.injected = system_.flow().injected;
+    result_.exited = exited();
+    result_.settled = result_.series.empty() ? 0 : result_.series.back().settled;
+    result_.in_flight = pa.size() - result_.settled;
+    // Injected volume: every particle that entered, by the injector's mean radius (the size
+    // spread is symmetric in radius, so this is exact in expectation) plus the initial fill.
+    const double r_inj = scene_.injector ? scene_.injector->radius : 0.0;
+    result_.injected_volume_m3 = static_cast<double>(result_.injected) * sphere_volume(r_inj);
+    if (scene_.fill) {
+      result_.injected_volume_m3 +=
+          static_cast<double>(scene_.fill->count) * sphere_volume(scene_.fill->radius);
+    }
+    result_.placed_fraction =
+        metrics::placed_fraction(bank_.settled_volume_m3, result_.injected_volume_m3);
+    result_.wall_time_s = wall;
+    for (const auto& d : bank_.diagnostics) result_.diagnostics.push_back("bank: " + d);
+    for (const auto& d : result_.stages.diagnostics) result_.diagnostics.push_back("stages: " + d);
+    if (result_.clamped_cell_steps > 0) {
+      result_.diagnostics.push_back("void fraction clamped to the floor in " +
+                                    std::to_string(result_.clamped_cell_steps) +
+                                    " cell-steps");
+    }
+    if (!result_.ok) result_.diagnostics.push_back("failed: " + result_.failure);
+  }
+
+  static constexpr double kMaxOverlapRatio = 0.5;
+
+  const Scene& scene_;
+  Observer* observer_;
+  const std::function<void(const Progress&)>& progress_;
+  dem::System system_;
+  std::unique_ptr<cfd::Fluid> fluid_;
+  std::unique_ptr<cfd::Coupling> coupling_;
+  std::vector<double> eps_;
+  cfd::ParticleTerms terms_;
+  cfd::ExchangeFields fields_;
+  metrics::SettleTracker tracker_;
+  std::vector<std::int64_t> ids_;
+  std::vector<std::uint8_t> settled_;
+  metrics::Sandbank bank_;
+  RunResult result_;
+  double speed_limit_ = 0.0;
+};
+
+}  // namespace
+
+RunResult run_simulation(const Scene& scene, Observer* observer,
+                         const std::function<void(const Progress&)>& progress) {
+  Loop loop(scene, observer, progress);
+  return loop.run();
+}
+
+}  // namespace fracopt::sim

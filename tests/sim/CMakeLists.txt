@@ -1,0 +1,1 @@
+fracopt_test(sim_simulation_test SOURCES simulation_test.cpp DEPS fracopt_sim)

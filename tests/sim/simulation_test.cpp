@@ -1,0 +1,148 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fracopt/sim/fidelity.hpp"
+#include "fracopt/sim/scene.hpp"
+#include "fracopt/sim/simulation.hpp"
+#include "scene_json.hpp"
+
+namespace fracopt::sim {
+namespace {
+
+using testing::small_design;
+
+// Keeps the last snapshot's particle velocities.
+class LastSnapshot : public Observer {
+ public:
+  void on_start(const cfd::Grid*) override {}
+  void on_series(const SeriesPoint&) override {}
+  void on_snapshot(const SnapshotView& s) override {
+    time_s = s.time_s;
+    vy.assign(s.vy.begin(), s.vy.end());
+    cluster.assign(s.cluster.begin(), s.cluster.end());
+  }
+  double time_s = 0.0;
+  std::vector<double> vy;
+  std::vector<std::int32_t> cluster;
+};
+
+// One particle released in still fluid mid-slot, far from the floor.
+design::Design settling_design(double viscosity_mPa_s) {
+  return small_design(R"(
+    "fluid": {"viscosity_mPa_s": )" + std::to_string(viscosity_mPa_s) + R"(},
+    "proppant": {"coating": {"enabled": false}},
+    "injection": {"velocity_m_s": 0, "concentration": 0,
+                  "schedule": {"mode": "continuous", "duration_s": 0.15}},
+    "initial": {"fill": {"count": 1, "x_mm": [14, 16], "y_mm": [17, 19]}})");
+}
+
+// Terminal velocity from the force balance (ρ_p − ρ_f) V g = 3 π μ d v (1 + 0.15 Re^0.687)
+// (Schiller–Naumann), solved by fixed-point iteration.
+double schiller_naumann_terminal(double d, double rho_p, double rho_f, double mu) {
+  double v = (rho_p - rho_f) * 9.81 * d * d / (18 * mu);
+  for (int k = 0; k < 100; ++k) {
+    const double re = rho_f * v * d / mu;
+    v = (rho_p - rho_f) * 9.81 * d * d / (18 * mu * (1 + 0.15 * std::pow(re, 0.687)));
+  }
+  return v;
+}
+
+TEST(Simulation, StillFluidSceneSolvesNoFluidAndSettlesAtTerminalVelocity) {
+  for (double mu_mPa : {20.0, 60.0}) {
+    const auto d = settling_design(mu_mPa);
+    const Scene scene = make_scene(d, make_fidelity(d), 1, 1);
+    ASSERT_EQ(scene.fluid_role, FluidRole::kStill);
+    LastSnapshot last;
+    const RunResult r = run_simulation(scene, &last);
+    ASSERT_TRUE(r.ok) << r.failure;
+    EXPECT_EQ(r.cfd_steps, 0u) << "a still-fluid scene must not solve the fluid";
+    ASSERT_EQ(last.vy.size(), 1u);
+    const double expected = schiller_naumann_terminal(4e-4, 2200, 1000, mu_mPa * 1e-3);
+    // 20 mPa·s: 5.07 mm/s; 60 mPa·s: 1.73 mm/s (issue 4). The relaxation time ρ_p d²/(18 μ) is
+    // under 1.3 ms, so 0.15 s is a hundred of them.
+    EXPECT_NEAR(-last.vy[0], expected, 0.03 * expected) << "mu = " << mu_mPa << " mPa s";
+  }
+}
+
+// A coupled run through the inlet: small enough for CI.
+design::Design flowing_design(bool coated) {
+  return small_design(R"(
+    "fluid": {"viscosity_mPa_s": 20},
+    "proppant": {"coating": {"enabled": )" + std::string(coated ? "true" : "false") + R"(,
+                 "max_adhesion_force_N": 1e-4,
+                 "softening": {"time_scale": 60, "age_at_inlet_min": 10}}},
+    "injection": {"velocity_m_s": 0.05, "concentration": 0.08,
+                  "schedule": {"mode": "continuous", "duration_s": 0.1}},
+    "initial": {"fill": {"count": 300, "x_mm": [0, 30], "y_mm": [0, 3]}, "age_s": 1})");
+}
+
+TEST(Simulation, SameSeedAndThreadsGiveTheSameRun) {
+  const auto d = flowing_design(true);
+  const Scene scene = make_scene(d, make_fidelity(d, design::FidelityPreset::kScreening), 7, 1);
+  const RunResult a = run_simulation(scene, nullptr);
+  const RunResult b = run_simulation(scene, nullptr);
+  ASSERT_TRUE(a.ok) << a.failure;
+  EXPECT_GT(a.cfd_steps, 0u);
+  EXPECT_GT(a.injected, 0u);
+  ASSERT_EQ(a.series.size(), b.series.size());
+  for (std::size_t k = 0; k < a.series.size(); ++k) {
+    EXPECT_EQ(a.series[k].injected, b.series[k].injected);
+    EXPECT_EQ(a.series[k].settled, b.series[k].settled);
+    EXPECT_EQ(a.series[k].pore_volume_ratio, b.series[k].pore_volume_ratio);
+  }
+  EXPECT_EQ(a.bank.pore_volume_ratio, b.bank.pore_volume_ratio);
+}
+
+TEST(Simulation, UncoatedSandFormsNoClustersAndCoatedSandDoes) {
+  const auto sand = flowing_design(false);
+  const Scene s_sand = make_scene(sand, make_fidelity(sand, design::FidelityPreset::kScreening), 3, 1);
+  EXPECT_FALSE(s_sand.dem.adhesion.enabled);
+  const RunResult r_sand = run_simulation(s_sand, nullptr);
+  ASSERT_TRUE(r_sand.ok) << r_sand.failure;
+  EXPECT_EQ(r_sand.clusters.count, 0u);
+
+  const auto coated = flowing_design(true);
+  const Scene s_coat =
+      make_scene(coated, make_fidelity(coated, design::FidelityPreset::kScreening), 3, 1);
+  EXPECT_TRUE(s_coat.dem.adhesion.enabled);
+  LastSnapshot last;
+  const RunResult r_coat = run_simulation(s_coat, &last);
+  ASSERT_TRUE(r_coat.ok) << r_coat.failure;
+  // The fill rests on the floor touching its neighbours, fully softened: it sticks together.
+  EXPECT_GT(r_coat.clusters.count, 0u);
+  EXPECT_GE(r_coat.clusters.largest, 2u);
+  std::size_t labelled = 0;
+  for (auto c : last.cluster) labelled += c >= 0;
+  EXPECT_EQ(labelled, r_coat.clusters.particles_in_clusters);
+}
+
+TEST(Simulation, UnstableStepFailsWithADiagnostic) {
+  // A DEM step of 50 µs against a Hertz contact time of about 20 µs: contacts blow up.
+  auto d = flowing_design(false);
+  d.numerics.dem_dt_s = 5e-5;
+  const Scene scene = make_scene(d, make_fidelity(d), 1, 1);
+  const RunResult r = run_simulation(scene, nullptr);
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.failure.empty());
+  EXPECT_LT(r.end_time_s, d.injection.schedule.duration_s);
+}
+
+TEST(Fidelity, StiffnessReductionKeepsTheAdhesiveEquilibriumForce) {
+  // Equilibrium of (4/3) E* √R* δ^{3/2} = K π R* δ (small δ): δ_eq ∝ (K/E*)², so the force
+  // K π R* δ_eq ∝ K³/E*² is kept when K scales as s^{2/3} with E* ∝ s.
+  const auto d = flowing_design(true);
+  Fidelity f = make_fidelity(d, design::FidelityPreset::kStandard);
+  const Scene full = make_scene(d, f, 1, 1);
+  f.stiffness_scale = 0.1;
+  const Scene soft = make_scene(d, f, 1, 1);
+  const double e_ratio = soft.dem.particle.youngs / full.dem.particle.youngs;
+  const double k_ratio = soft.dem.adhesion.k / full.dem.adhesion.k;
+  EXPECT_NEAR(e_ratio, 0.1, 1e-12);
+  EXPECT_NEAR(std::pow(k_ratio, 3) / (e_ratio * e_ratio), 1.0, 1e-9);
+  EXPECT_GT(soft.dem.dt, full.dem.dt) << "a softer contact allows a longer step";
+}
+
+}  // namespace
+}  // namespace fracopt::sim
