@@ -29,6 +29,7 @@ System::System(Params params) : p_(params) {
   nb_j_ = Column<std::uint32_t>(46);
   p_ratio_ = Column<double>(47);
   foreign_.resize(p_.threads);
+  scratch_.resize(p_.threads);
   for (int t = 0; t < p_.threads; ++t)
     for (int c = 0; c < 6; ++c) foreign_[t][c] = Column<double>(48 + 6 * t + c);
 }

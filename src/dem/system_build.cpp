@@ -111,6 +111,7 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
   const double* rad = pa_.radius.data();
   nb_start_.assign(n + 1, 0);
   nb_j_.clear();
+  nb_i_.clear();
   for (int c = 0; c < 3; ++c) {
     hxi_[c].clear();
     hroll_[c].clear();
@@ -138,6 +139,7 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
           std::sort(found.begin(), found.end());
           for (std::uint32_t j : found) {
             nb_j_.push_back(j);
+            nb_i_.push_back(i);
             double xi[3] = {0, 0, 0}, ro[3] = {0, 0, 0};
             for (std::uint32_t q = old_start[i]; q < old_start[i + 1]; ++q) {
               const OldContact& oc = old[old_sorted[q]];

@@ -62,6 +62,8 @@ void System::compute_forces() {
   bool solid[6];
   for (int f = 0; f < 6; ++f) solid[f] = !p_.open[f];
   double max_ov = 0.0;
+  // cdt / no rolling: the vectorised pair path; epsd2 (rolling history) keeps the scalar loop.
+  const bool fast = !epsd2;
 
 #pragma omp parallel num_threads(nt) reduction(+ : contacts, wall_contacts) reduction(max : max_ov)
   for (int b0 = 0; b0 < nt; b0 += omp_get_num_threads()) {
@@ -76,11 +78,19 @@ void System::compute_forces() {
       G[c] = foreign_[t][c].data();
       if (reach > i1) std::fill(G[c] + i1, G[c] + reach, 0.0);
     }
+    if (fast) {
+      std::size_t c_local = 0;
+      double ov_local = 0.0;
+      pair_forces_fast(t, i0, i1, G, c_local, ov_local);
+      contacts += c_local;
+      max_ov = std::max(max_ov, ov_local);
+    }
     for (std::uint32_t i = i0; i < i1; ++i) {
       const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i], mi = mass[i];
       const double wi[3] = {wx[i], wy[i], wz[i]};
       double fi[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
-      for (std::uint32_t k = nbs[i]; k < nbs[i + 1]; ++k) {
+      const std::uint32_t k_end = fast ? nbs[i] : nbs[i + 1];
+      for (std::uint32_t k = nbs[i]; k < k_end; ++k) {
         const std::uint32_t j = nbj[k];
         const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
         const double rsq = dx * dx + dy * dy + dz * dz;

@@ -141,6 +141,8 @@ class System {
  private:
   void rebuild(const std::vector<std::uint32_t>* drop);
   void compute_forces();
+  void pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double* const* foreign,
+                        std::size_t& contacts, double& max_ov);
   void integrate();
   void remove_outside();
   void inject();
@@ -170,7 +172,13 @@ class System {
   Column<std::uint32_t> nb_j_;
   Column<double> hxi_[3];    ///< tangential displacement ξ of i relative to j [m]
   Column<double> hroll_[3];  ///< epsd2 rolling torque history [N m]
+  Column<std::uint32_t> nb_i_;  ///< owner i of each entry (for the compacted pair passes)
   std::vector<std::uint32_t> cell_start_;
+  struct PairScratch {
+    Column<std::uint32_t> touch;
+    Column<double> f0, f1, f2, ti0, ti1, ti2, tj0, tj1, tj2;
+  };
+  std::vector<PairScratch> scratch_;
 
   // Thread blocks: thread t owns particles [block_[t], block_[t+1]); forces on higher-index
   // partners outside the block go to that thread's buffer, summed in thread order.

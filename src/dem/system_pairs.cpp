@@ -1,0 +1,180 @@
+// The particle–particle force path for cdt and no rolling resistance, in three passes over a
+// thread's block: (A) the contact check over the half list, compacting the touching entries;
+// (B) the Hertz–Mindlin + adhesion + cdt law over the touching entries, branch-free so that it
+// vectorises (AVX-512 with -march=native), results into per-contact arrays; (C) the scatter of
+// those results onto the particles. The law is the one of physics/hertz_mindlin.hpp,
+// physics/rolling.hpp and physics/adhesion.hpp written without branches; the scalar loop in
+// system_forces.cpp (epsd2) calls those functions directly, and the tests run both.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "fracopt/dem/system.hpp"
+#include "fracopt/physics/hertz_mindlin.hpp"
+
+namespace fracopt::dem {
+
+namespace ph = fracopt::physics;
+
+void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double* const* G,
+                              std::size_t& contacts, double& max_ov) {
+  PairScratch& sc = scratch_[t];
+  const double* x = pa_.x.data();
+  const double* y = pa_.y.data();
+  const double* z = pa_.z.data();
+  const double* rad = pa_.radius.data();
+  const std::uint32_t* nbi = nb_i_.data();
+  const std::uint32_t* nbj = nb_j_.data();
+  double* h0 = hxi_[0].data();
+  double* h1 = hxi_[1].data();
+  double* h2 = hxi_[2].data();
+  const std::uint32_t k0 = nb_start_[i0], k1 = nb_start_[i1];
+
+  // (A) contact check; history of entries not touching is reset.
+  sc.touch.resize(k1 - k0);
+  std::uint32_t* tl = sc.touch.data();
+  std::uint32_t nt = 0;
+  for (std::uint32_t k = k0; k < k1; ++k) {
+    const std::uint32_t i = nbi[k], j = nbj[k];
+    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+    const double rs = rad[i] + rad[j];
+    const bool touching = dx * dx + dy * dy + dz * dz < rs * rs;
+    tl[nt] = k;
+    nt += touching ? 1u : 0u;
+    const double keep = touching ? 1.0 : 0.0;
+    h0[k] *= keep;
+    h1[k] *= keep;
+    h2[k] *= keep;
+  }
+  contacts = nt;
+
+  // (B) the contact law over touching entries.
+  for (auto* c : {&sc.f0, &sc.f1, &sc.f2, &sc.ti0, &sc.ti1, &sc.ti2, &sc.tj0, &sc.tj1, &sc.tj2})
+    c->resize(nt);
+  double* __restrict f0 = sc.f0.data();
+  double* __restrict f1 = sc.f1.data();
+  double* __restrict f2 = sc.f2.data();
+  double* __restrict a0 = sc.ti0.data();
+  double* __restrict a1 = sc.ti1.data();
+  double* __restrict a2 = sc.ti2.data();
+  double* __restrict b0 = sc.tj0.data();
+  double* __restrict b1 = sc.tj1.data();
+  double* __restrict b2 = sc.tj2.data();
+  const double* vx = pa_.vx.data();
+  const double* vy = pa_.vy.data();
+  const double* vz = pa_.vz.data();
+  const double* wx = pa_.wx.data();
+  const double* wy = pa_.wy.data();
+  const double* wz = pa_.wz.data();
+  const double* mass = pa_.mass.data();
+  const double* pr = p_ratio_.data();
+  const double dt = dt_;
+  const double es = e_pp_, gs = g_pp_;
+  const double damp = -2.0 * ph::kSqrtFiveOverSix * beta_pp_;
+  const double mu = p_.pp.static_friction;
+  const double mur = p_.rolling == ph::RollingModel::kCdt ? p_.pp.rolling_friction : 0.0;
+  const bool adh = p_.adhesion.enabled && p_.adhesion.k > 0;
+  const double K = adh ? p_.adhesion.k : 0.0;
+  const bool lens = p_.adhesion.area == ph::AdhesionArea::kSjkrLens;
+  const double pi = std::numbers::pi;
+  double ov = 0.0;
+#pragma omp simd reduction(max : ov)
+  for (std::uint32_t q = 0; q < nt; ++q) {
+    const std::uint32_t k = tl[q];
+    const std::uint32_t i = nbi[k], j = nbj[k];
+    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+    const double ri = rad[i], rj = rad[j];
+    const double rs = ri + rj;
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double inv_r = 1.0 / r;
+    const double e0 = dx * inv_r, e1 = dy * inv_r, e2 = dz * inv_r;
+    const double delta = rs - r;
+    const double mi = mass[i], mj = mass[j];
+    const double r_star = ri * rj / rs;
+    const double m_star = mi * mj / (mi + mj);
+    ov = std::max(ov, delta / std::min(ri, rj));
+    // Hertz–Mindlin stiffness and damping (physics::hertz_mindlin).
+    const double a = std::sqrt(r_star * delta);
+    const double sn = 2.0 * es * a, kt = 8.0 * gs * a;
+    const double kn = 2.0 / 3.0 * sn;
+    const double cn = damp * std::sqrt(sn * m_star), ct = damp * std::sqrt(kt * m_star);
+    const double vr0 = vx[i] - vx[j], vr1 = vy[i] - vy[j], vr2 = vz[i] - vz[j];
+    const double vn = vr0 * e0 + vr1 * e1 + vr2 * e2;
+    const double cri = ri - 0.5 * delta, crj = rj - 0.5 * delta;
+    const double wi0 = wx[i], wi1 = wy[i], wi2 = wz[i];
+    const double wj0 = wx[j], wj1 = wy[j], wj2 = wz[j];
+    const double wc0 = cri * wi0 + crj * wj0, wc1 = cri * wi1 + crj * wj1,
+                 wc2 = cri * wi2 + crj * wj2;
+    const double vt0 = vr0 - vn * e0 - (wc1 * e2 - wc2 * e1);
+    const double vt1 = vr1 - vn * e1 - (wc2 * e0 - wc0 * e2);
+    const double vt2 = vr2 - vn * e2 - (wc0 * e1 - wc1 * e0);
+    const double fn = kn * delta - cn * vn;
+    // Tangential history, projected, Coulomb cap on the Hertz force (physics::tangential_force).
+    double s0 = h0[k] + vt0 * dt, s1 = h1[k] + vt1 * dt, s2 = h2[k] + vt2 * dt;
+    const double sn_ = s0 * e0 + s1 * e1 + s2 * e2;
+    s0 -= sn_ * e0;
+    s1 -= sn_ * e1;
+    s2 -= sn_ * e2;
+    const double fs0 = -kt * s0, fs1 = -kt * s1, fs2 = -kt * s2;
+    const double fs_sq = fs0 * fs0 + fs1 * fs1 + fs2 * fs2;
+    const double limit = mu * std::fabs(fn);
+    const bool slide = fs_sq > limit * limit;
+    const double ratio = slide ? limit / std::sqrt(fs_sq) : 1.0;
+    const double ft0 = slide ? fs0 * ratio : fs0 - ct * vt0;
+    const double ft1 = slide ? fs1 * ratio : fs1 - ct * vt1;
+    const double ft2 = slide ? fs2 * ratio : fs2 - ct * vt2;
+    const double inv_kt = -1.0 / kt;
+    h0[k] = slide ? ft0 * inv_kt : s0;
+    h1[k] = slide ? ft1 * inv_kt : s1;
+    h2[k] = slide ? ft2 * inv_kt : s2;
+    // Adhesion (physics::paper_adhesion_area / sjkr_lens_area).
+    const double area_lens = -0.25 * pi * (r - ri - rj) * (r + ri - rj) * (r - ri + rj) *
+                             (r + ri + rj) * inv_r * inv_r;
+    const double area_paper = pi * (r_star * delta - 0.25 * delta * delta);
+    const double area = std::max(0.0, lens ? area_lens : area_paper);
+    const double fa = K * area * 0.5 * (pr[i] + pr[j]);
+    const double fnt = fn - fa;
+    f0[q] = fnt * e0 + ft0;
+    f1[q] = fnt * e1 + ft1;
+    f2[q] = fnt * e2 + ft2;
+    // Friction torque and cdt rolling torque (physics::cdt_torque).
+    const double tq0 = e1 * ft2 - e2 * ft1, tq1 = e2 * ft0 - e0 * ft2, tq2 = e0 * ft1 - e1 * ft0;
+    double wr0 = wi0 - wj0, wr1 = wi1 - wj1, wr2 = wi2 - wj2;
+    const double wn = wr0 * e0 + wr1 * e1 + wr2 * e2;
+    wr0 -= wn * e0;
+    wr1 -= wn * e1;
+    wr2 -= wn * e2;
+    const double wmag = std::sqrt(wr0 * wr0 + wr1 * wr1 + wr2 * wr2);
+    const double rs_ = wmag > 0.0 ? -mur * kn * delta * r_star / wmag : 0.0;
+    a0[q] = -cri * tq0 + rs_ * wr0;
+    a1[q] = -cri * tq1 + rs_ * wr1;
+    a2[q] = -cri * tq2 + rs_ * wr2;
+    b0[q] = -crj * tq0 - rs_ * wr0;
+    b1[q] = -crj * tq1 - rs_ * wr1;
+    b2[q] = -crj * tq2 - rs_ * wr2;
+  }
+  max_ov = ov;
+
+  // (C) scatter, in list order (deterministic).
+  double* F[6] = {pa_.fx.data(), pa_.fy.data(), pa_.fz.data(),
+                  pa_.tx.data(), pa_.ty.data(), pa_.tz.data()};
+  for (std::uint32_t q = 0; q < nt; ++q) {
+    const std::uint32_t k = tl[q];
+    const std::uint32_t i = nbi[k], j = nbj[k];
+    F[0][i] += f0[q];
+    F[1][i] += f1[q];
+    F[2][i] += f2[q];
+    F[3][i] += a0[q];
+    F[4][i] += a1[q];
+    F[5][i] += a2[q];
+    double* const* dst = j < i1 ? F : G;
+    dst[0][j] -= f0[q];
+    dst[1][j] -= f1[q];
+    dst[2][j] -= f2[q];
+    dst[3][j] += b0[q];
+    dst[4][j] += b1[q];
+    dst[5][j] += b2[q];
+  }
+}
+
+}  // namespace fracopt::dem
