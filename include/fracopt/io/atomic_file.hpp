@@ -1,0 +1,18 @@
+#pragma once
+/// @file
+/// @brief Writing outputs so that a final name never holds a truncated file (DESIGN.md §6).
+
+#include <filesystem>
+#include <string_view>
+
+namespace fracopt::io {
+
+/// @brief The temporary name an output is written under before its rename: `<path>.partial`
+/// in the same folder (same file system, so the rename is atomic). A crash leaves it behind.
+std::filesystem::path partial_path(const std::filesystem::path& path);
+
+/// @brief Write `text` to `<path>.partial`, flush it, and rename it onto `path`. Throws
+/// std::runtime_error naming the file if it cannot be written or renamed.
+void write_text_atomically(const std::filesystem::path& path, std::string_view text);
+
+}  // namespace fracopt::io

@@ -1,0 +1,119 @@
+#include "fracopt/io/hdf5_util.hpp"
+
+#include <stdexcept>
+
+namespace fracopt::io::h5 {
+namespace {
+
+void replace_attribute_slot(H5::H5Object& object, const std::string& name) {
+  if (object.attrExists(name)) object.removeAttr(name);
+}
+
+template <class T>
+void write_array_attribute(H5::H5Object& object, const std::string& name, std::span<const T> v,
+                           const H5::PredType& type) {
+  replace_attribute_slot(object, name);
+  const hsize_t n = v.size();
+  H5::DataSpace space(1, &n);
+  object.createAttribute(name, type, space).write(type, v.data());
+}
+
+template <class T>
+std::vector<T> read_array_attribute(const H5::H5Object& object, const std::string& name,
+                                    const H5::PredType& type) {
+  const H5::Attribute a = object.openAttribute(name);
+  const H5::DataSpace space = a.getSpace();
+  std::vector<T> out(static_cast<std::size_t>(space.getSimpleExtentNpoints()));
+  if (!out.empty()) a.read(type, out.data());
+  return out;
+}
+
+template <class T>
+void write_any(H5::Group& group, const std::string& name, std::span<const hsize_t> dims,
+               std::span<const T> data, const std::string& units, const H5::PredType& file_type,
+               const H5::PredType& mem_type) {
+  hsize_t count = 1;
+  for (const auto d : dims) count *= d;
+  if (count != data.size())
+    throw std::invalid_argument("h5::write_dataset: " + name + ": size mismatch");
+  H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
+  H5::DataSet ds = group.createDataSet(name, file_type, space);
+  if (count > 0) ds.write(data.data(), mem_type);
+  write_string_attribute(ds, "units", units);
+}
+
+template <class T>
+std::vector<T> read_any(const H5::Group& group, const std::string& name, std::vector<hsize_t>* dims,
+                        const H5::PredType& mem_type) {
+  const H5::DataSet ds = group.openDataSet(name);
+  const H5::DataSpace space = ds.getSpace();
+  std::vector<hsize_t> d(static_cast<std::size_t>(space.getSimpleExtentNdims()));
+  space.getSimpleExtentDims(d.data());
+  std::vector<T> out(static_cast<std::size_t>(space.getSimpleExtentNpoints()));
+  if (!out.empty()) ds.read(out.data(), mem_type);
+  if (dims) *dims = std::move(d);
+  return out;
+}
+
+}  // namespace
+
+void write_string_attribute(H5::H5Object& object, const std::string& name,
+                            const std::string& value) {
+  replace_attribute_slot(object, name);
+  const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  type.setCset(H5T_CSET_UTF8);
+  object.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, value);
+}
+
+std::string read_string_attribute(const H5::H5Object& object, const std::string& name) {
+  const H5::Attribute a = object.openAttribute(name);
+  std::string value;
+  a.read(a.getStrType(), value);
+  return value;
+}
+
+void write_double_attribute(H5::H5Object& object, const std::string& name,
+                            std::span<const double> values) {
+  write_array_attribute(object, name, values, H5::PredType::NATIVE_DOUBLE);
+}
+
+void write_uint64_attribute(H5::H5Object& object, const std::string& name,
+                            std::span<const std::uint64_t> values) {
+  write_array_attribute(object, name, values, H5::PredType::NATIVE_UINT64);
+}
+
+std::vector<double> read_double_attribute(const H5::H5Object& object, const std::string& name) {
+  return read_array_attribute<double>(object, name, H5::PredType::NATIVE_DOUBLE);
+}
+
+std::vector<std::uint64_t> read_uint64_attribute(const H5::H5Object& object,
+                                                 const std::string& name) {
+  return read_array_attribute<std::uint64_t>(object, name, H5::PredType::NATIVE_UINT64);
+}
+
+void write_dataset(H5::Group& group, const std::string& name, std::span<const hsize_t> dims,
+                   std::span<const double> data, const std::string& units) {
+  write_any(group, name, dims, data, units, H5::PredType::IEEE_F64LE, H5::PredType::NATIVE_DOUBLE);
+}
+
+void write_dataset(H5::Group& group, const std::string& name, std::span<const hsize_t> dims,
+                   std::span<const std::int32_t> data, const std::string& units) {
+  write_any(group, name, dims, data, units, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32);
+}
+
+std::vector<double> read_doubles(const H5::Group& group, const std::string& name,
+                                 std::vector<hsize_t>* dims) {
+  return read_any<double>(group, name, dims, H5::PredType::NATIVE_DOUBLE);
+}
+
+std::vector<std::int32_t> read_int32s(const H5::Group& group, const std::string& name,
+                                      std::vector<hsize_t>* dims) {
+  return read_any<std::int32_t>(group, name, dims, H5::PredType::NATIVE_INT32);
+}
+
+std::vector<std::uint64_t> read_uint64s(const H5::Group& group, const std::string& name,
+                                        std::vector<hsize_t>* dims) {
+  return read_any<std::uint64_t>(group, name, dims, H5::PredType::NATIVE_UINT64);
+}
+
+}  // namespace fracopt::io::h5

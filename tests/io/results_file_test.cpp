@@ -1,0 +1,246 @@
+// GCC 12 false positive inside std::map with nlohmann::json at -O2 (see src/io/summary.cpp).
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+#include <vector>
+
+#include <H5Cpp.h>
+#include <gtest/gtest.h>
+
+#include "fracopt/design/errors.hpp"
+#include "fracopt/io/atomic_file.hpp"
+#include "fracopt/io/hdf5_util.hpp"
+#include "fracopt/io/results_reader.hpp"
+#include "fracopt/io/results_writer.hpp"
+
+namespace fracopt::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ResultsFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fracopt_results_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+const GridInfo kGrid{{4, 3, 1}, {0.0, 0.0, -1e-3}, {3e-3, 2e-3, 2e-3}};
+const std::string kDesign = R"({"schema": "fracopt.design/1", "name": "tiny"})";
+
+Summary summary() {
+  Summary s;
+  s.design = "tiny";
+  s.pore_volume_ratio = 0.25;
+  s.fidelity = {{"preset", "screening"}};
+  return s;
+}
+
+struct Particles {
+  std::vector<double> x, y, z, vx, vy, vz, r, age;
+  std::vector<std::int32_t> cluster;
+  explicit Particles(std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      x.push_back(1e-3 * i);
+      y.push_back(2e-3 * i);
+      z.push_back(-0.5e-3);
+      vx.push_back(0.1 * i);
+      vy.push_back(-0.2);
+      vz.push_back(0.0);
+      r.push_back(0.2e-3);
+      age.push_back(0.01 * i);
+      cluster.push_back(i % 2 ? -1 : static_cast<std::int32_t>(i / 2));
+    }
+  }
+  ParticleSnapshotView view() const { return {x, y, z, vx, vy, vz, r, age, cluster}; }
+};
+
+struct Fluid {
+  std::vector<double> ux, uy, uz, p, eps;
+  Fluid() {
+    for (std::size_t c = 0; c < kGrid.cells(); ++c) {
+      ux.push_back(0.27 + c);
+      uy.push_back(0.01);
+      uz.push_back(0.0);
+      p.push_back(100.0 - c);
+      eps.push_back(0.9);
+    }
+  }
+  FluidSnapshotView view() const { return {ux, uy, uz, p, eps}; }
+};
+
+void write_sample(const fs::path& out) {
+  ResultsWriter w(out, kDesign, "fracopt.design/1", kGrid);
+  for (int k = 0; k < 3; ++k)
+    w.append_series({0.05 * (k + 1), 100u * (k + 1), 10u * k, 1u * k, 1e-3 * k, 0.1 * k});
+  const Particles p5(5), p0(0);
+  const Fluid f;
+  const FluidSnapshotView fv = f.view();
+  w.write_snapshot(0.5, p5.view(), &fv);
+  w.write_snapshot(1.0, p0.view());
+  w.write_summary(summary());
+  w.close();
+}
+
+TEST_F(ResultsFile, RoundTrip) {
+  const auto out = dir_ / "run.h5";
+  write_sample(out);
+  ResultsReader r(out);
+  EXPECT_EQ(r.read_design_json(), kDesign);
+  EXPECT_EQ(r.read_design_schema(), "fracopt.design/1");
+  EXPECT_EQ(r.read_grid(), kGrid);
+  const Series s = r.read_series();
+  EXPECT_EQ(s.time_s, (std::vector<double>{0.05, 0.1, 0.05 * 3}));
+  EXPECT_EQ(s.injected, (std::vector<std::uint64_t>{100, 200, 300}));
+  EXPECT_EQ(s.settled, (std::vector<std::uint64_t>{0, 10, 20}));
+  EXPECT_EQ(s.exited, (std::vector<std::uint64_t>{0, 1, 2}));
+  EXPECT_EQ(s.bank_height_m[2], 2e-3);
+  EXPECT_EQ(s.pore_volume_ratio[1], 0.1);
+  ASSERT_EQ(r.snapshot_count(), 2u);
+  const Snapshot a = r.read_snapshot(0);
+  const Particles p5(5);
+  EXPECT_EQ(a.time_s, 0.5);
+  ASSERT_EQ(a.particle_count(), 5u);
+  EXPECT_EQ(a.position[3 * 4 + 0], p5.x[4]);
+  EXPECT_EQ(a.position[3 * 4 + 1], p5.y[4]);
+  EXPECT_EQ(a.position[3 * 4 + 2], p5.z[4]);
+  EXPECT_EQ(a.velocity[3 * 3], p5.vx[3]);
+  EXPECT_EQ(a.radius, p5.r);
+  EXPECT_EQ(a.age_s, p5.age);
+  EXPECT_EQ(a.cluster, p5.cluster);
+  ASSERT_TRUE(a.has_fluid);
+  const Fluid f;
+  EXPECT_EQ(a.fluid_velocity[3 * 7], f.ux[7]);
+  EXPECT_EQ(a.pressure, f.p);
+  EXPECT_EQ(a.void_fraction, f.eps);
+  const Snapshot b = r.read_snapshot(1);
+  EXPECT_EQ(b.particle_count(), 0u);
+  EXPECT_FALSE(b.has_fluid);
+  EXPECT_EQ(r.read_summary().pore_volume_ratio, 0.25);
+  EXPECT_THROW(r.read_snapshot(2), InputError);
+}
+
+herr_t check_units(hid_t obj, const char* name, const H5O_info_t* info, void* missing) {
+  if (info->type == H5O_TYPE_DATASET && H5Aexists_by_name(obj, name, "units", H5P_DEFAULT) <= 0)
+    static_cast<std::vector<std::string>*>(missing)->push_back(name);
+  return 0;
+}
+
+TEST_F(ResultsFile, EveryDatasetHasUnitsAndTheContractPaths) {
+  const auto out = dir_ / "run.h5";
+  write_sample(out);
+  H5::H5File file(out.string(), H5F_ACC_RDONLY);
+  std::vector<std::string> missing;
+  H5Ovisit(file.getId(), H5_INDEX_NAME, H5_ITER_NATIVE, check_units, &missing);
+  EXPECT_TRUE(missing.empty()) << missing.front();
+  for (const char* path :
+       {"/series/time_s", "/series/injected", "/series/settled", "/series/exited",
+        "/series/bank_height_m", "/series/pore_volume_ratio", "/snapshots/0/particles/position",
+        "/snapshots/0/particles/velocity", "/snapshots/0/particles/radius",
+        "/snapshots/0/particles/age_s", "/snapshots/0/particles/cluster",
+        "/snapshots/0/particles/connectivity", "/snapshots/0/fluid/velocity",
+        "/snapshots/0/fluid/pressure", "/snapshots/0/fluid/void_fraction"})
+    EXPECT_TRUE(file.nameExists(path)) << path;
+  EXPECT_EQ(h5::read_string_attribute(file.openDataSet("/snapshots/0/fluid/pressure"), "units"),
+            "Pa");
+  const auto summary_text = h5::read_string_attribute(file.openGroup("/summary"), "json");
+  EXPECT_NE(summary_text.find("\"schema\":\"fracopt.summary/1\""), std::string::npos);
+}
+
+TEST_F(ResultsFile, FinalNameAppearsOnlyAtClose) {
+  const auto out = dir_ / "run.h5";
+  {
+    ResultsWriter w(out, kDesign, "fracopt.design/1", kGrid);
+    w.append_series({0.1, 1, 0, 0, 0.0, 0.0});
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_TRUE(fs::exists(partial_path(out)));
+    w.write_summary(summary());
+    EXPECT_FALSE(fs::exists(out));
+    w.close();
+  }
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_TRUE(fs::exists(dir_ / "run.xmf"));
+  EXPECT_FALSE(fs::exists(partial_path(out)));
+  EXPECT_FALSE(fs::exists(partial_path(dir_ / "run.xmf")));
+}
+
+TEST_F(ResultsFile, AbandonedWriterLeavesOnlyThePartialFile) {
+  const auto out = dir_ / "crash.h5";
+  {
+    ResultsWriter w(out, kDesign, "fracopt.design/1", kGrid);
+    w.append_series({0.1, 1, 0, 0, 0.0, 0.0});
+  }
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir_ / "crash.xmf"));
+  EXPECT_TRUE(fs::exists(partial_path(out)));
+}
+
+TEST_F(ResultsFile, WriterRefusesMisuse) {
+  ResultsWriter w(dir_ / "x.h5", kDesign, "fracopt.design/1", kGrid);
+  EXPECT_THROW(w.close(), std::logic_error);  // no summary yet
+  w.append_series({0.1, 1, 0, 0, 0.0, 0.0});
+  EXPECT_THROW(w.append_series({0.1, 1, 0, 0, 0.0, 0.0}), std::invalid_argument);
+  Particles p(3);
+  p.r.pop_back();
+  EXPECT_THROW(w.write_snapshot(0.5, p.view()), std::invalid_argument);
+  const Particles ok(3);
+  std::vector<double> short_field(2);
+  const FluidSnapshotView bad{short_field, short_field, short_field, short_field, short_field};
+  EXPECT_THROW(w.write_snapshot(0.5, ok.view(), &bad), std::invalid_argument);
+  EXPECT_EQ(w.snapshot_count(), 0u);
+}
+
+std::string input_error(const fs::path& p) {
+  try {
+    ResultsReader r(p);
+    r.read_summary();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(ResultsFile, ReaderNamesWhatIsWrongWithAFile) {
+  EXPECT_NE(input_error(dir_ / "none.h5").find("no such results file"), std::string::npos);
+
+  std::ofstream(dir_ / "text.h5") << "this is not HDF5\n";
+  EXPECT_NE(input_error(dir_ / "text.h5").find("not an HDF5 file"), std::string::npos);
+
+  const auto good = dir_ / "good.h5";
+  write_sample(good);
+  const auto size = fs::file_size(good);
+  std::ifstream in(good, std::ios::binary);
+  std::vector<char> bytes(size / 2);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(dir_ / "cut.h5", std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  EXPECT_NE(input_error(dir_ / "cut.h5").find("truncated or damaged"), std::string::npos);
+
+  H5::H5File(std::string(dir_ / "plain.h5"), H5F_ACC_TRUNC).close();
+  EXPECT_NE(input_error(dir_ / "plain.h5").find("not a fracopt results file"), std::string::npos);
+
+  {
+    H5::H5File other(std::string(dir_ / "other.h5"), H5F_ACC_TRUNC);
+    h5::write_string_attribute(other, "schema", "fracopt.results/9");
+  }
+  const auto e = input_error(dir_ / "other.h5");
+  EXPECT_NE(e.find("fracopt.results/1"), std::string::npos);
+  EXPECT_NE(e.find("fracopt.results/9"), std::string::npos);
+
+  {
+    H5::H5File f(std::string(good), H5F_ACC_RDWR);
+    H5::Group g = f.openGroup("/summary");
+    h5::write_string_attribute(g, "json", R"({"schema": "fracopt.summary/2"})");
+  }
+  EXPECT_NE(input_error(good).find("fracopt.summary/2"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fracopt::io
