@@ -156,8 +156,8 @@ class DuplicateFinder {
 };
 
 std::string hint_for_syntax(std::string_view text, std::size_t offset) {
-  // The parser's offset is one past the last byte it read; look at the token that starts there.
-  std::size_t start = offset ? offset - 1 : 0;
+  // `offset` is the byte the parser stopped at; step back to the start of its word.
+  std::size_t start = std::min(offset, text.empty() ? 0 : text.size() - 1);
   while (start > 0 && std::isalpha(static_cast<unsigned char>(text[start - 1]))) --start;
   const std::string_view rest = text.substr(std::min(start, text.size()));
   auto starts = [&](std::string_view p) { return rest.substr(0, p.size()) == p; };

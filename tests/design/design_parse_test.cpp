@@ -1,0 +1,211 @@
+// Parsing and validation of design text: defaults, SI conversion, every error at once, echoes.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "fracopt/design/errors.hpp"
+#include "fracopt/design/load.hpp"
+#include "fracopt/design/variables.hpp"
+
+namespace {
+
+using fracopt::InputError;
+using namespace fracopt::design;
+namespace fs = std::filesystem;
+
+const std::string kMinimal = R"({
+  "schema": "fracopt.design/1", "name": "minimal",
+  "fluid": {"viscosity_mPa_s": 20},
+  "injection": {"velocity_m_s": 0.27, "concentration": 0.08, "schedule": {"duration_s": 5}}
+})";
+
+std::vector<std::string> errors_of(const std::string& text) {
+  try {
+    parse_design(text, "x.json");
+  } catch (const InputError& e) {
+    return e.messages();
+  }
+  return {};
+}
+
+TEST(DesignParse, MinimalDesignGetsSchemaDefaultsInSI) {
+  const Design d = parse_design(kMinimal, "x.json");
+  EXPECT_EQ(d.name, "minimal");
+  EXPECT_DOUBLE_EQ(d.slot.length_m, 0.3);          // 300 mm
+  EXPECT_DOUBLE_EQ(d.slot.height_m, 0.06);         // 60 mm
+  EXPECT_DOUBLE_EQ(d.slot.width_m, 0.002);         // 2 mm
+  EXPECT_DOUBLE_EQ(d.fluid.viscosity_Pa_s, 0.02);  // 20 mPa s
+  EXPECT_DOUBLE_EQ(d.proppant.diameter_m, 0.4e-3);
+  EXPECT_DOUBLE_EQ(d.proppant.shear_modulus_Pa, 100e6);               // 100 MPa, Table 1
+  EXPECT_DOUBLE_EQ(d.wall.shear_modulus_Pa, 7850e6);                  // 7.85e3 MPa, Table 1
+  EXPECT_DOUBLE_EQ(d.proppant.coating.reference_overlap_m, 0.05e-6);  // 0.05 um
+  EXPECT_DOUBLE_EQ(d.bank.settle_speed_m_s, 1e-3);                    // 1 mm/s
+  EXPECT_DOUBLE_EQ(d.contact.particle_wall.static_friction, 0.194);
+  EXPECT_EQ(d.contact.rolling_model, RollingModel::kCdt);
+  EXPECT_EQ(d.injection.schedule.mode, ScheduleMode::kPulsed);
+  EXPECT_DOUBLE_EQ(d.injection.schedule.gap_s, 0.5);
+  EXPECT_EQ(d.numerics.cell_m[0], 3e-3);
+  EXPECT_FALSE(d.numerics.fluid_model.has_value());  // the preset decides
+  EXPECT_FALSE(d.numerics.dem_dt_s.has_value());
+  EXPECT_FALSE(d.optimization || d.sweep || d.stage);
+  EXPECT_EQ(d.source_json, kMinimal);  // kept byte for byte for the results file
+}
+
+TEST(DesignParse, FileUnitsConvertToSI) {
+  std::string t = kMinimal;
+  t.replace(t.find("\"name\": \"minimal\","), std::string("\"name\": \"minimal\",").size(),
+            R"("name": "m", "stage": {"well": "X", "measured_depth_m": 5230,
+      "horizontal_length_m": 1500, "casing_od_mm": 139.7, "clusters": 3, "fracture_height_m": 25.8,
+      "fracture_half_length_m": 150, "fracture_width_mm": 2, "stage_fluid_m3": 1800,
+      "stage_proppant_t": 90, "pump_rate_limits_m3_min": [3, 12]},)");
+  const Design d = parse_design(t, "x.json");
+  ASSERT_TRUE(d.stage);
+  EXPECT_DOUBLE_EQ(d.stage->casing_od_m, 0.1397);
+  EXPECT_DOUBLE_EQ(d.stage->stage_proppant_kg, 90000.0);     // t -> kg
+  EXPECT_DOUBLE_EQ(d.stage->pump_rate_limits_m3_s[1], 0.2);  // 12 m3/min -> m3/s
+  EXPECT_EQ(d.stage->wings, 2);                              // default
+  EXPECT_EQ(d.stage->time_scaling, TimeScaling::kLength);
+}
+
+TEST(DesignParse, ManyDefectsAreAllReportedAtOnce) {
+  const std::string text = R"({
+    "schema": "fracopt.design/1", "name": "many",
+    "slot": {"width_mm": 2, "lenght_mm": 300},
+    "fluid": {"viscosity_mPa_s": -3},
+    "proppant": {"diameter_mm": 2.5, "poisson_ratio": 0.7},
+    "contact": {"rolling_model": "cdx"},
+    "injection": {"velocity_m_s": "fast", "concentration": 0.7,
+                  "inlet": {"y_min_mm": 0, "y_max_mm": 90}, "schedule": {}},
+    "optimization": {"variables": {"velocity_m_s": [0.35, 0.2]}}
+  })";
+  const auto e = errors_of(text);
+  const std::vector<std::string> expected = {
+      "x.json: /slot/lenght_mm: unknown key; did you mean \"length_mm\"?",
+      "x.json: /fluid/viscosity_mPa_s: must be > 0, got -3",
+      "x.json: /proppant/diameter_mm: must be < /slot/width_mm (2), got 2.5",
+      "x.json: /proppant/poisson_ratio: must be in [0, 0.5), got 0.7",
+      "x.json: /contact/rolling_model: must be one of \"cdt\", \"epsd2\", \"none\", got \"cdx\" "
+      "(did you mean \"cdt\"?)",
+      "x.json: /injection/velocity_m_s: must be a number, got \"fast\"",
+      "x.json: /injection/concentration: must be in [0, 0.5), got 0.7",
+      "x.json: /injection/inlet/y_max_mm: must be <= /slot/height_mm (60), got 90",
+      "x.json: /injection/schedule/duration_s: required key missing",
+      "x.json: /optimization/variables/velocity_m_s: must be [lo, hi] with lo < hi, got [0.35, "
+      "0.2]",
+  };
+  EXPECT_EQ(e, expected);
+}
+
+TEST(DesignParse, SyntaxErrorGivesLineAndColumn) {
+  const auto e = errors_of("{\n  \"schema\": \"fracopt.design/1\",\n  \"name\": ,\n}");
+  ASSERT_EQ(e.size(), 1u);
+  // The stray comma is on line 3, column 11 (after two spaces, "name", colon and a space).
+  EXPECT_EQ(e[0].rfind("x.json:3:11: syntax error", 0), 0u) << e[0];
+}
+
+TEST(DesignParse, ColumnCountsCharactersNotBytes) {
+  // "é" is two bytes but one character: { 1, "description" 2-14, : 15, space 16, "é" 17-19,
+  // comma 20, space 21, so the NaN starts at column 22 (byte 23).
+  const auto e = errors_of("{\"description\": \"é\", NaN}");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].rfind("x.json:1:22:", 0), 0u) << e[0];
+}
+
+TEST(DesignParse, OtherSchemaVersionNamesBoth) {
+  const auto e = errors_of(R"({"schema": "fracopt.design/7", "name": "x", "bogus": 1})");
+  ASSERT_EQ(e.size(), 1u);  // keys of another version are not judged by this one's rules
+  EXPECT_NE(e[0].find("fracopt.design/7"), std::string::npos);
+  EXPECT_NE(e[0].find("fracopt.design/1"), std::string::npos);
+}
+
+TEST(DesignParse, IntegralFloatIsAnInteger) {
+  std::string t = kMinimal;
+  t.insert(t.size() - 1, R"(, "numerics": {"threads": 2.0})");
+  EXPECT_EQ(parse_design(t, "x.json").numerics.threads, 2);
+}
+
+TEST(DesignParse, ExplicitNullKeepsAutomaticTimeStep) {
+  std::string t = kMinimal;
+  t.insert(t.size() - 1, R"(, "numerics": {"dem_dt_s": null, "cfd_dt_s": 3e-4})");
+  const Design d = parse_design(t, "x.json");
+  EXPECT_FALSE(d.numerics.dem_dt_s);
+  ASSERT_TRUE(d.numerics.cfd_dt_s);
+  EXPECT_DOUBLE_EQ(*d.numerics.cfd_dt_s, 3e-4);
+}
+
+TEST(DesignParse, DescribeListsEveryKeyWithDefaultAndUnit) {
+  const std::string s = describe_keys();
+  for (const char* k : {"/schema", "/slot/length_mm", "/proppant/coating/softening/time_scale",
+                        "/numerics/coarse_grain", "/optimization/variables/gap_s", "/sweep/seeds",
+                        "/stage/stage_proppant_t"}) {
+    EXPECT_NE(s.find(k), std::string::npos) << k;
+  }
+  EXPECT_NE(s.find("depth_averaged | 3d | none"), std::string::npos);
+  EXPECT_NE(s.find("mPa s"), std::string::npos);
+}
+
+TEST(DesignVariables, SetAndGetInFileUnits) {
+  Design d = parse_design(kMinimal, "x.json");
+  set_design_variable(d, "viscosity_mPa_s", 45);
+  EXPECT_DOUBLE_EQ(d.fluid.viscosity_Pa_s, 0.045);
+  EXPECT_DOUBLE_EQ(get_design_variable(d, "viscosity_mPa_s"), 45);
+  set_design_variable(d, "velocity_m_s", 0.31);
+  set_design_variable(d, "concentration", 0.05);
+  set_design_variable(d, "gap_s", 0.8);
+  EXPECT_DOUBLE_EQ(d.injection.velocity_m_s, 0.31);
+  EXPECT_DOUBLE_EQ(d.injection.concentration, 0.05);
+  EXPECT_DOUBLE_EQ(d.injection.schedule.gap_s, 0.8);
+  EXPECT_DOUBLE_EQ(get_design_variable(d, DesignVariable::kGap), 0.8);
+}
+
+TEST(DesignVariables, RejectsBadNameRangeAndGapOnContinuous) {
+  Design d = parse_design(kMinimal, "x.json");
+  EXPECT_THROW(set_design_variable(d, "viscosity", 20), InputError);
+  EXPECT_THROW(set_design_variable(d, "concentration", 0.5), InputError);
+  EXPECT_THROW(set_design_variable(d, "viscosity_mPa_s", 0), InputError);
+  d.injection.schedule.mode = ScheduleMode::kContinuous;
+  EXPECT_THROW(set_design_variable(d, "gap_s", 0.5), InputError);
+  try {
+    parse_variable_name("velocty_m_s");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean velocity_m_s"), std::string::npos);
+  }
+}
+
+TEST(DesignVariables, EchoCarriesTheEvaluatedPoint) {
+  Design d = parse_design(kMinimal, "x.json");
+  set_design_variable(d, "viscosity_mPa_s", 35);
+  set_design_variable(d, "gap_s", 0.25);
+  const auto j = design_json_with_variables(d);
+  EXPECT_DOUBLE_EQ(j["fluid"]["viscosity_mPa_s"].get<double>(), 35);
+  EXPECT_DOUBLE_EQ(j["injection"]["schedule"]["gap_s"].get<double>(), 0.25);
+  EXPECT_EQ(j["name"].get<std::string>(), "minimal");
+  // The echo is itself a valid design that reproduces the point.
+  const Design back = parse_design(j.dump(), "echo");
+  EXPECT_DOUBLE_EQ(back.fluid.viscosity_Pa_s, 0.035);
+  EXPECT_DOUBLE_EQ(back.injection.schedule.gap_s, 0.25);
+}
+
+TEST(DesignVariables, ResolvedJsonRoundTripsEveryShippedDesign) {
+  const fs::path dir = fs::path(FRACOPT_SOURCE_DIR) / "designs";
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".json") continue;
+    SCOPED_TRACE(e.path().string());
+    const Design d = load_design_file(e.path());
+    const auto resolved = resolved_design_json(d);
+    const Design again = parse_design(resolved.dump(), "resolved");
+    EXPECT_EQ(resolved_design_json(again), resolved);
+    EXPECT_DOUBLE_EQ(again.fluid.viscosity_Pa_s, d.fluid.viscosity_Pa_s);
+  }
+}
+
+TEST(DesignEnums, NamesRoundTrip) {
+  for (auto n : enum_names<DragLaw>()) EXPECT_EQ(to_string(*from_string<DragLaw>(n)), n);
+  for (auto n : enum_names<DesignVariable>()) {
+    EXPECT_EQ(to_string(*from_string<DesignVariable>(n)), n);
+  }
+  EXPECT_FALSE(from_string<FluidModel>("2d"));
+  EXPECT_EQ(to_string(FluidModel::k3d), "3d");
+}
+
+}  // namespace

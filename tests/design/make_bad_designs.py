@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""Writes tests/design/bad/: one defect per file, and bad/expected.tsv (file, where, fragment).
+
+`where` is the JSON pointer of the defect, or `line:column` for a file that is not JSON. Run it
+again after changing a case; the test checks every file is listed and each gives exactly one
+message, at that place, containing that fragment."""
+import copy, json, os
+
+here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "bad")
+BASE = {"schema": "fracopt.design/1", "name": "bad-case",
+        "fluid": {"viscosity_mPa_s": 20},
+        "injection": {"velocity_m_s": 0.27, "concentration": 0.08, "schedule": {"duration_s": 5}}}
+STAGE = {"well": "X", "measured_depth_m": 5230, "horizontal_length_m": 1500, "casing_od_mm": 139.7,
+         "clusters": 3, "fracture_height_m": 25.8, "fracture_half_length_m": 150,
+         "fracture_width_mm": 2, "stage_fluid_m3": 1800, "stage_proppant_t": 90}
+rows = []
+
+def case(name, mutate, where, fragment):
+    d = copy.deepcopy(BASE)
+    mutate(d)
+    write(name, json.dumps(d, indent=2) + "\n", where, fragment)
+
+def write(name, text, where, fragment, binary=None):
+    path = os.path.join(here, name + ".json")
+    with open(path, "wb") as f:
+        f.write(binary if binary is not None else text.encode())
+    rows.append((name + ".json", where, fragment))
+
+def setp(d, pointer, value):
+    parts = pointer.strip("/").split("/")
+    for p in parts[:-1]:
+        d = d.setdefault(p, {})
+    d[parts[-1]] = value
+
+def delp(d, pointer):
+    parts = pointer.strip("/").split("/")
+    for p in parts[:-1]:
+        d = d[p]
+    del d[parts[-1]]
+
+def linecol(text, needle):
+    i = text.index(needle)
+    return f"{text.count(chr(10), 0, i) + 1}:{i - (text.rfind(chr(10), 0, i) + 1) + 1}"
+
+os.makedirs(here, exist_ok=True)
+for f in os.listdir(here):
+    os.remove(os.path.join(here, f))
+
+case("unknown-key-typo", lambda d: setp(d, "/slot/lenght_mm", 300), "/slot/lenght_mm", 'did you mean "length_mm"')
+case("negative-viscosity", lambda d: setp(d, "/fluid/viscosity_mPa_s", -3), "/fluid/viscosity_mPa_s", "must be > 0, got -3")
+case("concentration-too-high", lambda d: setp(d, "/injection/concentration", 0.7), "/injection/concentration", "must be in [0, 0.5), got 0.7")
+case("missing-velocity", lambda d: delp(d, "/injection/velocity_m_s"), "/injection/velocity_m_s", "required key missing")
+case("velocity-as-string", lambda d: setp(d, "/injection/velocity_m_s", "0.27"), "/injection/velocity_m_s", 'must be a number, got "0.27"')
+case("bad-rolling-model", lambda d: setp(d, "/contact/rolling_model", "cdx"), "/contact/rolling_model", 'must be one of "cdt", "epsd2", "none", got "cdx"')
+case("schema-version-2", lambda d: setp(d, "/schema", "fracopt.design/2"), "/schema", "this file is fracopt.design/2; this fracopt reads fracopt.design/1")
+case("missing-schema", lambda d: delp(d, "/schema"), "/schema", "required key missing")
+case("diameter-not-below-width", lambda d: setp(d, "/proppant/diameter_mm", 2.5), "/proppant/diameter_mm", "must be < /slot/width_mm (2), got 2.5")
+case("inlet-above-slot", lambda d: setp(d, "/injection/inlet", {"y_min_mm": 0, "y_max_mm": 70}), "/injection/inlet/y_max_mm", "must be <= /slot/height_mm (60), got 70")
+case("inlet-inverted", lambda d: setp(d, "/injection/inlet", {"y_min_mm": 40, "y_max_mm": 20}), "/injection/inlet/y_max_mm", "must be > /injection/inlet/y_min_mm (40), got 20")
+case("optimization-bounds-inverted", lambda d: setp(d, "/optimization/variables/gap_s", [1.0, 0.5]), "/optimization/variables/gap_s", "lo < hi, got [1, 0.5]")
+case("gap-with-continuous", lambda d: setp(d, "/injection/schedule", {"mode": "continuous", "gap_s": 0.5, "duration_s": 5}), "/injection/schedule/gap_s", 'applies only to /injection/schedule/mode "pulsed"')
+case("fill-outside-slot", lambda d: setp(d, "/initial/fill", {"count": 100, "x_mm": [0, 400], "y_mm": [30, 60]}), "/initial/fill/x_mm", "must lie inside [0, /slot/length_mm] = [0, 300], got [0, 400]")
+case("fill-count-fraction", lambda d: setp(d, "/initial/fill/count", 2.5), "/initial/fill/count", "must be an integer, got 2.5")
+case("poisson-half", lambda d: setp(d, "/proppant/poisson_ratio", 0.5), "/proppant/poisson_ratio", "must be in [0, 0.5), got 0.5")
+case("stage-width-differs", lambda d: setp(d, "/stage", dict(STAGE, fracture_width_mm=3)), "/stage/fracture_width_mm", "must equal /slot/width_mm (2)")
+case("stage-missing-depth", lambda d: setp(d, "/stage", {k: v for k, v in STAGE.items() if k != "measured_depth_m"}), "/stage/measured_depth_m", "required key missing")
+case("name-with-space", lambda d: setp(d, "/name", "my design"), "/name", 'must match [A-Za-z0-9._-]+, got "my design"')
+case("slot-not-object", lambda d: setp(d, "/slot", 300), "/slot", "must be an object, got 300")
+case("unknown-variable", lambda d: setp(d, "/optimization/variables", {"gap_s": [0.1, 1], "pump_rate": [3, 14]}), "/optimization/variables/pump_rate", "unknown key")
+case("sweep-value-out-of-range", lambda d: setp(d, "/sweep/vary/concentration", [0.04, 0.6]), "/sweep/vary/concentration/1", "must be in [0, 0.5), got 0.6")
+case("key-at-wrong-level", lambda d: setp(d, "/density_kg_m3", 1000), "/density_kg_m3", "belongs at /fluid/density_kg_m3")
+case("bad-ladder-entry", lambda d: setp(d, "/optimization", {"variables": {"gap_s": [0.1, 1]}, "ladder": ["screening", "fast"]}), "/optimization/ladder/1", 'must be one of "screening", "standard", "reference", got "fast"')
+case("pulse-fills-duration", lambda d: setp(d, "/injection/schedule/pulse_s", 5), "/injection/schedule/pulse_s", "must be < /injection/schedule/duration_s (5)")
+case("cell-size-two-values", lambda d: setp(d, "/numerics/cell_mm", [3, 2]), "/numerics/cell_mm", "must be an array of 3 numbers, got [3,2]")
+case("no-optimization-variable", lambda d: setp(d, "/optimization", {"max_evaluations": 10}), "/optimization/variables", "at least one of")
+case("overlap-not-below-diameter", lambda d: setp(d, "/proppant/coating/reference_overlap_um", 500), "/proppant/coating/reference_overlap_um", "must be < /proppant/diameter_mm (400 um)")
+case("restitution-zero", lambda d: setp(d, "/contact/particle_wall/restitution", 0), "/contact/particle_wall/restitution", "must be in (0, 1], got 0")
+case("boolean-as-string", lambda d: setp(d, "/output/fluid_snapshots", "yes"), "/output/fluid_snapshots", 'must be true or false, got "yes"')
+case("packing-above-spheres", lambda d: setp(d, "/bank/packed_solid_fraction", 0.8), "/bank/packed_solid_fraction", "must be in (0, 0.7405], got 0.8")
+case("horizontal-longer-than-depth", lambda d: setp(d, "/stage", dict(STAGE, horizontal_length_m=6000)), "/stage/horizontal_length_m", "must be <= /stage/measured_depth_m (5230)")
+case("null-duration", lambda d: setp(d, "/injection/schedule/duration_s", None), "/injection/schedule/duration_s", "must be a number, got null")
+case("gap-sweep-continuous", lambda d: (setp(d, "/injection/schedule/mode", "continuous"), setp(d, "/sweep/vary/gap_s", [0.1, 0.5])), "/sweep/vary/gap_s", 'needs /injection/schedule/mode "pulsed"')
+
+good = json.dumps(BASE, indent=2) + "\n"
+t = good.replace('"velocity_m_s": 0.27', '"velocity_m_s": NaN')
+write("nan-velocity", t, linecol(t, "NaN"), "JSON has no NaN or Infinity")
+t = good.replace('"concentration": 0.08', '"concentration": Infinity')
+write("infinite-concentration", t, linecol(t, "Infinity"), "JSON has no NaN or Infinity")
+t = good.replace('"fluid": {', '"fluid": {\n    // thin gel\n', 1)
+write("comment", t, linecol(t, "//"), "comments are not JSON")
+t = good.replace('"duration_s": 5\n', '"duration_s": 5,\n')
+write("trailing-comma", t, linecol(t, "}\n  }\n}"), "syntax error")
+t = good.replace('"viscosity_mPa_s": 20', '"viscosity_mPa_s": 20,\n    "viscosity_mPa_s": 40')
+write("duplicate-key", t, "/fluid/viscosity_mPa_s", "duplicate key")
+write("empty", "", "", "the file is empty")
+write("array-not-object", "[1, 2, 3]\n", "/", "a design must be a JSON object, got array")
+raw = good.replace('"name": "bad-case"', '"name": "bad-case", "description": "Longmaxi \xff"').encode("latin-1")
+t = raw.decode("latin-1")
+write("invalid-utf8", None, linecol(t, "\xff"), "invalid UTF-8 (byte 0xFF)", binary=raw)
+
+with open(os.path.join(here, "expected.tsv"), "w") as f:
+    f.write("# file\twhere (JSON pointer, line:column, or empty)\tfragment of the one message\n")
+    for r in rows:
+        f.write("\t".join(r) + "\n")
+print(len(rows), "cases")

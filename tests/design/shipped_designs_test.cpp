@@ -1,0 +1,78 @@
+// Every design in designs/ validates, and each carries the paper's numbers it claims to.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "fracopt/design/load.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace fracopt::design;
+const fs::path kDesigns = fs::path(FRACOPT_SOURCE_DIR) / "designs";
+
+Design load(const char* name) {
+  return load_design_file(kDesigns / name);
+}
+
+TEST(ShippedDesigns, AllValidate) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(kDesigns)) {
+    if (e.path().extension() != ".json") continue;
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(load_design_file(e.path()));
+    ++n;
+  }
+  EXPECT_EQ(n, 6);
+}
+
+TEST(ShippedDesigns, BaseCaseIsThePapersTable1) {
+  const Design d = load("paper-base-case.json");
+  EXPECT_DOUBLE_EQ(d.injection.velocity_m_s, 0.27);
+  EXPECT_DOUBLE_EQ(d.fluid.viscosity_Pa_s, 0.020);
+  EXPECT_DOUBLE_EQ(d.injection.concentration, 0.08);
+  EXPECT_DOUBLE_EQ(d.proppant.diameter_m, 0.4e-3);
+  EXPECT_DOUBLE_EQ(d.proppant.density_kg_m3, 2200);
+  EXPECT_EQ(d.injection.schedule.mode, ScheduleMode::kPulsed);
+  EXPECT_DOUBLE_EQ(d.injection.schedule.duration_s, 5);
+  EXPECT_DOUBLE_EQ(d.contact.particle_particle.restitution, 0.3);
+  EXPECT_DOUBLE_EQ(d.contact.particle_wall.rolling_friction, 0.005);
+  EXPECT_TRUE(d.proppant.coating.enabled);
+}
+
+TEST(ShippedDesigns, StudiesSweepThePapersValues) {
+  const Design v = load("paper-velocity-study.json");
+  ASSERT_TRUE(v.sweep && v.sweep->vary.velocity_m_s);
+  EXPECT_EQ(*v.sweep->vary.velocity_m_s, (std::vector<double>{0.20, 0.25, 0.30, 0.35}));
+  const Design mu = load("paper-viscosity-study.json");
+  ASSERT_TRUE(mu.sweep && mu.sweep->vary.viscosity_mPa_s);
+  EXPECT_EQ(mu.sweep->vary.viscosity_mPa_s->front(), 10);
+  EXPECT_EQ(mu.sweep->vary.viscosity_mPa_s->back(), 60);
+  EXPECT_DOUBLE_EQ(mu.injection.velocity_m_s, 0.269);
+  EXPECT_DOUBLE_EQ(mu.injection.concentration, 0.04);
+  EXPECT_DOUBLE_EQ(mu.proppant.density_kg_m3, 2100);
+  const Design g = load("paper-pulse-gap-study.json");
+  ASSERT_TRUE(g.sweep && g.sweep->vary.gap_s);
+  EXPECT_EQ(g.injection.schedule.mode, ScheduleMode::kPulsed);
+}
+
+TEST(ShippedDesigns, ConventionalSandDiffersOnlyInTheCoating) {
+  const Design c = load("conventional-sand.json");
+  const Design b = load("paper-base-case.json");
+  EXPECT_FALSE(c.proppant.coating.enabled);
+  EXPECT_EQ(c.injection.velocity_m_s, b.injection.velocity_m_s);
+  EXPECT_EQ(c.injection.concentration, b.injection.concentration);
+  EXPECT_EQ(c.fluid.viscosity_Pa_s, b.fluid.viscosity_Pa_s);
+}
+
+TEST(ShippedDesigns, WellXStageIsSection33) {
+  const Design d = load("well-x-stage.json");
+  ASSERT_TRUE(d.stage && d.optimization);
+  EXPECT_EQ(d.stage->formation, "Longmaxi");
+  EXPECT_DOUBLE_EQ(d.stage->measured_depth_m, 5230);
+  EXPECT_DOUBLE_EQ(d.stage->horizontal_length_m, 1500);
+  EXPECT_DOUBLE_EQ(d.stage->casing_od_m, 0.1397);
+  for (DesignVariable v : kAllVariables) EXPECT_TRUE(d.optimization->variables[v]) << to_string(v);
+}
+
+}  // namespace
