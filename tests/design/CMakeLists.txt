@@ -30,10 +30,14 @@ add_test(NAME design.cli.validate.missing_file
                  -DDESIGN=${bad}/does-not-exist.json -DEXPECT_RC=2 "-DEXPECT_TEXT=no such file"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_missing
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate.cmake)
-# Several files: every one is checked and the worst exit code wins.
-add_test(NAME design.cli.validate.several COMMAND fracopt validate
-         ${PROJECT_SOURCE_DIR}/designs/paper-base-case.json ${bad}/poisson-half.json)
-set_tests_properties(design.cli.validate.several PROPERTIES WILL_FAIL TRUE)
+# Several files: every one is checked, the good one says ok, the bad one its pointer, exit 2.
+add_test(NAME design.cli.validate.several
+         COMMAND ${CMAKE_COMMAND} -DFRACOPT=$<TARGET_FILE:fracopt>
+                 "-DDESIGN=${PROJECT_SOURCE_DIR}/designs/paper-base-case.json|${bad}/poisson-half.json"
+                 -DEXPECT_RC=2
+                 "-DEXPECT_TEXT=paper-base-case.json: ok|/proppant/poisson_ratio: must be in [0, 0.5)"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_several
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate.cmake)
 add_test(NAME design.cli.describe COMMAND fracopt validate --describe)
 set_tests_properties(design.cli.describe PROPERTIES PASS_REGULAR_EXPRESSION
                      "/injection/concentration +number +\\(required\\) +in \\[0, 0.5\\)")

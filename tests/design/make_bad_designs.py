@@ -81,6 +81,13 @@ case("horizontal-longer-than-depth", lambda d: setp(d, "/stage", dict(STAGE, hor
 case("null-duration", lambda d: setp(d, "/injection/schedule/duration_s", None), "/injection/schedule/duration_s", "must be a number, got null")
 case("gap-sweep-continuous", lambda d: (setp(d, "/injection/schedule/mode", "continuous"), setp(d, "/sweep/vary/gap_s", [0.1, 0.5])), "/sweep/vary/gap_s", 'needs /injection/schedule/mode "pulsed"')
 
+case("softening-never-positive", lambda d: setp(d, "/proppant/coating/softening", {"a": -10, "b": 1}), "/proppant/coating/softening/saturation_min", "P_max = a ln(saturation_min) + b must be > 0")
+case("cell-wider-than-slot", lambda d: setp(d, "/numerics/cell_mm", [3, 2, 3]), "/numerics/cell_mm/2", "must be <= /slot/width_mm (2), got 3")
+case("sweep-without-variable", lambda d: setp(d, "/sweep", {"seeds": [1]}), "/sweep/vary", "at least one of")
+case("pump-limits-inverted", lambda d: setp(d, "/stage", dict(STAGE, pump_rate_limits_m3_min=[14, 3])), "/stage/pump_rate_limits_m3_min", "lo < hi, got [14, 3]")
+case("size-spread-one", lambda d: setp(d, "/proppant/size_spread", 1.0), "/proppant/size_spread", "must be in [0, 1), got 1.0")
+case("one-wing-too-many", lambda d: setp(d, "/stage", dict(STAGE, wings=3)), "/stage/wings", "must be in [1, 2], got 3")
+
 good = json.dumps(BASE, indent=2) + "\n"
 t = good.replace('"velocity_m_s": 0.27', '"velocity_m_s": NaN')
 write("nan-velocity", t, linecol(t, "NaN"), "JSON has no NaN or Infinity")
