@@ -11,7 +11,6 @@
 
 #include "keys.hpp"
 
-
 namespace fracopt::design {
 
 using nlohmann::json;
