@@ -73,7 +73,7 @@ TEST(Sandbank, BlockAtDesignPackingGivesZeroWithinTheTopSurfaceOffset) {
   // Exact-volume construction at φ_pack = 0.6: spheres of radius r on a lattice with
   // (4/3)πr³ = 0.6 a³ (they overlap slightly, r > a/2). V_p / (V_t φ) = N a / H with
   // H = N a + (r − a/2), the crown of the top sphere above its lattice cell, so
-  // C = (r − a/2) / H: the discretisation error of measuring H at a particle top, here 1.2e-3.
+  // C = (r − a/2) / H: the discretisation error of measuring H at a particle top, here 1.45e-3.
   const double r = 0.2e-3;
   const double a = r * std::cbrt(4.0 * std::numbers::pi / (3.0 * 0.6));
   const int layers = 16;
