@@ -74,4 +74,16 @@ std::size_t SettleTracker::update(double time_s, std::span<const std::uint32_t> 
   return update_impl(time_s, ids, vx, vy, vz, settled_out);
 }
 
+std::size_t SettleTracker::update(double time_s, std::span<const std::uint64_t> ids,
+                                  std::span<const double> vx, std::span<const double> vy,
+                                  std::span<const double> vz, std::span<std::uint8_t> settled_out) {
+  return update_impl(time_s, ids, vx, vy, vz, settled_out);
+}
+
+std::size_t SettleTracker::update(double time_s, std::span<const std::int32_t> ids,
+                                  std::span<const double> vx, std::span<const double> vy,
+                                  std::span<const double> vz, std::span<std::uint8_t> settled_out) {
+  return update_impl(time_s, ids, vx, vy, vz, settled_out);
+}
+
 }  // namespace fracopt::metrics

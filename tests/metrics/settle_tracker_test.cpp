@@ -53,6 +53,15 @@ TEST(SettleTracker, StateFollowsIdsThroughReorderingAndRemoval) {
   EXPECT_EQ(s, (std::vector<std::uint8_t>{1, 1}));
 }
 
+TEST(SettleTracker, AcceptsTheUsualIdTypes) {
+  const std::vector<double> z = {0.0};
+  std::vector<std::uint8_t> s(1);
+  SettleTracker a({1e-3, 0.0}), b({1e-3, 0.0}), c({1e-3, 0.0});
+  EXPECT_EQ(a.update(0, std::vector<std::uint64_t>{5}, z, z, z, s), 1u);  // zero dwell
+  EXPECT_EQ(b.update(0, std::vector<std::int32_t>{5}, z, z, z, s), 1u);
+  EXPECT_THROW(c.update(0, std::vector<std::int32_t>{-5}, z, z, z, s), std::invalid_argument);
+}
+
 TEST(SettleTracker, RejectsBadInput) {
   EXPECT_THROW(SettleTracker({0.0, 0.05}), std::invalid_argument);
   EXPECT_THROW(SettleTracker({1e-3, -1.0}), std::invalid_argument);

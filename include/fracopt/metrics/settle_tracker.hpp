@@ -37,6 +37,14 @@ class SettleTracker {
   std::size_t update(double time_s, std::span<const std::int64_t> ids, std::span<const double> vx,
                      std::span<const double> vy, std::span<const double> vz,
                      std::span<std::uint8_t> settled_out);
+  /// @brief Same, for 64-bit unsigned ids.
+  std::size_t update(double time_s, std::span<const std::uint64_t> ids, std::span<const double> vx,
+                     std::span<const double> vy, std::span<const double> vz,
+                     std::span<std::uint8_t> settled_out);
+  /// @brief Same, for 32-bit signed ids.
+  std::size_t update(double time_s, std::span<const std::int32_t> ids, std::span<const double> vx,
+                     std::span<const double> vy, std::span<const double> vz,
+                     std::span<std::uint8_t> settled_out);
   /// @brief Same, for 32-bit unsigned ids.
   std::size_t update(double time_s, std::span<const std::uint32_t> ids, std::span<const double> vx,
                      std::span<const double> vy, std::span<const double> vz,
