@@ -33,7 +33,7 @@ design::Design settling_design(double viscosity_mPa_s) {
   return small_design(R"(
     "fluid": {"viscosity_mPa_s": )" + std::to_string(viscosity_mPa_s) + R"(},
     "proppant": {"coating": {"enabled": false}},
-    "injection": {"velocity_m_s": 0, "concentration": 0,
+    "injection": {"velocity_m_s": 0, "concentration": 0, "inlet": {"y_min_mm": 0, "y_max_mm": 20},
                   "schedule": {"mode": "continuous", "duration_s": 0.15}},
     "initial": {"fill": {"count": 1, "x_mm": [14, 16], "y_mm": [17, 19]}})");
 }
@@ -73,7 +73,7 @@ design::Design flowing_design(bool coated) {
     "proppant": {"coating": {"enabled": )" + std::string(coated ? "true" : "false") + R"(,
                  "max_adhesion_force_N": 1e-4,
                  "softening": {"time_scale": 60, "age_at_inlet_min": 10}}},
-    "injection": {"velocity_m_s": 0.05, "concentration": 0.08,
+    "injection": {"velocity_m_s": 0.05, "concentration": 0.08, "inlet": {"y_min_mm": 0, "y_max_mm": 20},
                   "schedule": {"mode": "continuous", "duration_s": 0.1}},
     "initial": {"fill": {"count": 300, "x_mm": [0, 30], "y_mm": [0, 3]}, "age_s": 1})");
 }
