@@ -2,12 +2,12 @@
 // the exchange fields and in the reaction, every fluid step, to round-off.
 #include "fracopt/cfd/coupling.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "fracopt/physics/implicit_drag.hpp"
 
@@ -127,8 +127,8 @@ TEST_P(CouplingBothModels, DragMomentumBalancesEveryStep) {
         for (int a = 0; a < 3; ++a) {
           const double f = m * fp.gravity[a] + terms.pressure_force[a][i];
           const double v0 = (*v[a])[i];
-          const double v1 = physics::implicit_drag_velocity(v0, terms.fluid_velocity[a][i], f,
-                                                            terms.k[i], m, dt);
+          const double v1 =
+              physics::implicit_drag_velocity(v0, terms.fluid_velocity[a][i], f, terms.k[i], m, dt);
           (*v[a])[i] = v1;
           impulse[a][i] += m * (v1 - v0) - f * dt;
         }

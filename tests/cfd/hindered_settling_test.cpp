@@ -1,11 +1,11 @@
 // Hindered settling of a uniform suspension (a periodic, unbounded one: no wall friction on the
 // return flow), through the void-fraction kernel and the drag closures: the fitted
 // Richardson–Zaki exponent, and what Gidaspow's switch at ε = 0.8 does to it.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "fracopt/cfd/coupling.hpp"
 #include "fracopt/physics/implicit_drag.hpp"
@@ -54,8 +54,7 @@ double lattice_void_fraction(int n) {
   Coupling coupling(fluid, {physics::DragLaw::gidaspow, 0.35, kRhoF, kMu});
   std::vector<double> eps;
   coupling.void_fraction({x, y, z, zero, zero, zero, r}, eps);
-  const double nominal =
-      1.0 - n * n * std::numbers::pi * kD * kD * kD / 6.0 / g.cell_volume();
+  const double nominal = 1.0 - n * n * std::numbers::pi * kD * kD * kD / 6.0 / g.cell_volume();
   // A uniform lattice whose spacing divides the cell is spread exactly uniformly.
   for (double e : eps) EXPECT_NEAR(e, nominal, 1e-12);
   return eps[g.index(g.nx / 2, g.ny / 2, 0)];

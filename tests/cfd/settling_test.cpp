@@ -1,11 +1,11 @@
 // A single particle settling in the still fluid of the slot, driven by the coupling and the
 // semi-implicit particle update (no DEM): terminal velocity against Stokes / Schiller–Naumann
 // with buoyancy, which here comes only from −V_p ∇p of the hydrostatic fluid.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "fracopt/cfd/coupling.hpp"
 #include "fracopt/physics/implicit_drag.hpp"
@@ -29,7 +29,7 @@ double schiller_naumann_terminal(double d, double rho_p, double rho_f, double mu
 }
 
 struct SettlingResult {
-  double velocity;        // final vy [m/s]
+  double velocity;         // final vy [m/s]
   double max_fluid_speed;  // largest induced |ū| in the slot [m/s]
 };
 
@@ -64,8 +64,8 @@ SettlingResult settle(double d, double rho_p, double mu, double duration) {
     for (int q = 0; q < sub; ++q) {
       for (int a = 0; a < 3; ++a) {
         const double f = m * fp.gravity[a] + terms.pressure_force[a][0];
-        *v[a] = physics::implicit_drag_velocity(*v[a], terms.fluid_velocity[a][0], f, terms.k[0],
-                                                m, dt);
+        *v[a] = physics::implicit_drag_velocity(*v[a], terms.fluid_velocity[a][0], f, terms.k[0], m,
+                                                dt);
         *pos[a] += *v[a] * dt;
       }
     }

@@ -1,10 +1,10 @@
 // A packed, viscous bank (60 mPa·s, ε ≈ 0.37) under through-flow at the paper's fluid step
 // (3e-4 s): the fluid's drag relaxation time ρ ε / β ≈ 8 µs is 40× shorter than the step, so
 // the explicit reaction diverges; the exchange coefficient on the momentum diagonal does not.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "fracopt/cfd/coupling.hpp"
 

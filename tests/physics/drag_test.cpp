@@ -1,9 +1,9 @@
 #include "fracopt/physics/drag.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 namespace fracopt::physics {
 namespace {

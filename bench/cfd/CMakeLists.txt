@@ -1,0 +1,2 @@
+add_executable(bench_cfd fluid_bench.cpp)
+target_link_libraries(bench_cfd PRIVATE fracopt_options fracopt_cfd)
