@@ -117,4 +117,15 @@ void Coupling::spread_reaction(const ParticleArrays& p, std::span<const double> 
   }
 }
 
+void Coupling::momentum_correction(const Fluid& fluid, const ParticleArrays& p,
+                                   std::span<const double> jx, std::span<const double> jy,
+                                   std::span<const double> jz, double dt,
+                                   std::array<std::vector<double>, 3>& force) const {
+  spread_reaction(p, jx, jy, jz, dt, force);
+  for (int a = 0; a < 3; ++a) {
+    const auto applied = fluid.implicit_exchange_force(a);
+    for (std::size_t c = 0; c < force[a].size(); ++c) force[a][c] -= applied[c];
+  }
+}
+
 }  // namespace fracopt::cfd

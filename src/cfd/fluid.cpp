@@ -93,6 +93,7 @@ Fluid::Fluid(const FluidParams& params) : params_(params), impl_(std::make_uniqu
   for (int a = 0; a < 3; ++a) {
     cell_velocity_[a].assign(n, 0.0);
     cell_gradient_[a].assign(n, 0.0);
+    implicit_exchange_[a].assign(n, 0.0);
   }
 
   Impl& m = *impl_;
@@ -192,6 +193,7 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
   const double friction = three_d ? 0.0 : 12.0 * mu / (params_.width * params_.width);
   const bool have_k = !ex.k.empty();
   FluidStepReport report;
+  for (auto& e : implicit_exchange_) e.assign(n, 0.0);
 
   for (int a = 0; a < m.components; ++a) {
     FaceSet& fs = m.faces[a];
@@ -200,11 +202,12 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
     const bool have_f = !ex.force[a].empty();
 
     // Exchange terms, cell to face, and ε on the face.
-    std::vector<double> src(nu, 0.0), fexp(nu, 0.0);
+    std::vector<double> src(nu, 0.0), fexp(nu, 0.0), share_minus(nu, 1.0);
     for (int r = 0; r < nu; ++r) {
       const int c0 = fs.cell_minus[r], c1 = fs.cell_plus[r];
       fs.eps[r] = c1 >= 0 ? 0.5 * (eps_[c0] + eps_[c1]) : eps_[c0];
       double kf = 0.0, kvf = 0.0, ff = 0.0;
+      std::array<double, 2> wside{0.0, 0.0};
       const int f = fs.face[r];
       for (int side = 0; side < 2; ++side) {
         const int c = side == 0 ? c0 : c1;
@@ -214,6 +217,7 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
             side == 0 ? f - (a == 0 ? 1 : (a == 1 ? fs.shape[0] : fs.shape[0] * fs.shape[1]))
                       : f + (a == 0 ? 1 : (a == 1 ? fs.shape[0] : fs.shape[0] * fs.shape[1]));
         const double w = transfer_weight(fs.row[other_face]) * vol_c;
+        wside[side] = w;
         if (have_k) kf += w * ex.k[c];
         if (have_kv) kvf += w * ex.kv[a][c];
         if (have_f) ff += w * ex.force[a][c];
@@ -222,6 +226,7 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
       fs.k[r] = kf / vf;
       src[r] = kvf + ff;  // already volume-integrated [N]
       fexp[r] = ff;
+      share_minus[r] = wside[0] / (wside[0] + wside[1]);
     }
 
     // Momentum matrix: unsteady + drag + wall friction + diffusion, all implicit.
@@ -304,8 +309,14 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
       fs.value[f] = sol[r];
       const double vf = fs.volume[r];
       const double kvf = src[r] - fexp[r];
-      report.coupling_impulse[a] += (kvf - fs.k[r] * vf * sol[r] + fexp[r]) * dt;
+      const double implicit_force = kvf - fs.k[r] * vf * sol[r];
+      report.coupling_impulse[a] += (implicit_force + fexp[r]) * dt;
       report.explicit_impulse[a] += fexp[r] * dt;
+      // Back to the cells with the transfer weights, so the cell field sums to the same force.
+      implicit_exchange_[a][fs.cell_minus[r]] += share_minus[r] * implicit_force / vol_c;
+      if (fs.cell_plus[r] >= 0) {
+        implicit_exchange_[a][fs.cell_plus[r]] += (1.0 - share_minus[r]) * implicit_force / vol_c;
+      }
     }
   }
 

@@ -159,6 +159,68 @@ TEST_P(CouplingBothModels, DragMomentumBalancesEveryStep) {
   }
 }
 
+// The production scheme: K on the diagonal (stable in a bank) plus the deferred correction. After
+// fluid step N the fluid's cumulative exchange minus step N's own implicit part equals minus the
+// particles' cumulative drag impulse up to interval N − 1, to round-off.
+TEST_P(CouplingBothModels, MomentumCorrectedSchemeConservesCumulatively) {
+  const FluidParams fp = small_slot(GetParam());
+  Fluid fluid(fp);
+  Coupling coupling(fluid, {});
+  Cloud c = random_cloud(fp, 400, 4);
+  const double dt_f = 3e-4;
+  const int sub = 20;
+  const double dt = dt_f / sub;
+  const std::size_t n = c.x.size();
+  ParticleTerms terms;
+  ExchangeFields fields;
+  std::vector<double> eps;
+  std::array<std::vector<double>, 3> impulse, correction;
+  const int components = GetParam() == FluidModel::three_d ? 3 : 2;
+  std::array<double, 3> fluid_total{}, particle_total{}, scale{};
+  for (int step = 0; step < 20; ++step) {
+    coupling.void_fraction(c.arrays(), eps);
+    fluid.set_void_fraction(eps);
+    coupling.particle_terms(fluid, c.arrays(), terms);
+    coupling.exchange_fields(c.arrays(), terms, fields);
+    if (step > 0) fields.force = correction;
+    const FluidStepReport rep = fluid.step(dt_f, fields);
+    for (int a = 0; a < components; ++a) {
+      fluid_total[a] += rep.coupling_impulse[a];
+      const double own = rep.coupling_impulse[a] - rep.explicit_impulse[a];
+      EXPECT_NEAR(fluid_total[a] - own, -particle_total[a], 1e-12 * scale[a] + 1e-300)
+          << "step " << step << " axis " << a;
+    }
+    coupling.particle_terms(fluid, c.arrays(), terms);
+    for (auto& j : impulse) j.assign(n, 0.0);
+    std::array<std::vector<double>*, 3> v{&c.vx, &c.vy, &c.vz};
+    for (int q = 0; q < sub; ++q) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const double m = 2200.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(c.r[i], 3);
+        for (int a = 0; a < 3; ++a) {
+          const double f = m * fp.gravity[a] + terms.pressure_force[a][i];
+          const double v0 = (*v[a])[i];
+          const double v1 =
+              physics::implicit_drag_velocity(v0, terms.fluid_velocity[a][i], f, terms.k[i], m, dt);
+          (*v[a])[i] = v1;
+          impulse[a][i] += m * (v1 - v0) - f * dt;
+        }
+      }
+    }
+    for (int a = 0; a < 3; ++a) {
+      for (double j : impulse[a]) {
+        particle_total[a] += j;
+        scale[a] += std::abs(j);
+      }
+    }
+    coupling.momentum_correction(fluid, c.arrays(), impulse[0], impulse[1], impulse[2], dt_f,
+                                 correction);
+    for (std::size_t i = 0; i < n; ++i) {
+      c.x[i] += c.vx[i] * dt_f;
+      c.y[i] += c.vy[i] * dt_f;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, CouplingBothModels,
                          ::testing::Values(FluidModel::depth_averaged, FluidModel::three_d));
 

@@ -36,7 +36,7 @@ Bank packed_bank(const Grid& g) {
   return b;
 }
 
-enum class Scheme { explicit_reaction, semi_implicit };
+enum class Scheme { explicit_reaction, semi_implicit, momentum_corrected };
 
 // Largest fluid speed over the run, or infinity once it is no longer finite.
 double run_bank(Scheme scheme, int steps, double dt_f, double* eps_bank) {
@@ -57,10 +57,12 @@ double run_bank(Scheme scheme, int steps, double dt_f, double* eps_bank) {
   ExchangeFields fields;
   std::vector<double> jx, jy, jz;
   double umax = 0.0;
+  std::array<std::vector<double>, 3> correction;
   for (int s = 0; s < steps; ++s) {
     coupling.particle_terms(fluid, p, terms);
-    if (scheme == Scheme::semi_implicit) {
+    if (scheme != Scheme::explicit_reaction) {
       coupling.exchange_fields(p, terms, fields);
+      if (scheme == Scheme::momentum_corrected && s > 0) fields.force = correction;
     } else {
       // The particles' drag impulse over the step, k (u − v) dt with v = 0, returned explicitly.
       const std::size_t n = p.size();
@@ -76,6 +78,19 @@ double run_bank(Scheme scheme, int steps, double dt_f, double* eps_bank) {
       coupling.spread_reaction(p, jx, jy, jz, dt_f, fields.force);
     }
     fluid.step(dt_f, fields);
+    if (scheme == Scheme::momentum_corrected) {
+      // The interval's drag impulses with the new fluid velocity, particles held (v = 0).
+      coupling.particle_terms(fluid, p, terms);
+      const std::size_t n = p.size();
+      jx.assign(n, 0.0);
+      jy.assign(n, 0.0);
+      jz.assign(n, 0.0);
+      for (std::size_t i = 0; i < n; ++i) {
+        jx[i] = terms.k[i] * terms.fluid_velocity[0][i] * dt_f;
+        jy[i] = terms.k[i] * terms.fluid_velocity[1][i] * dt_f;
+      }
+      coupling.momentum_correction(fluid, p, jx, jy, jz, dt_f, correction);
+    }
     for (int a = 0; a < 2; ++a) {
       for (double u : fluid.cell_velocity(a)) {
         if (!std::isfinite(u)) return INFINITY;
@@ -95,6 +110,9 @@ TEST(Stability, ExplicitDragDivergesSemiImplicitStaysBounded) {
   ::testing::Test::RecordProperty("explicit_max_speed", std::to_string(expl));
   EXPECT_LT(semi, 10.0 * 0.02);  // bounded by a few inlet velocities
   EXPECT_GT(expl, 1e3);          // grown by orders of magnitude, or no longer finite
+  const double corrected = run_bank(Scheme::momentum_corrected, 200, 3e-4, &eps);
+  ::testing::Test::RecordProperty("momentum_corrected_max_speed", std::to_string(corrected));
+  EXPECT_LT(corrected, 10.0 * 0.02);
 }
 
 }  // namespace

@@ -12,8 +12,9 @@
 ///   4. `fluid.step(dt_f, fields)`; then step 2 again for the new fluid velocity
 ///   5. DEM sub-steps: v ← physics::implicit_drag_velocity(v, u_i, F_other + F_pressure, k_i, m,
 ///      dt_dem); J_i += m (v1 − v0) − F dt_dem
-///   6. `spread_reaction(particles, J, dt_f, fields.force)` when the fluid is to take exactly the
-///      particles' drag impulse (the explicit or the momentum-corrected scheme, docs/cfd.md).
+///   6. `momentum_correction(fluid, particles, J, dt_f, fields.force)` for the next step, so the
+///      fluid's cumulative loss equals the particles' gain (docs/cfd.md); `spread_reaction` alone
+///      is the fully explicit reaction (exact but unstable in a bank).
 /// The same trilinear stencil (grid.hpp) serves void fraction, sampling and spreading.
 
 #include <array>
@@ -83,6 +84,16 @@ class Coupling {
   void spread_reaction(const ParticleArrays& p, std::span<const double> jx,
                        std::span<const double> jy, std::span<const double> jz, double dt,
                        std::array<std::vector<double>, 3>& force) const;
+
+  /// @brief The momentum-corrected semi-implicit scheme's explicit force for the next fluid step:
+  /// the reaction to the impulses J_i the particles took over the last interval, minus the
+  /// implicit exchange the fluid applied for that interval (`fluid.implicit_exchange_force`).
+  /// Passed as `fields.force` beside K and Σkv, the fluid's cumulative exchange equals −Σ J to
+  /// round-off, lagging by one step; the correction is small where the implicit term was right,
+  /// so the scheme keeps the implicit one's stability (docs/cfd.md).
+  void momentum_correction(const Fluid& fluid, const ParticleArrays& p, std::span<const double> jx,
+                           std::span<const double> jy, std::span<const double> jz, double dt,
+                           std::array<std::vector<double>, 3>& force) const;
 
   /// @brief The z-profile factor φ(z) = 1.5 (1 − (2ζ/w)²) of the depth-averaged model (1 in 3-D).
   double profile_factor(double z) const;

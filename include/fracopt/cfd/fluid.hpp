@@ -99,6 +99,10 @@ class Fluid {
   std::vector<double> cell_pressure() const;
   /// @brief Cell dynamic pressure p − ρ g·r [Pa].
   std::span<const double> dynamic_pressure() const { return pressure_; }
+  /// @brief The implicit exchange force density the last step applied, Σ k v / V − K u, back on
+  /// the cells (component a) [N/m³]; Σ V of it equals the implicit part of
+  /// FluidStepReport::coupling_impulse / dt to round-off. For the momentum-corrected scheme.
+  std::span<const double> implicit_exchange_force(int a) const { return implicit_exchange_[a]; }
   /// @brief Current ε_l per cell.
   std::span<const double> void_fraction() const { return eps_; }
 
@@ -115,6 +119,7 @@ class Fluid {
   std::vector<double> eps_, eps_old_, pressure_;
   std::array<std::vector<double>, 3> cell_velocity_;
   std::array<std::vector<double>, 3> cell_gradient_;
+  std::array<std::vector<double>, 3> implicit_exchange_;
   std::unique_ptr<Impl> impl_;
   void update_cell_fields();
 };
