@@ -116,16 +116,7 @@ Fluid::Fluid(const FluidParams& params) : params_(params), impl_(std::make_uniqu
           const bool outlet = (a == 0 && along == nc[0]);
           const bool unknown = (along >= 1 && along <= nc[a] - 1) || outlet;
           const int f = fs.index(i, j, k);
-          if (!unknown) {
-            if (a == 0 && along == 0) {
-              // Flux-exact inlet: the part of this cell's height inside the span.
-              const double y0 = grid_.origin[1] + j * h[1];
-              const double overlap = std::max(
-                  0.0, std::min(y0 + h[1], params.inlet_y_max) - std::max(y0, params.inlet_y_min));
-              fs.value[f] = params.inlet_velocity * overlap / h[1];
-            }
-            continue;
-          }
+          if (!unknown) continue;  // inlet values: set_inlet_velocity
           fs.row[f] = static_cast<int>(fs.face.size());
           fs.face.push_back(f);
           std::array<int, 3> cm = ijk, cp = ijk;
@@ -149,7 +140,23 @@ Fluid::Fluid(const FluidParams& params) : params_(params), impl_(std::make_uniqu
     fs.diag.assign(nu, 1.0);
     fs.k.assign(nu, 0.0);
   }
+  set_inlet_velocity(params.inlet_velocity);
   update_cell_fields();
+}
+
+void Fluid::set_inlet_velocity(double velocity) {
+  params_.inlet_velocity = velocity;
+  FaceSet& fs = impl_->faces[0];
+  const double dy = grid_.spacing[1];
+  for (int k = 0; k < grid_.nz; ++k) {
+    for (int j = 0; j < grid_.ny; ++j) {
+      // Flux-exact inlet: the part of this cell's height inside the span.
+      const double y0 = grid_.origin[1] + j * dy;
+      const double overlap =
+          std::max(0.0, std::min(y0 + dy, params_.inlet_y_max) - std::max(y0, params_.inlet_y_min));
+      fs.value[fs.index(0, j, k)] = velocity * overlap / dy;
+    }
+  }
 }
 
 Fluid::~Fluid() = default;

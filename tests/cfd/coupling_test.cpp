@@ -222,7 +222,10 @@ TEST_P(CouplingBothModels, MomentumCorrectedSchemeConservesCumulatively) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, CouplingBothModels,
-                         ::testing::Values(FluidModel::depth_averaged, FluidModel::three_d));
+                         ::testing::Values(FluidModel::depth_averaged, FluidModel::three_d),
+                         [](const ::testing::TestParamInfo<FluidModel>& info) {
+                           return info.param == FluidModel::three_d ? "ThreeD" : "DepthAveraged";
+                         });
 
 TEST(Coupling, DepthAveragedProfileHasTheGapMean) {
   FluidParams fp = small_slot(FluidModel::depth_averaged);

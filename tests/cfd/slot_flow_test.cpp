@@ -117,5 +117,29 @@ TEST(ThreeDSlot, PaperGridTwoCellsUnderestimatesPressureDrop) {
   EXPECT_NEAR(ratio, 2.0 / 3.0, 0.01);
 }
 
+// A partial inlet span (cut through a cell) and a rate change: the outlet passes exactly the
+// inlet's flux.
+TEST(DepthAveragedSlot, PartialInletSpanFluxIsExact) {
+  FluidParams prm = slot(FluidModel::depth_averaged, 0.02, 0.2);
+  prm.length = 0.03;
+  prm.inlet_y_min = 0.0;
+  prm.inlet_y_max = 0.025;  // 12.5 cells of 2 mm
+  Fluid f(prm);
+  run_to_steady(f, 5e-3, 10);
+  const double expected = 0.2 * 0.025 / 0.06;
+  EXPECT_NEAR(f.face_flux_x(0), expected, 1e-12);
+  EXPECT_NEAR(f.face_flux_x(f.grid().nx), expected, 1e-9 * expected);
+  f.set_inlet_velocity(0.1);
+  run_to_steady(f, 5e-3, 2);
+  EXPECT_NEAR(f.face_flux_x(f.grid().nx), 0.5 * expected, 1e-9 * expected);
+}
+
+TEST(FluidModelNames, RoundTrip) {
+  for (FluidModel m : {FluidModel::depth_averaged, FluidModel::three_d}) {
+    EXPECT_EQ(fluid_model_from_string(to_string(m)), m);
+  }
+  EXPECT_FALSE(fluid_model_from_string("2d").has_value());
+}
+
 }  // namespace
 }  // namespace fracopt::cfd

@@ -10,7 +10,9 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "fracopt/cfd/grid.hpp"
@@ -22,6 +24,18 @@ enum class FluidModel {
   depth_averaged,  ///< Hele-Shaw–Brinkman on x–y, gap-averaged velocity, one cell across w
   three_d          ///< the paper's 3-D grid, no-slip on the fracture faces z = ±w/2
 };
+
+/// @brief The design-file spelling: "depth_averaged" or "3d".
+inline std::string_view to_string(FluidModel m) {
+  return m == FluidModel::three_d ? "3d" : "depth_averaged";
+}
+
+/// @brief Parse `numerics.fluid_model` ("none" is the sim's business); nullopt if unknown.
+inline std::optional<FluidModel> fluid_model_from_string(std::string_view name) {
+  if (name == "depth_averaged") return FluidModel::depth_averaged;
+  if (name == "3d") return FluidModel::three_d;
+  return std::nullopt;
+}
 
 /// @brief Plain construction parameters, SI units.
 struct FluidParams {
@@ -85,6 +99,9 @@ class Fluid {
   void set_void_fraction(std::span<const double> void_fraction);
   /// @brief Replace both the old and the new ε (initial state, tests): no ∂ε/∂t source.
   void reset_void_fraction(std::span<const double> void_fraction);
+
+  /// @brief Change the inlet velocity [m/s] (a rate schedule); the span stays.
+  void set_inlet_velocity(double velocity);
 
   /// @brief Advance by dt [s] with the particles' exchange fields.
   FluidStepReport step(double dt, const ExchangeFields& exchange);
