@@ -1,6 +1,7 @@
 // Fluid steps per second for both models at the paper's grid and at 2× refinement, and the
 // fluid's share of one coupled step with 50 000 particles (coupling work measured, the DEM side
 // estimated from its particle-step rate). Prints one JSON line per case.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <numbers>
@@ -66,6 +67,8 @@ void run(FluidModel model, int refine, int particles, int steps, double dem_rate
   ExchangeFields fields;
   const double dt_f = 3e-4;
   double t_couple = 0.0, t_fluid = 0.0;
+  // The host is shared: the fastest step is the machine's cost, the mean includes the neighbours.
+  double min_couple = 1e30, min_fluid = 1e30;
   int clamped = 0;
   for (int s = 0; s < steps + 1; ++s) {
     const auto t0 = Clock::now();
@@ -84,19 +87,23 @@ void run(FluidModel model, int refine, int particles, int steps, double dem_rate
     if (s == 0) continue;  // first step: symbolic factorisation, allocation
     t_couple += tc + tc2;
     t_fluid += tf;
+    min_couple = std::min(min_couple, tc + tc2);
+    min_fluid = std::min(min_fluid, tf);
   }
   t_couple /= steps;
   t_fluid /= steps;
   // One fluid step spans cfd_dt / dem_dt = 100 DEM steps of every particle.
   const double t_dem = 100.0 * particles / dem_rate;
   const double share = (t_fluid + t_couple) / (t_fluid + t_couple + t_dem);
+  const double share_min = (min_fluid + min_couple) / (min_fluid + min_couple + t_dem);
   const auto& g = fluid.grid();
   std::printf(
       "{\"model\":\"%s\",\"grid\":[%d,%d,%d],\"particles\":%d,\"fluid_step_s\":%.3e,"
       "\"fluid_steps_per_s\":%.1f,\"coupling_s\":%.3e,\"dem_estimate_s\":%.3e,"
-      "\"dem_rate_particle_steps_per_s\":%.3g,\"fluid_share\":%.4f,\"clamped_cells\":%d}\n",
+      "\"dem_rate_particle_steps_per_s\":%.3g,\"fluid_share\":%.4f,\"min_fluid_step_s\":%.3e,"
+      "\"min_coupling_s\":%.3e,\"fluid_share_min\":%.4f,\"clamped_cells\":%d}\n",
       model == FluidModel::three_d ? "3d" : "depth_averaged", g.nx, g.ny, g.nz, particles, t_fluid,
-      1.0 / t_fluid, t_couple, t_dem, dem_rate, share, clamped);
+      1.0 / t_fluid, t_couple, t_dem, dem_rate, share, min_fluid, min_couple, share_min, clamped);
 }
 
 }  // namespace
