@@ -33,8 +33,10 @@ struct SettlingResult {
   double max_fluid_speed;  // largest induced |ū| in the slot [m/s]
 };
 
-SettlingResult settle(double d, double rho_p, double mu, double duration) {
+SettlingResult settle(double d, double rho_p, double mu, double duration,
+                      FluidModel model = FluidModel::depth_averaged) {
   FluidParams fp;
+  fp.model = model;
   fp.length = 0.03;
   fp.height = 0.03;
   fp.viscosity = mu;
@@ -79,6 +81,7 @@ SettlingResult settle(double d, double rho_p, double mu, double duration) {
 
 struct Case {
   double d, rho_p, mu, duration, re_lo, re_hi;
+  FluidModel model = FluidModel::depth_averaged;
 };
 
 void check(const Case& c) {
@@ -86,7 +89,7 @@ void check(const Case& c) {
   const double re = 1000.0 * c.d * ref / c.mu;
   EXPECT_GT(re, c.re_lo);
   EXPECT_LT(re, c.re_hi);
-  const SettlingResult res = settle(c.d, c.rho_p, c.mu, c.duration);
+  const SettlingResult res = settle(c.d, c.rho_p, c.mu, c.duration, c.model);
   ::testing::Test::RecordProperty("reference_mm_s", std::to_string(ref * 1e3));
   ::testing::Test::RecordProperty("simulated_mm_s", std::to_string(-res.velocity * 1e3));
   EXPECT_NEAR(-res.velocity / ref, 1.0, 0.03);
@@ -96,6 +99,10 @@ void check(const Case& c) {
 TEST(Settling, StokesRegimeSixtyMilliPascalSeconds) {
   EXPECT_NEAR(schiller_naumann_terminal(4e-4, 2200, 1000, 0.06), 1.73e-3, 0.01e-3);
   check({4e-4, 2200.0, 0.06, 0.01, 0.005, 0.02});
+}
+
+TEST(Settling, StokesRegimeThreeDModel) {
+  check({4e-4, 2200.0, 0.06, 0.01, 0.005, 0.02, FluidModel::three_d});
 }
 
 TEST(Settling, ReynoldsPointOneTwentyMilliPascalSeconds) {
