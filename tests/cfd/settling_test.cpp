@@ -1,11 +1,11 @@
 // A single particle settling in the still fluid of the slot, driven by the coupling and the
 // semi-implicit particle update (no DEM): terminal velocity against Stokes / Schiller–Naumann
 // with buoyancy, which here comes only from −V_p ∇p of the hydrostatic fluid.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "fracopt/cfd/coupling.hpp"
 #include "fracopt/physics/implicit_drag.hpp"
@@ -29,12 +29,14 @@ double schiller_naumann_terminal(double d, double rho_p, double rho_f, double mu
 }
 
 struct SettlingResult {
-  double velocity;        // final vy [m/s]
+  double velocity;         // final vy [m/s]
   double max_fluid_speed;  // largest induced |ū| in the slot [m/s]
 };
 
-SettlingResult settle(double d, double rho_p, double mu, double duration) {
+SettlingResult settle(double d, double rho_p, double mu, double duration,
+                      FluidModel model = FluidModel::depth_averaged) {
   FluidParams fp;
+  fp.model = model;
   fp.length = 0.03;
   fp.height = 0.03;
   fp.viscosity = mu;
@@ -64,8 +66,8 @@ SettlingResult settle(double d, double rho_p, double mu, double duration) {
     for (int q = 0; q < sub; ++q) {
       for (int a = 0; a < 3; ++a) {
         const double f = m * fp.gravity[a] + terms.pressure_force[a][0];
-        *v[a] = physics::implicit_drag_velocity(*v[a], terms.fluid_velocity[a][0], f, terms.k[0],
-                                                m, dt);
+        *v[a] = physics::implicit_drag_velocity(*v[a], terms.fluid_velocity[a][0], f, terms.k[0], m,
+                                                dt);
         *pos[a] += *v[a] * dt;
       }
     }
@@ -79,6 +81,7 @@ SettlingResult settle(double d, double rho_p, double mu, double duration) {
 
 struct Case {
   double d, rho_p, mu, duration, re_lo, re_hi;
+  FluidModel model = FluidModel::depth_averaged;
 };
 
 void check(const Case& c) {
@@ -86,7 +89,7 @@ void check(const Case& c) {
   const double re = 1000.0 * c.d * ref / c.mu;
   EXPECT_GT(re, c.re_lo);
   EXPECT_LT(re, c.re_hi);
-  const SettlingResult res = settle(c.d, c.rho_p, c.mu, c.duration);
+  const SettlingResult res = settle(c.d, c.rho_p, c.mu, c.duration, c.model);
   ::testing::Test::RecordProperty("reference_mm_s", std::to_string(ref * 1e3));
   ::testing::Test::RecordProperty("simulated_mm_s", std::to_string(-res.velocity * 1e3));
   EXPECT_NEAR(-res.velocity / ref, 1.0, 0.03);
@@ -96,6 +99,10 @@ void check(const Case& c) {
 TEST(Settling, StokesRegimeSixtyMilliPascalSeconds) {
   EXPECT_NEAR(schiller_naumann_terminal(4e-4, 2200, 1000, 0.06), 1.73e-3, 0.01e-3);
   check({4e-4, 2200.0, 0.06, 0.01, 0.005, 0.02});
+}
+
+TEST(Settling, StokesRegimeThreeDModel) {
+  check({4e-4, 2200.0, 0.06, 0.01, 0.005, 0.02, FluidModel::three_d});
 }
 
 TEST(Settling, ReynoldsPointOneTwentyMilliPascalSeconds) {

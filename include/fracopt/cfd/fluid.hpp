@@ -10,7 +10,9 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "fracopt/cfd/grid.hpp"
@@ -22,6 +24,18 @@ enum class FluidModel {
   depth_averaged,  ///< Hele-Shaw–Brinkman on x–y, gap-averaged velocity, one cell across w
   three_d          ///< the paper's 3-D grid, no-slip on the fracture faces z = ±w/2
 };
+
+/// @brief The design-file spelling: "depth_averaged" or "3d".
+inline std::string_view to_string(FluidModel m) {
+  return m == FluidModel::three_d ? "3d" : "depth_averaged";
+}
+
+/// @brief Parse `numerics.fluid_model` ("none" is the sim's business); nullopt if unknown.
+inline std::optional<FluidModel> fluid_model_from_string(std::string_view name) {
+  if (name == "depth_averaged") return FluidModel::depth_averaged;
+  if (name == "3d") return FluidModel::three_d;
+  return std::nullopt;
+}
 
 /// @brief Plain construction parameters, SI units.
 struct FluidParams {
@@ -86,6 +100,9 @@ class Fluid {
   /// @brief Replace both the old and the new ε (initial state, tests): no ∂ε/∂t source.
   void reset_void_fraction(std::span<const double> void_fraction);
 
+  /// @brief Change the inlet velocity [m/s] (a rate schedule); the span stays.
+  void set_inlet_velocity(double velocity);
+
   /// @brief Advance by dt [s] with the particles' exchange fields.
   FluidStepReport step(double dt, const ExchangeFields& exchange);
 
@@ -99,6 +116,10 @@ class Fluid {
   std::vector<double> cell_pressure() const;
   /// @brief Cell dynamic pressure p − ρ g·r [Pa].
   std::span<const double> dynamic_pressure() const { return pressure_; }
+  /// @brief The implicit exchange force density the last step applied, Σ k v / V − K u, back on
+  /// the cells (component a) [N/m³]; Σ V of it equals the implicit part of
+  /// FluidStepReport::coupling_impulse / dt to round-off. For the momentum-corrected scheme.
+  std::span<const double> implicit_exchange_force(int a) const { return implicit_exchange_[a]; }
   /// @brief Current ε_l per cell.
   std::span<const double> void_fraction() const { return eps_; }
 
@@ -115,6 +136,7 @@ class Fluid {
   std::vector<double> eps_, eps_old_, pressure_;
   std::array<std::vector<double>, 3> cell_velocity_;
   std::array<std::vector<double>, 3> cell_gradient_;
+  std::array<std::vector<double>, 3> implicit_exchange_;
   std::unique_ptr<Impl> impl_;
   void update_cell_fields();
 };
