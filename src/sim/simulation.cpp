@@ -118,15 +118,24 @@ class Loop {
       fluid_->set_void_fraction(eps_);
       coupling_->particle_terms(*fluid_, arrays, terms_);
       coupling_->exchange_fields(arrays, terms_, fields_);
+      // The momentum-corrected semi-implicit scheme (docs/cfd.md): K on the fluid's diagonal
+      // keeps it stable in a packed bank; the correction from the last interval makes the
+      // fluid's cumulative exchange equal to the particles' drag impulse.
+      if (!correction_[0].empty()) fields_.force = correction_;
       fluid_->step(scene_.cfd_dt_s, fields_);
       ++result_.cfd_steps;
       coupling_->particle_terms(*fluid_, arrays, terms_);
       load_particle_terms(terms_, pa);
+      pa.reset_drag_impulse();
     } else if (scene_.fluid_role == FluidRole::kStill) {
       load_still_fluid_terms(*coupling_, *fluid_, eps_, terms_, pa);
     }
     for (std::uint64_t k = 0; k < scene_.substeps; ++k) system_.step();
     result_.dem_steps += scene_.substeps;
+    if (scene_.fluid_role == FluidRole::kSolved) {
+      coupling_->momentum_correction(*fluid_, particle_arrays(pa), view(pa.jx), view(pa.jy),
+                                     view(pa.jz), scene_.cfd_dt_s, correction_);
+    }
     return healthy();
   }
 
@@ -321,6 +330,7 @@ class Loop {
   std::vector<double> eps_;
   cfd::ParticleTerms terms_;
   cfd::ExchangeFields fields_;
+  std::array<std::vector<double>, 3> correction_;
   metrics::SettleTracker tracker_;
   std::vector<std::int64_t> ids_;
   std::vector<std::uint8_t> settled_;

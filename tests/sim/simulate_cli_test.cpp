@@ -1,0 +1,112 @@
+// End-to-end check of `fracopt simulate`: exit code, the summary JSON contract (DESIGN.md §6), the
+// results file and its sidecar.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "fracopt/io/results_reader.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& command, std::string* out = nullptr) {
+  FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return -1;
+  char buf[4096];
+  std::string text;
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) text.append(buf, n);
+  const int status = pclose(pipe);
+  if (out) *out = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class SimulateCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fracopt-simulate-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+  const std::string exe_ = FRACOPT_EXE;
+  const std::string design_ = std::string(FRACOPT_SOURCE_DIR) + "/tests/sim/data/tiny-coupled.json";
+};
+
+TEST_F(SimulateCli, WritesTheSummaryContractAndTheResultsFile) {
+  const fs::path summary = dir_ / "s.json", out = dir_ / "run.h5";
+  std::string stdout_text;
+  ASSERT_EQ(run(exe_ + " simulate " + design_ + " --quiet --out " + out.string() + " --summary " +
+                    summary.string(),
+                &stdout_text),
+            0);
+  std::ifstream in(summary);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("schema"), "fracopt.summary/1");
+  EXPECT_EQ(j.at("design"), "tiny-coupled");
+  EXPECT_EQ(j.at("status"), "ok");
+  for (const char* key : {"pore_volume_ratio", "bank", "particles", "stages", "fidelity",
+                          "wall_time_s", "steps", "diagnostics"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* key : {"left_m", "right_m", "equilibrium_height_m", "volume_m3",
+                          "particle_volume_m3", "columns_x_m", "height_m"}) {
+    EXPECT_TRUE(j.at("bank").contains(key)) << key;
+  }
+  const auto& p = j.at("particles");
+  EXPECT_GT(p.at("injected").get<int>(), 0);
+  EXPECT_EQ(j.at("fidelity").at("preset"), "screening");
+  EXPECT_GT(j.at("steps").at("dem").get<int>(), j.at("steps").at("cfd").get<int>());
+  EXPECT_GT(j.at("steps").at("cfd").get<int>(), 0);
+  // stdout carries the same summary.
+  EXPECT_EQ(nlohmann::json::parse(stdout_text), j);
+
+  // The results file echoes the design and holds the series and snapshots at 0, 0.05, 0.1 s.
+  ASSERT_TRUE(fs::exists(out));
+  EXPECT_TRUE(fs::exists(dir_ / "run.xmf"));
+  EXPECT_FALSE(fs::exists(dir_ / "run.h5.partial"));
+  fracopt::io::ResultsReader r(out);
+  EXPECT_EQ(r.read_summary().pore_volume_ratio, j.at("pore_volume_ratio").get<double>());
+  EXPECT_EQ(r.snapshot_count(), 3u);
+  EXPECT_GE(r.read_series().time_s.size(), 10u);
+  EXPECT_NE(r.read_design_json().find("tiny-coupled"), std::string::npos);
+}
+
+TEST_F(SimulateCli, BadDesignExitsTwoAndWritesNothing) {
+  const fs::path bad = dir_ / "bad.json";
+  std::ofstream(bad) << R"({"schema": "fracopt.design/1", "name": "x", "fluid": {"viscosity_mPa_s": -3}})";
+  const fs::path out = dir_ / "o.h5", summary = dir_ / "o.json";
+  EXPECT_EQ(run(exe_ + " simulate " + bad.string() + " --out " + out.string() + " --summary " +
+                summary.string()),
+            2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(summary));
+  EXPECT_FALSE(fs::exists(dir_ / "o.h5.partial"));
+}
+
+TEST_F(SimulateCli, UnstableRunExitsThreeWithAFailedSummary) {
+  std::ifstream in(design_);
+  auto d = nlohmann::json::parse(in);
+  d["numerics"]["dem_dt_s"] = 5e-5;  // far above the Hertz contact time
+  const fs::path unstable = dir_ / "unstable.json", summary = dir_ / "u.json", out = dir_ / "u.h5";
+  std::ofstream(unstable) << d.dump();
+  EXPECT_EQ(run(exe_ + " simulate " + unstable.string() + " --quiet --summary " +
+                summary.string() + " --out " + out.string()),
+            3);
+  std::ifstream sin(summary);
+  const auto j = nlohmann::json::parse(sin);
+  EXPECT_EQ(j.at("status"), "failed");
+  bool named = false;
+  for (const auto& msg : j.at("diagnostics")) named = named || msg.get<std::string>().find("failed:") == 0;
+  EXPECT_TRUE(named) << j.at("diagnostics").dump();
+  EXPECT_TRUE(fs::exists(out)) << "what a failed run wrote is kept";
+}
+
+}  // namespace
