@@ -4,6 +4,12 @@ target_compile_options(fracopt_options INTERFACE -Wall -Wextra -Wpedantic)
 target_compile_definitions(fracopt_options INTERFACE JSON_DIAGNOSTICS=1
                            FRACOPT_VERSION="${PROJECT_VERSION}")
 target_include_directories(fracopt_options INTERFACE ${PROJECT_SOURCE_DIR}/include)
+# GCC 12 false positives: -Warray-bounds inside std::map as nlohmann-json (JSON_DIAGNOSTICS) uses
+# it, and -Wmaybe-uninitialized inside Eigen's AVX-512 kernels under -march=native (GCC bugs
+# 104475 / 105593 family). Both fire in library headers, never in our code; clang stays clean.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(fracopt_options INTERFACE -Wno-array-bounds -Wno-maybe-uninitialized)
+endif()
 if(FRACOPT_NATIVE)
   target_compile_options(fracopt_options INTERFACE -march=native)
 endif()
