@@ -1,0 +1,2 @@
+add_executable(bench_optimize bench_optimize.cpp)
+target_link_libraries(bench_optimize PRIVATE fracopt_options fracopt_optimize)

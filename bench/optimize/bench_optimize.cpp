@@ -1,0 +1,111 @@
+// Evaluations to 1 % of the optimum, per algorithm and analytic test function, median over
+// seeds: the table of docs/optimization.md. An algorithm "reaches" 1 % at the first screening
+// evaluation from which the point it would report keeps a true (noise-free) value >= 0.99 of
+// the maximum until the end of its budget. Usage: bench_optimize [seeds] [nlopt_budget]
+// [surrogate_budget] [initial_points, 0 = auto] [one algorithm]. Prints a Markdown table.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "fracopt/optimize/optimizer.hpp"
+#include "fracopt/optimize/test_functions.hpp"
+
+namespace fo = fracopt::optimize;
+namespace ft = fracopt::optimize::testing;
+
+namespace {
+
+// -1: not reached within the budget.
+int evaluations_to_one_percent(const ft::TestFunction& f, const fo::RunSummary& s) {
+  int reached = -1;
+  for (const auto& t : s.trace) {
+    if (f.true_value(t.x) >= 0.99 * f.optimum_value) {
+      if (reached < 0) reached = t.evaluations;
+    } else {
+      reached = -1;
+    }
+  }
+  return reached;
+}
+
+std::string median_cell(std::vector<int> v, int budget) {
+  // Unreached runs sort last, as "more than the budget".
+  for (int& x : v)
+    if (x < 0) x = budget + 1;
+  std::sort(v.begin(), v.end());
+  const int m = v[v.size() / 2];
+  const auto reached = std::count_if(v.begin(), v.end(), [budget](int x) { return x <= budget; });
+  char buf[64];
+  if (m > budget)
+    std::snprintf(buf, sizeof buf, "> %d (%ld/%zu)", budget, static_cast<long>(reached), v.size());
+  else
+    std::snprintf(buf, sizeof buf, "%d (%ld/%zu)", m, static_cast<long>(reached), v.size());
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
+  const int nlopt_budget = argc > 2 ? std::atoi(argv[2]) : 3000;
+  const int surrogate_budget = argc > 3 ? std::atoi(argv[3]) : 100;
+  const int initial_points = argc > 4 ? std::atoi(argv[4]) : 0;
+  const std::string only = argc > 5 ? argv[5] : "";  // run one algorithm
+  const std::vector<fo::Algorithm> algorithms = {
+      fo::Algorithm::gn_direct_l, fo::Algorithm::gn_crs2_lm, fo::Algorithm::gn_isres,
+      fo::Algorithm::g_mlsl_lds,  fo::Algorithm::ln_bobyqa,  fo::Algorithm::ln_cobyla,
+      fo::Algorithm::ln_sbplx,    fo::Algorithm::surrogate};
+  const std::vector<ft::TestFunctionKind> kinds = {
+      ft::TestFunctionKind::smooth, ft::TestFunctionKind::multimodal, ft::TestFunctionKind::noisy};
+
+  std::printf("| algorithm | smooth | multimodal | noisy (sigma 0.02) | wall s / run |\n");
+  std::printf("|---|---|---|---|---|\n");
+  for (auto a : algorithms) {
+    if (!only.empty() && fo::to_string(a) != only) continue;
+    const int budget = a == fo::Algorithm::surrogate ? surrogate_budget : nlopt_budget;
+    std::string row = "| ";
+    row.append(fo::to_string(a)).append(" |");
+    double wall = 0;
+    int runs = 0;
+    for (auto k : kinds) {
+      const auto f = ft::make_test_function(k);
+      std::vector<int> n;
+      for (int seed = 1; seed <= seeds; ++seed) {
+        fo::OptimizerOptions o;
+        o.algorithm = a;
+        o.max_evaluations = budget;
+        o.ladder = {"bench"};
+        o.confirm_candidates = 1;
+        o.confirm_replicas = 1;
+        o.xtol_rel = 1e-8;
+        o.seed = static_cast<std::uint64_t>(seed);
+        o.initial_points = initial_points;
+        // Local algorithms start from a seeded point, so seeds differ for them too.
+        if (fo::is_local(a)) {
+          o.initial_point.clear();
+          for (std::size_t i = 0; i < f.variables.size(); ++i) {
+            const double u = 0.2 + 0.6 * ((seed * (i + 3) * 7919) % 101) / 100.0;
+            o.initial_point.push_back(f.variables[i].lo +
+                                      u * (f.variables[i].hi - f.variables[i].lo));
+          }
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto s = fo::Optimizer(f.variables, o).run(ft::make_evaluator(f));
+        wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ++runs;
+        n.push_back(evaluations_to_one_percent(f, s));
+      }
+      row.append(" ").append(median_cell(n, budget)).append(" |");
+    }
+    std::printf("%s %.3f |\n", row.c_str(), wall / runs);
+    std::fflush(stdout);
+  }
+  std::printf(
+      "\nmedian evaluations to 1 %% of the optimum over %d seeds (runs reaching it / runs); "
+      "budgets: NLopt %d, surrogate %d\n",
+      seeds, nlopt_budget, surrogate_budget);
+  return 0;
+}

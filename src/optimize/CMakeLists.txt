@@ -1,0 +1,14 @@
+fracopt_module(optimize
+  SOURCES
+    algorithm.cpp
+    evaluation_session.cpp
+    gaussian_process.cpp
+    latin_hypercube.cpp
+    nlopt_search.cpp
+    optimizer.cpp
+    options.cpp
+    run_summary.cpp
+    surrogate_search.cpp
+    test_functions.cpp
+    variable.cpp
+  DEPS fracopt_io NLopt::nlopt Eigen3::Eigen nlohmann_json::nlohmann_json)

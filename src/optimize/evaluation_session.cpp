@@ -1,0 +1,248 @@
+// GCC 12 -O3 reports a false -Warray-bounds inside libstdc++'s red-black tree for nlohmann::json
+// objects (GCC PR 107138); it must be silenced before the first include to reach that header.
+#pragma GCC diagnostic ignored "-Warray-bounds"
+
+#include "evaluation_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include <nlopt.hpp>
+
+#include "fracopt/design/errors.hpp"
+
+namespace fracopt::optimize::detail {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+nlohmann::json journal_header(const std::vector<Variable>& vars, const OptimizerOptions& o) {
+  nlohmann::json v = nlohmann::json::array();
+  for (const auto& var : vars) v.push_back({{"name", var.name}, {"lo", var.lo}, {"hi", var.hi}});
+  return {{"variables", v},
+          {"algorithm", to_string(resolve_algorithm(o))},
+          {"seed", o.seed},
+          {"ladder", o.ladder},
+          {"screen_replicas", o.screen_replicas},
+          {"common_random_numbers", o.common_random_numbers}};
+}
+
+}  // namespace
+
+EvaluationSession::EvaluationSession(const std::vector<Variable>& variables,
+                                     const OptimizerOptions& options, const Evaluator& evaluate,
+                                     const RunFiles& files,
+                                     const std::function<void(const Progress&)>& progress)
+    : variables_(variables), options_(options), evaluate_(evaluate), progress_(progress) {
+  if (files.journal_path.empty()) return;
+  const bool exists = std::filesystem::exists(files.journal_path);
+  if (files.resume && exists) {
+    io::JournalContents j = io::read_journal(files.journal_path);
+    std::vector<std::string> names;
+    for (const auto& v : j.header.value("variables", nlohmann::json::array()))
+      names.push_back(v.value("name", ""));
+    std::vector<std::string> ours;
+    for (const auto& v : variables_) ours.push_back(v.name);
+    if (names != ours)
+      throw InputError(files.journal_path + ": the journal's variables (" +
+                       nlohmann::json(names).dump() + ") are not this run's (" +
+                       nlohmann::json(ours).dump() + ")");
+    for (auto& r : j.records) {
+      if (r.x.size() != variables_.size())
+        throw InputError(files.journal_path + ": record " + std::to_string(r.index) + " has " +
+                         std::to_string(r.x.size()) + " variables");
+      next_index_ = std::max(next_index_, r.index + 1);
+      Key k{r.x, r.fidelity, r.seed};
+      journal_cache_.emplace(std::move(k), std::move(r));
+    }
+    journal_ = io::JournalWriter::append_to(files.journal_path);
+  } else {
+    // A fresh run never silently destroys a journal a forgotten --resume could have used.
+    if (exists) std::filesystem::rename(files.journal_path, files.journal_path + ".old");
+    journal_ = io::JournalWriter::create(files.journal_path, journal_header(variables_, options_));
+  }
+}
+
+std::vector<double> EvaluationSession::to_model(const std::vector<double>& u) const {
+  std::vector<double> x(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const double c = std::clamp(u[i], 0.0, 1.0);
+    x[i] = variables_[i].lo + c * (variables_[i].hi - variables_[i].lo);
+  }
+  return x;
+}
+
+std::vector<double> EvaluationSession::to_unit(const std::vector<double>& x) const {
+  std::vector<double> u(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    u[i] = (x[i] - variables_[i].lo) / (variables_[i].hi - variables_[i].lo);
+  return u;
+}
+
+std::vector<std::uint64_t> EvaluationSession::seeds(const std::vector<double>& x, int replicas,
+                                                    std::uint64_t offset) const {
+  std::uint64_t base = options_.seed + offset;
+  if (!options_.common_random_numbers) {
+    std::uint64_t h = options_.seed;
+    for (double v : x) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &v, sizeof bits);
+      h = splitmix64(h ^ bits);
+    }
+    base = h + offset;
+  }
+  std::vector<std::uint64_t> s(replicas);
+  for (int r = 0; r < replicas; ++r) s[r] = base + static_cast<std::uint64_t>(r);
+  return s;
+}
+
+double EvaluationSession::penalty() const {
+  if (!any_ok_) return options_.failure_value;
+  return std::min(options_.failure_value,
+                  worst_ok_ - options_.failure_margin * (best_ok_ - worst_ok_));
+}
+
+const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<double>& x,
+                                                            const std::string& fidelity,
+                                                            std::uint64_t seed,
+                                                            const std::string& phase) {
+  Key key{x, fidelity, seed};
+  if (auto it = used_.find(key); it != used_.end()) {
+    ++hits_;
+    return *it->second;
+  }
+  std::unique_ptr<io::EvaluationRecord> rec;
+  if (auto it = journal_cache_.find(key); it != journal_cache_.end()) {
+    rec = std::make_unique<io::EvaluationRecord>(std::move(it->second));
+    journal_cache_.erase(it);
+    ++replayed_;
+  } else {
+    rec = std::make_unique<io::EvaluationRecord>();
+    rec->index = next_index_++;
+    rec->phase = phase;
+    rec->x = x;
+    rec->fidelity = fidelity;
+    rec->seed = seed;
+    EvaluationResult res;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      res = evaluate_(EvaluationRequest{x, fidelity, seed});
+    } catch (const StopRun&) {
+      throw;
+    } catch (const nlopt::forced_stop&) {
+      throw StopRun("the evaluator forced a stop");
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      res.status = EvaluationResult::Status::failed;
+      res.diagnostic = std::string("evaluator threw: ") + e.what();
+    } catch (...) {
+      res.status = EvaluationResult::Status::failed;
+      res.diagnostic = "evaluator threw a non-standard exception";
+    }
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rec->wall_time_s = res.wall_time_s > 0 ? res.wall_time_s : elapsed;
+    rec->ok = res.status == EvaluationResult::Status::ok;
+    if (rec->ok && (!std::isfinite(res.pore_volume_ratio) || !std::isfinite(res.placed_fraction))) {
+      rec->ok = false;
+      res.diagnostic = "non-finite result: pore_volume_ratio " +
+                       std::to_string(res.pore_volume_ratio) + ", placed_fraction " +
+                       std::to_string(res.placed_fraction) +
+                       (res.diagnostic.empty() ? "" : "; " + res.diagnostic);
+    }
+    rec->pore_volume_ratio = res.pore_volume_ratio;
+    rec->placed_fraction = res.placed_fraction;
+    rec->diagnostic = res.diagnostic;
+    rec->summary_json = res.summary_json;
+    rec->objective = rec->ok ? res.pore_volume_ratio : penalty();
+    if (journal_) journal_->append(*rec);
+    ++new_;
+  }
+  if (!rec->ok) ++failed_;
+  if (rec->ok) {
+    if (!any_ok_) worst_ok_ = best_ok_ = rec->objective;
+    worst_ok_ = std::min(worst_ok_, rec->objective);
+    best_ok_ = std::max(best_ok_, rec->objective);
+    any_ok_ = true;
+  }
+  const io::EvaluationRecord* ptr = rec.get();
+  used_.emplace(std::move(key), std::move(rec));
+  order_.push_back(ptr);
+  if (progress_) {
+    Progress p{phase, static_cast<int>(order_.size()), options_.max_evaluations, best_value_, ptr};
+    progress_(p);
+  }
+  return *ptr;
+}
+
+PointValue EvaluationSession::summarise(std::vector<const io::EvaluationRecord*> recs) const {
+  PointValue v;
+  for (const auto* r : recs) {
+    v.objective += r->objective;
+    v.placed_fraction += r->ok ? r->placed_fraction : 0.0;
+  }
+  v.objective /= static_cast<double>(recs.size());
+  v.placed_fraction /= static_cast<double>(recs.size());
+  v.feasible =
+      !constrained() || v.placed_fraction >= options_.min_placed_fraction - options_.constraint_tol;
+  v.replicas = std::move(recs);
+  return v;
+}
+
+PointValue EvaluationSession::screen(const std::vector<double>& u) {
+  const std::vector<double> x = to_model(u);
+  const std::string& fid = options_.ladder.front();
+  const auto s = seeds(x, options_.screen_replicas, 0);
+  int need = 0;
+  for (auto seed : s)
+    if (!used_.count(Key{x, fid, seed})) ++need;
+  if (screen_used_ + need > options_.max_evaluations) throw BudgetReached{};
+  std::vector<const io::EvaluationRecord*> recs;
+  for (auto seed : s) recs.push_back(&evaluate_one(x, fid, seed, "screen"));
+  screen_used_ += need;
+  PointValue v = summarise(std::move(recs));
+  if (need > 0 && !screened_index_.count(x)) {
+    screened_index_.emplace(x, screened_.size());
+    screened_.push_back({to_unit(x), v});
+    if (v.feasible && (best_x_.empty() || v.objective > best_value_)) {
+      best_x_ = x;
+      best_value_ = v.objective;
+    }
+  }
+  return v;
+}
+
+PointValue EvaluationSession::confirm(const std::vector<double>& x, const std::string& fidelity,
+                                      const std::vector<std::uint64_t>& s) {
+  std::vector<const io::EvaluationRecord*> recs;
+  for (auto seed : s) recs.push_back(&evaluate_one(x, fidelity, seed, "confirm"));
+  return summarise(std::move(recs));
+}
+
+void EvaluationSession::push_trace(const std::vector<double>& x_model) {
+  trace_.push_back({screen_used_, x_model});
+}
+
+void EvaluationSession::fill_counts(RunSummary* s) const {
+  s->evaluations_new = new_;
+  s->evaluations_from_journal = replayed_;
+  s->evaluations_failed = failed_;
+  s->cache_hits = hits_;
+}
+
+std::vector<io::EvaluationRecord> EvaluationSession::records() const {
+  std::vector<io::EvaluationRecord> out;
+  out.reserve(order_.size());
+  for (const auto* r : order_) out.push_back(*r);
+  return out;
+}
+
+}  // namespace fracopt::optimize::detail

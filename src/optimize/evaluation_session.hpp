@@ -1,0 +1,104 @@
+#pragma once
+// The bookkeeping every search shares: seeds, the (x, fidelity, seed) cache fed by the journal,
+// the screening budget, the failure penalty, the journal and the incumbent trace.
+
+#include <chrono>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fracopt/io/journal_file.hpp"
+#include "fracopt/optimize/evaluation.hpp"
+#include "fracopt/optimize/optimizer.hpp"
+
+namespace fracopt::optimize::detail {
+
+/// Thrown inside the search when the next point would exceed the screening budget.
+struct BudgetReached {};
+
+/// Mean of a point's replicas as the search sees it.
+struct PointValue {
+  double objective = 0.0;        // mean objective (penalised where failed)
+  double placed_fraction = 0.0;  // mean placed fraction (0 where failed)
+  bool feasible = true;
+  std::vector<const io::EvaluationRecord*> replicas;
+};
+
+class EvaluationSession {
+ public:
+  EvaluationSession(const std::vector<Variable>& variables, const OptimizerOptions& options,
+                    const Evaluator& evaluate, const RunFiles& files,
+                    const std::function<void(const Progress&)>& progress);
+
+  int dimension() const { return static_cast<int>(variables_.size()); }
+  std::vector<double> to_model(const std::vector<double>& u) const;
+  std::vector<double> to_unit(const std::vector<double>& x) const;
+
+  /// Seeds of a point's replicas (common random numbers or point-dependent).
+  std::vector<std::uint64_t> seeds(const std::vector<double>& x, int replicas,
+                                   std::uint64_t offset) const;
+
+  /// Evaluate a point (normalised u) with the screening fidelity and replicas; throws
+  /// BudgetReached when its new evaluations would pass the budget.
+  PointValue screen(const std::vector<double>& u);
+  /// Evaluate model-unit x at `fidelity` with the given seeds (no budget).
+  PointValue confirm(const std::vector<double>& x, const std::string& fidelity,
+                     const std::vector<std::uint64_t>& seeds);
+
+  int screen_evaluations() const { return screen_used_; }
+  bool constrained() const { return options_.min_placed_fraction > 0; }
+
+  /// Incumbent bookkeeping for the trace: the search calls this after each screened point.
+  void push_trace(const std::vector<double>& x_model);
+  /// Best feasible screened point by observed objective (NLopt's incumbent).
+  const std::vector<double>& best_screen_x() const { return best_x_; }
+  double best_screen_value() const { return best_value_; }
+  bool has_best() const { return !best_x_.empty(); }
+
+  /// Every distinct screened point, in order, with its value.
+  struct Screened {
+    std::vector<double> u;
+    PointValue value;
+  };
+  const std::vector<Screened>& screened() const { return screened_; }
+
+  void fill_counts(RunSummary* s) const;
+  std::vector<io::EvaluationRecord> records() const;
+  std::vector<TracePoint> take_trace() { return std::move(trace_); }
+
+  /// The first exception that must end the run (StopRun, InputError, journal I/O), if any.
+  std::exception_ptr fatal;
+
+ private:
+  const io::EvaluationRecord& evaluate_one(const std::vector<double>& x,
+                                           const std::string& fidelity, std::uint64_t seed,
+                                           const std::string& phase);
+  double penalty() const;
+  PointValue summarise(std::vector<const io::EvaluationRecord*> recs) const;
+
+  using Key = std::tuple<std::vector<double>, std::string, std::uint64_t>;
+  const std::vector<Variable>& variables_;
+  const OptimizerOptions& options_;
+  const Evaluator& evaluate_;
+  const std::function<void(const Progress&)>& progress_;
+  std::map<Key, io::EvaluationRecord> journal_cache_;          // from the journal, not yet used
+  std::map<Key, std::unique_ptr<io::EvaluationRecord>> used_;  // this run's evaluations
+  std::vector<const io::EvaluationRecord*> order_;
+  std::optional<io::JournalWriter> journal_;
+  std::map<std::vector<double>, std::size_t> screened_index_;
+  std::vector<Screened> screened_;
+  int screen_used_ = 0;
+  std::uint64_t new_ = 0, replayed_ = 0, failed_ = 0, hits_ = 0, next_index_ = 0;
+  double worst_ok_ = 0.0, best_ok_ = 0.0;
+  bool any_ok_ = false;
+  std::vector<double> best_x_;
+  double best_value_ = 0.0;
+  std::vector<TracePoint> trace_;
+};
+
+}  // namespace fracopt::optimize::detail

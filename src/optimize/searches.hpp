@@ -1,0 +1,31 @@
+#pragma once
+// The two search phases: NLopt's algorithms and the Gaussian-process surrogate. Both screen
+// through an EvaluationSession and hand back candidates for confirmation, best first.
+
+#include <string>
+#include <vector>
+
+#include "evaluation_session.hpp"
+
+namespace fracopt::optimize::detail {
+
+struct Candidate {
+  std::vector<double> u;  // normalised
+  double value = 0.0;     // observed (NLopt) or posterior-mean (surrogate) objective
+  bool feasible = true;
+};
+
+struct SearchOutcome {
+  std::string termination;
+  std::string nlopt_result;
+  std::vector<Candidate> ranking;  // best first, feasible before infeasible
+};
+
+SearchOutcome run_nlopt_search(EvaluationSession& session, Algorithm algorithm,
+                               const OptimizerOptions& options);
+SearchOutcome run_surrogate_search(EvaluationSession& session, const OptimizerOptions& options);
+
+/// Observed ranking of the screened points: feasible first, then by objective, descending.
+std::vector<Candidate> observed_ranking(const EvaluationSession& session);
+
+}  // namespace fracopt::optimize::detail

@@ -1,0 +1,193 @@
+// GCC 12 with -march=native (AVX-512) reports a false -Wmaybe-uninitialized inside Eigen's
+// packet intrinsics (Eigen issue 2556); silenced before the first include to reach them.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <nlopt.hpp>
+
+#include "fracopt/optimize/gaussian_process.hpp"
+#include "fracopt/optimize/latin_hypercube.hpp"
+
+#include "searches.hpp"
+
+namespace fracopt::optimize::detail {
+namespace {
+
+// Points closer than this (normalised, per the box diagonal) are one point to the GP: proposing
+// one again would waste an evaluation on a cache hit, so the next-best acquisition is taken.
+constexpr double kDuplicateDistance = 1e-3;
+
+struct Models {
+  GaussianProcess objective;
+  GaussianProcess placed;
+  bool constrained = false;
+  double min_placed = 0.0;
+  double y_std = 1.0;
+};
+
+double probability_feasible(const Models& m, const Eigen::VectorXd& u) {
+  if (!m.constrained) return 1.0;
+  const GpPrediction p = m.placed.predict(u);
+  if (p.std_dev <= 0) return p.mean >= m.min_placed ? 1.0 : 0.0;
+  return 0.5 * std::erfc(-(p.mean - m.min_placed) / (p.std_dev * std::numbers::sqrt2));
+}
+
+struct AcquisitionData {
+  const Models* models;
+  double best;
+  double xi;
+};
+
+double acquisition(const std::vector<double>& u, std::vector<double>&, void* data) {
+  const auto* a = static_cast<const AcquisitionData*>(data);
+  const Eigen::Map<const Eigen::VectorXd> v(u.data(), u.size());
+  const GpPrediction p = a->models->objective.predict(v);
+  return expected_improvement(p, a->best, a->xi) * probability_feasible(*a->models, v);
+}
+
+double min_distance(const std::vector<double>& u, const EvaluationSession& s) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : s.screened()) {
+    double d2 = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) d2 += (u[i] - p.u[i]) * (u[i] - p.u[i]);
+    best = std::min(best, std::sqrt(d2));
+  }
+  return best;
+}
+
+// Fit both models to every screened point (failed ones carry their penalty, which steers the
+// acquisition away from where the evaluator breaks).
+void fit(Models& m, const EvaluationSession& s, const OptimizerOptions& o) {
+  const auto& pts = s.screened();
+  const int n = static_cast<int>(pts.size()), d = s.dimension();
+  Eigen::MatrixXd x(n, d);
+  Eigen::VectorXd y(n), c(n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < d; ++j) x(i, j) = pts[i].u[j];
+    y[i] = pts[i].value.objective;
+    c[i] = pts[i].value.placed_fraction;
+  }
+  m.objective.fit(x, y, o.kernel);
+  m.constrained = s.constrained();
+  m.min_placed = o.min_placed_fraction;
+  if (m.constrained) m.placed.fit(x, c, o.kernel);
+  const double mean = y.mean();
+  m.y_std = std::sqrt((y.array() - mean).square().mean());
+  if (!(m.y_std > 0)) m.y_std = 1.0;
+}
+
+// Posterior-mean ranking of the screened points: the noise-aware incumbent. A point counts as
+// feasible when its observed mean placed fraction meets the constraint.
+std::vector<Candidate> model_ranking(const Models& m, const EvaluationSession& s) {
+  std::vector<Candidate> out;
+  for (const auto& p : s.screened()) {
+    const Eigen::Map<const Eigen::VectorXd> v(p.u.data(), p.u.size());
+    out.push_back({p.u, m.objective.predict(v).mean, p.value.feasible});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.feasible != b.feasible) return a.feasible;
+    return a.value > b.value;
+  });
+  return out;
+}
+
+std::vector<double> propose(const Models& m, double best, const EvaluationSession& s,
+                            const OptimizerOptions& o, int iteration) {
+  const int d = s.dimension();
+  AcquisitionData data{&m, best, o.ei_xi * m.y_std};
+  std::vector<double> u(d, 0.5);
+  double f = 0;
+  {
+    nlopt::opt global(nlopt::GN_DIRECT_L, d);
+    global.set_lower_bounds(std::vector<double>(d, 0.0));
+    global.set_upper_bounds(std::vector<double>(d, 1.0));
+    global.set_max_objective(acquisition, &data);
+    global.set_maxeval(o.acquisition_evaluations);
+    try {
+      global.optimize(u, f);
+    } catch (const std::exception&) {
+      // DIRECT-L's best-so-far stays in u; a failed polish is no reason to stop the run.
+    }
+  }
+  {
+    nlopt::opt polish(nlopt::LN_BOBYQA, d);
+    polish.set_lower_bounds(std::vector<double>(d, 0.0));
+    polish.set_upper_bounds(std::vector<double>(d, 1.0));
+    polish.set_max_objective(acquisition, &data);
+    polish.set_maxeval(40 * d);
+    polish.set_xtol_rel(1e-6);
+    polish.set_initial_step(0.02);
+    std::vector<double> v = u;
+    double g = f;
+    try {
+      polish.optimize(v, g);
+      if (g >= f) u = v;
+    } catch (const std::exception&) {
+    }
+  }
+  if (min_distance(u, s) >= kDuplicateDistance) return u;
+  // The acquisition's peak sits on an evaluated point (EI ~ 0 everywhere): take the best of a
+  // seeded Latin hypercube away from the evaluated points instead.
+  const auto cands = latin_hypercube(256, d, o.seed + 7919u * static_cast<unsigned>(iteration));
+  double best_a = -1;
+  std::vector<double> pick = cands.front();
+  for (const auto& c : cands) {
+    if (min_distance(c, s) < kDuplicateDistance) continue;
+    std::vector<double> unused;
+    const double a = acquisition(c, unused, &data);
+    if (a > best_a) best_a = a, pick = c;
+  }
+  return pick;
+}
+
+}  // namespace
+
+SearchOutcome run_surrogate_search(EvaluationSession& s, const OptimizerOptions& o) {
+  const int d = s.dimension();
+  const int per_point = o.screen_replicas;
+  const int n0 =
+      o.initial_points > 0
+          ? o.initial_points
+          : std::max(2, std::min(std::max(2 * d + 2, 8), o.max_evaluations / (2 * per_point)));
+  SearchOutcome out;
+  out.nlopt_result = "n/a (surrogate; NLopt maximises the acquisition)";
+  out.termination = "evaluation budget reached (" + std::to_string(o.max_evaluations) + ")";
+  bool budget = false;
+  for (const auto& u : latin_hypercube(n0, d, o.seed)) {
+    try {
+      s.screen(u);
+    } catch (const BudgetReached&) {
+      budget = true;
+      break;
+    }
+    s.push_trace(s.has_best() ? s.best_screen_x() : s.to_model(u));
+  }
+  Models m;
+  if (s.screened().size() < 2) {
+    out.ranking = observed_ranking(s);
+    return out;
+  }
+  fit(m, s, o);
+  for (int it = 0; !budget; ++it) {
+    const auto ranking = model_ranking(m, s);
+    const double best = ranking.front().value;
+    if (it > 0) s.push_trace(s.to_model(ranking.front().u));
+    const std::vector<double> u = propose(m, best, s, o, it);
+    try {
+      s.screen(u);
+    } catch (const BudgetReached&) {
+      budget = true;
+      break;
+    }
+    fit(m, s, o);
+  }
+  out.ranking = model_ranking(m, s);
+  s.push_trace(s.to_model(out.ranking.front().u));
+  return out;
+}
+
+}  // namespace fracopt::optimize::detail

@@ -1,0 +1,151 @@
+// Every algorithm against the analytic functions of test_functions.hpp, NLopt-test-suite style:
+// the confirmed optimum's true value must be within 1 % of the known maximum (1.0) within the
+// stated budget. Budgets are the measured need (bench/optimize) with margin.
+#include <gtest/gtest.h>
+
+#include "fracopt/optimize/optimizer.hpp"
+#include "fracopt/optimize/test_functions.hpp"
+
+namespace fo = fracopt::optimize;
+namespace ft = fracopt::optimize::testing;
+
+namespace {
+
+struct Case {
+  fo::Algorithm algorithm;
+  int budget;
+};
+
+fo::OptimizerOptions options_for(fo::Algorithm a, int budget) {
+  fo::OptimizerOptions o;
+  o.algorithm = a;
+  o.max_evaluations = budget;
+  o.ladder = {"analytic"};
+  o.confirm_candidates = 1;
+  o.confirm_replicas = 1;
+  o.xtol_rel = 1e-6;
+  return o;
+}
+
+fo::RunSummary run(const ft::TestFunction& f, const fo::OptimizerOptions& o) {
+  fo::Optimizer opt(f.variables, o);
+  return opt.run(ft::make_evaluator(f));
+}
+
+void expect_within_one_percent(const ft::TestFunction& f, const fo::RunSummary& s, double target,
+                               int budget) {
+  ASSERT_TRUE(s.completed) << s.termination;
+  ASSERT_EQ(s.best_x.size(), 4u);
+  EXPECT_GE(f.true_value(s.best_x), 0.99 * target)
+      << s.algorithm << " on " << f.name << ": " << s.brief_report();
+  EXPECT_LE(static_cast<int>(s.evaluations_new), budget + 1);  // + the confirmation
+}
+
+}  // namespace
+
+class Smooth : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Smooth, ReachesOnePercentOfTheMaximum) {
+  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
+  const auto s = run(f, options_for(GetParam().algorithm, GetParam().budget));
+  expect_within_one_percent(f, s, f.optimum_value, GetParam().budget);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllAlgorithms, Smooth,
+    ::testing::Values(Case{fo::Algorithm::gn_direct_l, 300}, Case{fo::Algorithm::gn_crs2_lm, 600},
+                      Case{fo::Algorithm::gn_isres, 2000}, Case{fo::Algorithm::g_mlsl_lds, 600},
+                      Case{fo::Algorithm::ln_bobyqa, 100}, Case{fo::Algorithm::ln_cobyla, 200},
+                      Case{fo::Algorithm::ln_sbplx, 300}, Case{fo::Algorithm::surrogate, 30}),
+    [](const auto& info) { return fo::to_string(info.param.algorithm); });
+
+// Local algorithms are not expected to escape the basin they start in: only the global ones and
+// the surrogate are held to the multimodal function.
+class Multimodal : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Multimodal, FindsTheGlobalMaximum) {
+  const auto f = ft::make_test_function(ft::TestFunctionKind::multimodal);
+  const auto s = run(f, options_for(GetParam().algorithm, GetParam().budget));
+  expect_within_one_percent(f, s, f.optimum_value, GetParam().budget);
+}
+
+INSTANTIATE_TEST_SUITE_P(GlobalAlgorithms, Multimodal,
+                         ::testing::Values(Case{fo::Algorithm::gn_direct_l, 600},
+                                           Case{fo::Algorithm::gn_crs2_lm, 1500},
+                                           Case{fo::Algorithm::gn_isres, 20000},
+                                           Case{fo::Algorithm::g_mlsl_lds, 1500},
+                                           Case{fo::Algorithm::surrogate, 60}),
+                         [](const auto& info) { return fo::to_string(info.param.algorithm); });
+
+TEST(Multimodal, LocalAlgorithmFromTheCentreStopsAtALocalMaximum) {
+  // The test can fail: it pins that the multimodal function really has a trap at the centre.
+  const auto f = ft::make_test_function(ft::TestFunctionKind::multimodal);
+  const auto s = run(f, options_for(fo::Algorithm::ln_bobyqa, 300));
+  ASSERT_TRUE(s.completed);
+  EXPECT_LT(f.true_value(s.best_x), 0.98);
+}
+
+TEST(Noisy, SurrogateWithConfirmationReachesOnePercent) {
+  const auto f = ft::make_test_function(ft::TestFunctionKind::noisy);
+  auto o = options_for(fo::Algorithm::surrogate, 40);
+  o.ladder = {"screening", "standard"};
+  o.confirm_candidates = 3;
+  o.confirm_replicas = 4;
+  o.common_random_numbers = false;
+  const auto s = run(f, o);
+  expect_within_one_percent(f, s, f.optimum_value, 40 + 12);
+  EXPECT_EQ(s.best_fidelity, "standard");
+  EXPECT_EQ(s.best_replicas, 4);
+  // The spread of four replicas of sigma = 0.02 noise: the sample std-dev is positive and of
+  // that order (chi distribution with 3 dof: 0.02 * [0.2, 1.9] covers > 99 %).
+  EXPECT_GT(s.best_std_dev, 0.02 * 0.2);
+  EXPECT_LT(s.best_std_dev, 0.02 * 1.9);
+}
+
+class Constrained : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Constrained, RespectsMinPlacedFraction) {
+  // placed = 1 - u_0 >= 0.5 cuts off the unconstrained maximum at u_0 = 0.62.
+  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
+  auto o = options_for(GetParam().algorithm, GetParam().budget);
+  o.min_placed_fraction = 0.5;
+  const auto s = run(f, o);
+  const double target = f.constrained_optimum_value(0.5);
+  ASSERT_LT(target, 0.99);
+  expect_within_one_percent(f, s, target, GetParam().budget);
+  EXPECT_TRUE(s.best_feasible);
+  EXPECT_GE(f.placed_fraction(s.best_x), 0.5 - 1e-3);
+  if (!fo::supports_constraints(GetParam().algorithm)) {
+    EXPECT_NE(s.nlopt_result.find("AUGLAG"), std::string::npos) << s.nlopt_result;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(NativeAndAuglag, Constrained,
+                         ::testing::Values(Case{fo::Algorithm::ln_cobyla, 300},
+                                           Case{fo::Algorithm::gn_isres, 3000},
+                                           Case{fo::Algorithm::ln_bobyqa, 600},
+                                           Case{fo::Algorithm::gn_direct_l, 2000},
+                                           Case{fo::Algorithm::surrogate, 40}),
+                         [](const auto& info) { return fo::to_string(info.param.algorithm); });
+
+TEST(Cache, RepeatedRequestsAreServedFromTheCache) {
+  // A one-level ladder confirms at the screening fidelity: replica 0 of the confirmation is the
+  // screening evaluation itself and must not run again.
+  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
+  int calls = 0;
+  auto eval = ft::make_evaluator(f);
+  auto counting = [&](const fo::EvaluationRequest& r) {
+    ++calls;
+    return eval(r);
+  };
+  auto o = options_for(fo::Algorithm::ln_bobyqa, 50);
+  o.confirm_replicas = 3;
+  o.confirm_candidates = 2;
+  const auto s = fo::Optimizer(f.variables, o).run(counting);
+  ASSERT_TRUE(s.completed);
+  EXPECT_EQ(static_cast<std::uint64_t>(calls), s.evaluations_new);
+  EXPECT_EQ(s.evaluations_new, s.records.size());
+  EXPECT_GE(s.cache_hits, 2u);
+  // Screening used at most the budget; each candidate added two new seeds.
+  EXPECT_LE(calls, 50 + 2 * 2);
+}
