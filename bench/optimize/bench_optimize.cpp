@@ -2,7 +2,8 @@
 // seeds: the table of docs/optimization.md. An algorithm "reaches" 1 % at the first screening
 // evaluation from which the point it would report keeps a true (noise-free) value >= 0.99 of
 // the maximum until the end of its budget. Usage: bench_optimize [seeds] [nlopt_budget]
-// [surrogate_budget] [initial_points, 0 = auto] [one algorithm]. Prints a Markdown table.
+// [surrogate_budget] [initial_points, 0 = auto] [one algorithm] [ei_xi]. Prints a Markdown
+// table.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
   const int surrogate_budget = argc > 3 ? std::atoi(argv[3]) : 100;
   const int initial_points = argc > 4 ? std::atoi(argv[4]) : 0;
   const std::string only = argc > 5 ? argv[5] : "";  // run one algorithm
+  const double ei_xi = argc > 6 ? std::atof(argv[6]) : fo::OptimizerOptions{}.ei_xi;
   const std::vector<fo::Algorithm> algorithms = {
       fo::Algorithm::gn_direct_l, fo::Algorithm::gn_crs2_lm, fo::Algorithm::gn_isres,
       fo::Algorithm::g_mlsl_lds,  fo::Algorithm::ln_bobyqa,  fo::Algorithm::ln_cobyla,
@@ -83,6 +85,7 @@ int main(int argc, char** argv) {
         o.xtol_rel = 1e-8;
         o.seed = static_cast<std::uint64_t>(seed);
         o.initial_points = initial_points;
+        o.ei_xi = ei_xi;
         // Local algorithms start from a seeded point, so seeds differ for them too.
         if (fo::is_local(a)) {
           o.initial_point.clear();

@@ -58,8 +58,9 @@ struct OptimizerOptions {
   int initial_points = 0;
   /// Surrogate: Gaussian-process kernel.
   Kernel kernel = Kernel::matern52;
-  /// Surrogate: expected-improvement margin xi in units of the objective's std-dev; >= 0.
-  double ei_xi = 0.01;
+  /// Surrogate: expected-improvement margin xi in units of the objective's std-dev; >= 0
+  /// (0, plain EI, measured best on the noisy and multimodal functions: docs/optimization.md).
+  double ei_xi = 0.0;
   /// Surrogate: budget of the acquisition search (DIRECT-L), model predictions; >= 50.
   int acquisition_evaluations = 1500;
   /// Candidates closer than this (normalised distance) count as one in the confirmation; >= 0.
