@@ -11,4 +11,5 @@ fracopt_module(optimize
     surrogate_search.cpp
     test_functions.cpp
     variable.cpp
-  DEPS fracopt_io NLopt::nlopt Eigen3::Eigen nlohmann_json::nlohmann_json)
+    simulation_objective.cpp
+  DEPS fracopt_io fracopt_field fracopt_sim NLopt::nlopt Eigen3::Eigen nlohmann_json::nlohmann_json)

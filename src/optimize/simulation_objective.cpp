@@ -1,0 +1,98 @@
+#include "fracopt/optimize/simulation_objective.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "fracopt/design/errors.hpp"
+#include "fracopt/design/variables.hpp"
+#include "fracopt/field/similarity.hpp"
+#include "fracopt/io/simulation_output.hpp"
+#include "fracopt/sim/fidelity.hpp"
+#include "fracopt/sim/scene.hpp"
+#include "fracopt/sim/simulation.hpp"
+
+namespace fracopt::optimize {
+
+std::vector<Variable> design_variables(const design::Design& d, std::vector<std::string>* notes) {
+  if (!d.optimization) {
+    throw InputError(d.source_name + ": /optimization: required to optimize, got nothing");
+  }
+  std::vector<Variable> vars;
+  for (auto v : design::kAllVariables) {
+    const auto& bounds = d.optimization->variables[v];
+    if (!bounds) continue;
+    Variable var{std::string(design::to_string(v)), (*bounds)[0], (*bounds)[1]};
+    if (v == design::DesignVariable::kVelocity && d.stage) {
+      const auto sim = field::Similarity::from_design(d);
+      const double lo = sim.model_velocity_m_s(d.stage->pump_rate_limits_m3_s[0]);
+      const double hi = sim.model_velocity_m_s(d.stage->pump_rate_limits_m3_s[1]);
+      const double new_lo = std::max(var.lo, lo), new_hi = std::min(var.hi, hi);
+      if (!(new_lo < new_hi)) {
+        std::ostringstream s;
+        s << d.source_name << ": /optimization/variables/velocity_m_s: must overlap the stage's"
+          << " pump-rate limits mapped to " << lo << "–" << hi << " m/s, got [" << var.lo << ", "
+          << var.hi << "]";
+        throw InputError(s.str());
+      }
+      if (notes && (new_lo != var.lo || new_hi != var.hi)) {
+        std::ostringstream s;
+        s << "velocity bounds narrowed to [" << new_lo << ", " << new_hi
+          << "] m/s by the stage's pump-rate limits";
+        notes->push_back(s.str());
+      }
+      var.lo = new_lo;
+      var.hi = new_hi;
+    }
+    vars.push_back(var);
+  }
+  return vars;
+}
+
+OptimizerOptions options_from_design(const design::Design& d) {
+  OptimizerOptions o;
+  const auto& opt = *d.optimization;
+  const auto alg = algorithm_from_string(opt.algorithm);
+  if (!alg) {
+    throw InputError(d.source_name + ": /optimization/algorithm: unknown algorithm, got " +
+                     opt.algorithm);
+  }
+  o.algorithm = *alg;
+  o.max_evaluations = opt.max_evaluations;
+  o.ladder.clear();
+  for (auto p : opt.ladder) o.ladder.emplace_back(design::to_string(p));
+  o.screen_replicas = 1;
+  o.confirm_replicas = std::max(opt.replicas, 3);
+  o.min_placed_fraction = opt.min_placed_fraction;
+  o.seed = d.numerics.seed;
+  return o;
+}
+
+Evaluator make_simulation_evaluator(const design::Design& design,
+                                    std::vector<std::string> names, int threads) {
+  return [design, names = std::move(names), threads](const EvaluationRequest& req) {
+    EvaluationResult out;
+    design::Design d = design;
+    try {
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        design::set_design_variable(d, names[k], req.x[k]);
+      }
+    } catch (const InputError& e) {
+      out.status = EvaluationResult::Status::failed;
+      out.diagnostic = e.what();
+      return out;
+    }
+    const auto preset = design::from_string<design::FidelityPreset>(req.fidelity);
+    if (!preset) throw InputError("unknown fidelity preset '" + req.fidelity + "'");
+    const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, *preset), req.seed, threads);
+    const sim::RunResult r = sim::run_simulation(scene, nullptr);
+    out.status = r.ok ? EvaluationResult::Status::ok : EvaluationResult::Status::failed;
+    out.pore_volume_ratio = r.bank.pore_volume_ratio;
+    out.placed_fraction = r.placed_fraction;
+    out.wall_time_s = r.wall_time_s;
+    out.diagnostic = r.failure;
+    out.summary_json = io::to_json(io::make_summary(scene, r)).dump();
+    return out;
+  };
+}
+
+}  // namespace fracopt::optimize
