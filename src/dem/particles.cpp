@@ -1,5 +1,6 @@
 #include "fracopt/dem/particles.hpp"
 
+#include <cstring>
 #include <numbers>
 
 namespace fracopt::dem {
@@ -62,10 +63,12 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   const std::size_t m = order.size();
   for_each_column([&](auto& c) {
     using T = std::remove_reference_t<decltype(c[0])>;
-    std::vector<T> tmp(m);
-    for (std::size_t k = 0; k < m; ++k) tmp[k] = c[order[k]];
+    scratch_.resize((m * sizeof(T) + 7) / 8);
+    T* tmp = reinterpret_cast<T*>(scratch_.data());
+    const T* src = c.data();
+    for (std::size_t k = 0; k < m; ++k) tmp[k] = src[order[k]];
     c.resize(m);
-    for (std::size_t k = 0; k < m; ++k) c[k] = tmp[k];
+    std::memcpy(c.data(), tmp, m * sizeof(T));
   });
 }
 

@@ -49,11 +49,14 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     ++count[cell[i] + 1];
   }
   for (std::size_t c = 0; c < ncells; ++c) count[c + 1] += count[c];
-  cell_start_ = count;
   const std::size_t n = count[ncells];
+  // Re-sort by cell every sort_every rebuilds (and whenever particles are dropped or added);
+  // otherwise keep the order and only compact.
+  const bool sort_now = drop != nullptr || n_old != listed || p_.sort_every <= 1 ||
+                        rebuilds_since_sort_ + 1 >= static_cast<std::size_t>(p_.sort_every);
   std::vector<std::uint32_t> order(n);
   std::vector<std::uint32_t> new_index(n_old, kGone);
-  {
+  if (sort_now) {
     std::vector<std::uint32_t> pos(count.begin(), count.end() - 1);
     for (std::size_t i = 0; i < n_old; ++i) {
       if (!keep[i]) continue;
@@ -61,6 +64,15 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       order[k] = static_cast<std::uint32_t>(i);
       new_index[i] = k;
     }
+    rebuilds_since_sort_ = 0;
+  } else {
+    std::uint32_t k = 0;
+    for (std::size_t i = 0; i < n_old; ++i) {
+      if (!keep[i]) continue;
+      order[k] = static_cast<std::uint32_t>(i);
+      new_index[i] = k++;
+    }
+    ++rebuilds_since_sort_;
   }
 
   // 2. Contact history of the old list, renamed to new indices (owner = smaller index).
@@ -116,50 +128,57 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     hxi_[c].clear();
     hroll_[c].clear();
   }
+  // Cell members by index (counting sort of the new indices).
+  std::vector<std::uint32_t> member(n);
+  std::vector<std::uint32_t> new_cell(n);
+  cell_start_ = count;
+  {
+    std::vector<std::uint32_t> pos(count.begin(), count.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) {
+      new_cell[k] = cell[order[k]];
+      member[pos[new_cell[k]]++] = static_cast<std::uint32_t>(k);
+    }
+  }
   std::vector<std::uint32_t> found;
-  for (int ix = 0; ix < nx; ++ix)
-    for (int iy = 0; iy < ny; ++iy)
-      for (int iz = 0; iz < nz; ++iz) {
-        const std::size_t c0 = (static_cast<std::size_t>(ix) * ny + iy) * nz + iz;
-        for (std::uint32_t i = cell_start_[c0]; i < cell_start_[c0 + 1]; ++i) {
-          found.clear();
-          for (int a = 0; a <= 1; ++a)
-            for (int b = (a == 0 ? 0 : -1); b <= 1; ++b)
-              for (int d = ((a == 0 && b == 0) ? 0 : -1); d <= 1; ++d) {
-                const int jx = ix + a, jy = iy + b, jz = iz + d;
-                if (jx >= nx || jy < 0 || jy >= ny || jz < 0 || jz >= nz) continue;
-                const std::size_t c1 = (static_cast<std::size_t>(jx) * ny + jy) * nz + jz;
-                const std::uint32_t lo = (c1 == c0) ? i + 1 : cell_start_[c1];
-                for (std::uint32_t j = lo; j < cell_start_[c1 + 1]; ++j) {
-                  const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-                  const double cut = rad[i] + rad[j] + skin_;
-                  if (dx * dx + dy * dy + dz * dz < cut * cut) found.push_back(j);
-                }
-              }
-          std::sort(found.begin(), found.end());
-          for (std::uint32_t j : found) {
-            nb_j_.push_back(j);
-            nb_i_.push_back(i);
-            double xi[3] = {0, 0, 0}, ro[3] = {0, 0, 0};
-            for (std::uint32_t q = old_start[i]; q < old_start[i + 1]; ++q) {
-              const OldContact& oc = old[old_sorted[q]];
-              if (oc.b != j) continue;
-              for (int c = 0; c < 3; ++c) {
-                xi[c] = oc.xi[c];
-                ro[c] = oc.roll[c];
-              }
-              break;
-            }
-            for (int c = 0; c < 3; ++c) {
-              hxi_[c].push_back(xi[c]);
-              hroll_[c].push_back(ro[c]);
-            }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t c0 = new_cell[i];
+    const int iz = static_cast<int>(c0 % nz), iy = static_cast<int>((c0 / nz) % ny),
+              ix = static_cast<int>(c0 / (static_cast<std::size_t>(nz) * ny));
+    found.clear();
+    for (int a = -1; a <= 1; ++a)
+      for (int b = -1; b <= 1; ++b)
+        for (int d = -1; d <= 1; ++d) {
+          const int jx = ix + a, jy = iy + b, jz = iz + d;
+          if (jx < 0 || jx >= nx || jy < 0 || jy >= ny || jz < 0 || jz >= nz) continue;
+          const std::size_t c1 = (static_cast<std::size_t>(jx) * ny + jy) * nz + jz;
+          for (std::uint32_t q = cell_start_[c1]; q < cell_start_[c1 + 1]; ++q) {
+            const std::uint32_t j = member[q];
+            if (j <= i) continue;
+            const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+            const double cut = rad[i] + rad[j] + skin_;
+            if (dx * dx + dy * dy + dz * dz < cut * cut) found.push_back(j);
           }
-          nb_start_[i + 1] = static_cast<std::uint32_t>(nb_j_.size());
         }
+    for (std::uint32_t j : found) {
+      nb_j_.push_back(j);
+      nb_i_.push_back(i);
+      double xi[3] = {0, 0, 0}, ro[3] = {0, 0, 0};
+      for (std::uint32_t q = old_start[i]; q < old_start[i + 1]; ++q) {
+        const OldContact& oc = old[old_sorted[q]];
+        if (oc.b != j) continue;
+        for (int c = 0; c < 3; ++c) {
+          xi[c] = oc.xi[c];
+          ro[c] = oc.roll[c];
+        }
+        break;
       }
-  // Cells are visited in linear order and particles are sorted by cell, so nb_start_ is filled
-  // for every i in increasing order.
+      for (int c = 0; c < 3; ++c) {
+        hxi_[c].push_back(xi[c]);
+        if (epsd2) hroll_[c].push_back(ro[c]);
+      }
+    }
+    nb_start_[i + 1] = static_cast<std::uint32_t>(nb_j_.size());
+  }
 
   // 5. Reference positions, thread blocks (balanced by list entries) and their reach.
   for (std::size_t i = 0; i < n; ++i) {

@@ -45,8 +45,8 @@ class Particles {
   // Per-particle wall contact history, one per Face (internal to the System).
   Column<double> wall_xi[6][3];    ///< tangential displacement [m]
   Column<double> wall_roll[6][3];  ///< epsd2 rolling torque [N m]
-  Column<std::uint8_t> wall_touch; ///< bit f set: in contact with Face f in the last step
   Column<double> x_ref, y_ref, z_ref;  ///< positions at the last neighbour-list build
+  Column<std::uint8_t> wall_touch;     ///< bit f set: in contact with Face f in the last step
 
   /// @brief Sets the drag impulse accumulators to zero.
   void reset_drag_impulse();
@@ -58,6 +58,7 @@ class Particles {
   void permute(const std::vector<std::uint32_t>& order);
   template <class F>
   void for_each_column(F&& f);
+  std::vector<double> scratch_;  // reused by permute (double-aligned)
 };
 
 }  // namespace fracopt::dem

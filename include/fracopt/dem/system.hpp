@@ -163,6 +163,7 @@ class System {
   double cell_ = 0;
   std::array<int, 3> ncell_{1, 1, 1};
   std::size_t list_builds_ = 0;
+  std::size_t rebuilds_since_sort_ = 0;
   std::size_t last_contacts_ = 0;
   std::size_t last_wall_contacts_ = 0;
   double last_max_overlap_ = 0;
