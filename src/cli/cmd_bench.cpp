@@ -1,11 +1,12 @@
-#include <cxxopts.hpp>
-
 #include <cstdio>
 #include <iostream>
 #include <string>
 
+#include <cxxopts.hpp>
+
 #include "fracopt/dem/bench.hpp"
 #include "fracopt/design/errors.hpp"
+
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -23,8 +24,8 @@ std::string bench_json(const dem::BenchResult& r) {
     std::snprintf(buf, sizeof buf,
                   "%s{\"name\":\"%s\",\"steps\":%llu,\"seconds\":%.4f,\"contacts\":%zu,"
                   "\"particles_at_end\":%zu,\"particle_steps_per_s_per_core\":%.4g}",
-                  k ? "," : "", g.name.c_str(), static_cast<unsigned long long>(g.steps),
-                  g.seconds, g.contacts, g.particles_at_end, g.particle_steps_per_s_per_core);
+                  k ? "," : "", g.name.c_str(), static_cast<unsigned long long>(g.steps), g.seconds,
+                  g.contacts, g.particles_at_end, g.particle_steps_per_s_per_core);
     s += buf;
   }
   std::snprintf(buf, sizeof buf, "],\"dt\":%.4g,\"max_overlap_ratio\":%.4g}", r.dt,

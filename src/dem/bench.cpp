@@ -29,8 +29,8 @@ Params bench_params(int threads, double dt) {
   return p;
 }
 
-BenchResult run_bench(const std::string& scenario, std::size_t n, int threads,
-                      std::uint64_t seed, double dt) {
+BenchResult run_bench(const std::string& scenario, std::size_t n, int threads, std::uint64_t seed,
+                      double dt) {
   const double r = 2e-4;
   double ylo = 0, yhi = 0;
   std::vector<std::pair<std::string, std::uint64_t>> segs;

@@ -11,14 +11,40 @@ std::size_t g_stagger = 0;
 }  // namespace
 
 Particles::Particles()
-    : id(g_stagger++), x(g_stagger++), y(g_stagger++), z(g_stagger++), vx(g_stagger++),
-      vy(g_stagger++), vz(g_stagger++), wx(g_stagger++), wy(g_stagger++), wz(g_stagger++),
-      fx(g_stagger++), fy(g_stagger++), fz(g_stagger++), tx(g_stagger++), ty(g_stagger++),
-      tz(g_stagger++), radius(g_stagger++), mass(g_stagger++), age(g_stagger++),
-      sleeping(g_stagger++), drag_k(g_stagger++), ufx(g_stagger++), ufy(g_stagger++),
-      ufz(g_stagger++), fext_x(g_stagger++), fext_y(g_stagger++), fext_z(g_stagger++),
-      jx(g_stagger++), jy(g_stagger++), jz(g_stagger++), x_ref(g_stagger++), y_ref(g_stagger++),
-      z_ref(g_stagger++), wall_touch(g_stagger++) {
+    : id(g_stagger++),
+      x(g_stagger++),
+      y(g_stagger++),
+      z(g_stagger++),
+      vx(g_stagger++),
+      vy(g_stagger++),
+      vz(g_stagger++),
+      wx(g_stagger++),
+      wy(g_stagger++),
+      wz(g_stagger++),
+      fx(g_stagger++),
+      fy(g_stagger++),
+      fz(g_stagger++),
+      tx(g_stagger++),
+      ty(g_stagger++),
+      tz(g_stagger++),
+      radius(g_stagger++),
+      mass(g_stagger++),
+      age(g_stagger++),
+      sleeping(g_stagger++),
+      drag_k(g_stagger++),
+      ufx(g_stagger++),
+      ufy(g_stagger++),
+      ufz(g_stagger++),
+      fext_x(g_stagger++),
+      fext_y(g_stagger++),
+      fext_z(g_stagger++),
+      jx(g_stagger++),
+      jy(g_stagger++),
+      jz(g_stagger++),
+      x_ref(g_stagger++),
+      y_ref(g_stagger++),
+      z_ref(g_stagger++),
+      wall_touch(g_stagger++) {
   for (auto& f : wall_xi)
     for (auto& c : f) c = Column<double>(g_stagger++);
   for (auto& f : wall_roll)
@@ -28,10 +54,10 @@ Particles::Particles()
 template <class F>
 void Particles::for_each_column(F&& f) {
   f(id);
-  for (auto* c : {&x,      &y,      &z,      &vx,     &vy,  &vz,  &wx,    &wy,    &wz,
-                  &fx,     &fy,     &fz,     &tx,     &ty,  &tz,  &radius, &mass, &age,
-                  &drag_k, &ufx,    &ufy,    &ufz,    &fext_x, &fext_y, &fext_z, &jx, &jy,
-                  &jz,     &x_ref,  &y_ref,  &z_ref})
+  for (auto* c :
+       {&x,      &y,      &z,      &vx, &vy,     &vz,   &wx,    &wy,     &wz,   &fx,  &fy,
+        &fz,     &tx,     &ty,     &tz, &radius, &mass, &age,   &drag_k, &ufx,  &ufy, &ufz,
+        &fext_x, &fext_y, &fext_z, &jx, &jy,     &jz,   &x_ref, &y_ref,  &z_ref})
     f(*c);
   f(sleeping);
   f(wall_touch);

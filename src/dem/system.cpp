@@ -1,10 +1,10 @@
 #include "fracopt/dem/system.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include <omp.h>
 
 #include "fracopt/dem/timestep.hpp"
 #include "fracopt/physics/hertz_mindlin.hpp"
@@ -165,9 +165,12 @@ void System::integrate() {
       age[i] += dt;
       const double mi = m[i];
       const double awake = sleep[i] ? 0.0 : 1.0;
-      const double v1x = awake * ph::implicit_drag_velocity(vx[i], 0.0, fx[i] + mi * gx, 0.0, mi, dt);
-      const double v1y = awake * ph::implicit_drag_velocity(vy[i], 0.0, fy[i] + mi * gy, 0.0, mi, dt);
-      const double v1z = awake * ph::implicit_drag_velocity(vz[i], 0.0, fz[i] + mi * gz, 0.0, mi, dt);
+      const double v1x =
+          awake * ph::implicit_drag_velocity(vx[i], 0.0, fx[i] + mi * gx, 0.0, mi, dt);
+      const double v1y =
+          awake * ph::implicit_drag_velocity(vy[i], 0.0, fy[i] + mi * gy, 0.0, mi, dt);
+      const double v1z =
+          awake * ph::implicit_drag_velocity(vz[i], 0.0, fz[i] + mi * gz, 0.0, mi, dt);
       vx[i] = v1x;
       vy[i] = v1y;
       vz[i] = v1z;
@@ -192,7 +195,8 @@ void System::check_coupling_arrays_zero() const {
     acc += std::fabs(pa_.drag_k[i]) + std::fabs(pa_.fext_x[i]) + std::fabs(pa_.fext_y[i]) +
            std::fabs(pa_.fext_z[i]);
   if (acc != 0.0)
-    throw std::logic_error("dem::System: coupling arrays are set but set_coupling(true) was not called");
+    throw std::logic_error(
+        "dem::System: coupling arrays are set but set_coupling(true) was not called");
 }
 
 void System::remove_outside() {

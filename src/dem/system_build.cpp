@@ -86,7 +86,8 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       const std::uint32_t a = new_index[i], b = new_index[nb_j_[k]];
       if (a == kGone || b == kGone) continue;
       const double s = a < b ? 1.0 : -1.0;
-      OldContact oc{std::min(a, b), std::max(a, b),
+      OldContact oc{std::min(a, b),
+                    std::max(a, b),
                     {s * hxi_[0][k], s * hxi_[1][k], s * hxi_[2][k]},
                     {0, 0, 0}};
       if (epsd2)

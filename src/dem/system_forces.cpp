@@ -1,8 +1,8 @@
 // The force loop: particle–particle contacts over the half neighbour list, then the walls.
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <omp.h>
 
 #include "fracopt/dem/system.hpp"
 #include "fracopt/physics/adhesion.hpp"
@@ -110,7 +110,8 @@ void System::compute_forces() {
         const double r_star = ri * rj / rs;
         const double m_star = mi * mj / (mi + mj);
         max_ov = std::max(max_ov, delta / std::min(ri, rj));
-        const ph::HertzContact hc = ph::hertz_mindlin(e_pp_, g_pp_, r_star, m_star, beta_pp_, delta);
+        const ph::HertzContact hc =
+            ph::hertz_mindlin(e_pp_, g_pp_, r_star, m_star, beta_pp_, delta);
         const double vr[3] = {vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]};
         const double vn = vr[0] * en[0] + vr[1] * en[1] + vr[2] * en[2];
         const double cri = ri - 0.5 * delta, crj = rj - 0.5 * delta;
@@ -134,8 +135,8 @@ void System::compute_forces() {
         h2[k] = xs[2];
         double fa = 0.0;
         if (adh) {
-          const double area = lens ? ph::sjkr_lens_area(ri, rj, r)
-                                   : ph::paper_adhesion_area(r_star, delta);
+          const double area =
+              lens ? ph::sjkr_lens_area(ri, rj, r) : ph::paper_adhesion_area(r_star, delta);
           fa = K * area * 0.5 * (pr[i] + pr[j]);
         }
         const double fnt = fn - fa;
@@ -218,8 +219,8 @@ void System::compute_forces() {
         wh[2][i] = xs[2];
         double fa = 0.0;
         if (adh_wall) {
-          const double area = lens ? ph::sjkr_wall_area(ri, delta)
-                                   : ph::paper_adhesion_area(ri, delta);
+          const double area =
+              lens ? ph::sjkr_wall_area(ri, delta) : ph::paper_adhesion_area(ri, delta);
           fa = K * area * pr[i];
         }
         const double fnt = fn - fa;

@@ -11,7 +11,9 @@ namespace fracopt::dem {
 namespace {
 
 // Portable uniform in [0, 1): the standard distributions are implementation-defined.
-double uniform(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& g) {
+  return static_cast<double>(g() >> 11) * 0x1.0p-53;
+}
 
 double draw_radius(std::mt19937_64& g, double mean, double spread, double r_max) {
   if (spread <= 0) return std::min(mean, r_max);
@@ -122,9 +124,9 @@ void System::inject() {
   if (injector_active(inj_, time_ - dt_)) inj_owed_ += injection_rate(inj_) * dt_;
   if (time_ + 1e-15 < inj_next_batch_ || inj_owed_ < 1.0) return;
   const double r_mean = inj_.radius;
-  const double interval =
-      inj_.interval_s > 0 ? inj_.interval_s
-                          : (inj_.velocity > 0 ? 2.0 * r_mean / inj_.velocity : 1e30);
+  const double interval = inj_.interval_s > 0
+                              ? inj_.interval_s
+                              : (inj_.velocity > 0 ? 2.0 * r_mean / inj_.velocity : 1e30);
   inj_next_batch_ = time_ + interval;
   const double band = std::max(inj_.velocity * interval, 2.0 * r_mean);
   const double r_top = p_.max_radius;

@@ -128,8 +128,8 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
     h1[k] = slide ? ft1 * inv_kt : s1;
     h2[k] = slide ? ft2 * inv_kt : s2;
     // Adhesion (physics::paper_adhesion_area / sjkr_lens_area).
-    const double area_lens = -0.25 * pi * (r - ri - rj) * (r + ri - rj) * (r - ri + rj) *
-                             (r + ri + rj) * inv_r * inv_r;
+    const double area_lens =
+        -0.25 * pi * (r - ri - rj) * (r + ri - rj) * (r - ri + rj) * (r + ri + rj) * inv_r * inv_r;
     const double area_paper = pi * (r_star * delta - 0.25 * delta * delta);
     const double area = std::max(0.0, lens ? area_lens : area_paper);
     const double fa = K * area * 0.5 * (pr[i] + pr[j]);

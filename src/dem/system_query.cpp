@@ -14,8 +14,7 @@ std::vector<ContactInfo> System::contacts() const {
       const std::uint32_t j = nb_j_[k];
       const double dx = pa_.x[i] - pa_.x[j], dy = pa_.y[i] - pa_.y[j], dz = pa_.z[i] - pa_.z[j];
       const double d = pa_.radius[i] + pa_.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
-      if (d > 0)
-        out.push_back({static_cast<std::uint32_t>(i), j, pa_.id[i], pa_.id[j], d});
+      if (d > 0) out.push_back({static_cast<std::uint32_t>(i), j, pa_.id[i], pa_.id[j], d});
     }
   return out;
 }

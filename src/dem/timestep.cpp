@@ -13,9 +13,8 @@ TimeStepLimits choose_time_step(const Params& p, double r_min, double v_max,
   const double g = p.particle.youngs / (2.0 * (1.0 + p.particle.poisson));
   const double t_r = ph::rayleigh_time(r_min, p.particle_density, g, p.particle.poisson);
   const double m = p.particle_density * 4.0 / 3.0 * std::numbers::pi * r_min * r_min * r_min;
-  const double e_pp =
-      ph::effective_youngs(p.particle.youngs, p.particle.poisson, p.particle.youngs,
-                           p.particle.poisson);
+  const double e_pp = ph::effective_youngs(p.particle.youngs, p.particle.poisson, p.particle.youngs,
+                                           p.particle.poisson);
   const double e_pw =
       ph::effective_youngs(p.particle.youngs, p.particle.poisson, p.wall.youngs, p.wall.poisson);
   const double t_pp = ph::hertz_contact_time(e_pp, 0.5 * r_min, 0.5 * m, v_max);

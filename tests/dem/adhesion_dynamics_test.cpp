@@ -1,8 +1,8 @@
 // Coating adhesion in the integrated system: equilibrium overlap, coating off, clusters under
 // gravity.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "test_scenes.hpp"
 
@@ -101,6 +101,6 @@ std::size_t hanging_chain(int n, double pull_off_over_weight) {
 }  // namespace
 
 TEST(Adhesion, ClusterHoldsAgainstGravityOnlyWhenPullOffExceedsWeight) {
-  EXPECT_EQ(hanging_chain(5, 3.0), 6u);   // the whole chain stays stuck to the anchor
-  EXPECT_LT(hanging_chain(5, 0.5), 6u);   // the top contact gives way
+  EXPECT_EQ(hanging_chain(5, 3.0), 6u);  // the whole chain stays stuck to the anchor
+  EXPECT_LT(hanging_chain(5, 0.5), 6u);  // the top contact gives way
 }

@@ -1,10 +1,11 @@
 // Collisions, friction and rolling integrated by dem::System, against closed forms, a fine-step
 // integration of the same force law, and LIGGGHTS 3.8 measurements (peers/liggghts/NOTES.md).
-#include <gtest/gtest.h>
-
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "fracopt/dem/timestep.hpp"
+
 #include "test_scenes.hpp"
 
 namespace fd = fracopt::dem;
@@ -212,8 +213,8 @@ TEST(Rolling, CdtChattersAtRestAndEpsd2DoesNot) {
   double w_cdt = 0, w_epsd2 = 0;
   const int f_cdt = chatter(ph::RollingModel::kCdt, &w_cdt);
   const int f_epsd2 = chatter(ph::RollingModel::kEpsd2, &w_epsd2);
-  EXPECT_GT(f_cdt, 1000);        // flips nearly every step
-  EXPECT_LT(f_epsd2, 100);       // a smooth, decaying oscillation
+  EXPECT_GT(f_cdt, 1000);   // flips nearly every step
+  EXPECT_LT(f_epsd2, 100);  // a smooth, decaying oscillation
   EXPECT_LT(w_epsd2, 0.1 * w_cdt);
 }
 

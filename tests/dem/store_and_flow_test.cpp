@@ -1,10 +1,11 @@
 // The particle store, contact history across re-sorting and removal, determinism, walls,
 // injection, outlet, drag coupling and energy.
-#include <gtest/gtest.h>
-
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "fracopt/physics/implicit_drag.hpp"
+
 #include "test_scenes.hpp"
 
 namespace fd = fracopt::dem;
@@ -31,12 +32,11 @@ double total_energy(const fd::System& s) {
   double e = d.kinetic_energy + d.rotational_energy;
   for (std::size_t i = 0; i < pa.size(); ++i) {
     e += pa.mass[i] * 9.81 * pa.y[i];
-    const double dist[6] = {pa.x[i], 0.01 - pa.x[i], pa.y[i], 0.01 - pa.y[i], pa.z[i],
-                            0.002 - pa.z[i]};
+    const double dist[6] = {pa.x[i],        0.01 - pa.x[i], pa.y[i],
+                            0.01 - pa.y[i], pa.z[i],        0.002 - pa.z[i]};
     for (double w : dist)
       if (w < pa.radius[i])
-        e += 8.0 / 15.0 * e_star_pw() * std::sqrt(pa.radius[i]) *
-             std::pow(pa.radius[i] - w, 2.5);
+        e += 8.0 / 15.0 * e_star_pw() * std::sqrt(pa.radius[i]) * std::pow(pa.radius[i] - w, 2.5);
   }
   for (const auto& c : s.contacts())
     e += 8.0 / 15.0 * e_star_pp() * std::sqrt(kR / 2) * std::pow(c.overlap, 2.5);

@@ -8,8 +8,12 @@ namespace fracopt::dem::testing {
 inline constexpr double kR = 2e-4;
 inline constexpr double kRho = 2200;
 
-inline double particle_mass() { return kRho * 4.0 / 3.0 * M_PI * kR * kR * kR; }
-inline double e_star_pp() { return 2.5e8 / (2 * (1 - 0.0625)); }
+inline double particle_mass() {
+  return kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+}
+inline double e_star_pp() {
+  return 2.5e8 / (2 * (1 - 0.0625));
+}
 inline double e_star_pw() {
   return physics::effective_youngs(2.5e8, 0.25, 1.7584e10, 0.12);
 }
@@ -25,8 +29,7 @@ inline Params free_space(double dt) {
   return p;
 }
 
-inline ParticleInit at(double x, double y, double z, double vx = 0, double vy = 0,
-                       double vz = 0) {
+inline ParticleInit at(double x, double y, double z, double vx = 0, double vy = 0, double vz = 0) {
   ParticleInit p;
   p.x = x;
   p.y = y;

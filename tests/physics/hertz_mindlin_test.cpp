@@ -1,10 +1,11 @@
 // Hertz–Mindlin, adhesion and softening laws against their closed forms and LIGGGHTS values.
-#include <gtest/gtest.h>
+#include "fracopt/physics/hertz_mindlin.hpp"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "fracopt/physics/adhesion.hpp"
-#include "fracopt/physics/hertz_mindlin.hpp"
 #include "fracopt/physics/rolling.hpp"
 #include "fracopt/physics/softening.hpp"
 
@@ -31,8 +32,9 @@ TEST(HertzMindlin, ForceOverlapCurveIsThreeHalvesPowerWithStiffnessSn) {
     EXPECT_NEAR(c.kn * d, 4.0 / 3.0 * kEs * std::sqrt(rs) * std::pow(d, 1.5), 1e-12 * c.kn * d);
     // S_n = 2E*√(R*δ) is the tangent stiffness dF/dδ of the elastic force.
     const double h = d * 1e-5;
-    const double dfdd = (ph::hertz_elastic_force(kEs, rs, d + h) -
-                         ph::hertz_elastic_force(kEs, rs, d - h)) / (2 * h);
+    const double dfdd =
+        (ph::hertz_elastic_force(kEs, rs, d + h) - ph::hertz_elastic_force(kEs, rs, d - h)) /
+        (2 * h);
     EXPECT_NEAR(dfdd, 2.0 * kEs * std::sqrt(rs * d), 1e-6 * dfdd);
     EXPECT_DOUBLE_EQ(c.kt, 8.0 * kGs * std::sqrt(rs * d));
     EXPECT_EQ(c.cn, 0.0);  // e = 1: no damping
@@ -92,9 +94,7 @@ TEST(Adhesion, KFromMaximumForceReproducesIt) {
 // The equilibrium overlap where Hertz repulsion equals sjkr cohesion, against LIGGGHTS 3.8's
 // measured values (NOTES.md): root of 4/3 E* √R* δ^1.5 = k π (R δ − δ²/4).
 TEST(Adhesion, SjkrEquilibriumOverlapMatchesLiggghts) {
-  const struct {
-    double k, delta;
-  } cases[] = {{1e6, 1.249e-7}, {3e6, 1.121e-6}, {1e7, 1.212e-5}};
+  const struct { double k, delta; } cases[] = {{1e6, 1.249e-7}, {3e6, 1.121e-6}, {1e7, 1.212e-5}};
   for (const auto& c : cases) {
     double lo = 1e-12, hi = 1e-4;
     for (int it = 0; it < 200; ++it) {
@@ -108,7 +108,7 @@ TEST(Adhesion, SjkrEquilibriumOverlapMatchesLiggghts) {
 }
 
 TEST(Softening, PenetrationDegreeAtZeroOneTenSixtyMinutes) {
-  ph::SofteningLaw s;  // a = 7.6118, b = 22.435, saturation 10 min
+  ph::SofteningLaw s;         // a = 7.6118, b = 22.435, saturation 10 min
   s.time_scale = 1.0 / 60.0;  // one model second = one second of softening
   EXPECT_EQ(ph::penetration_degree(s, 0.0), 0.0);
   EXPECT_NEAR(ph::penetration_degree(s, 60.0), 22.435, 1e-12);

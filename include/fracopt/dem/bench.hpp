@@ -18,7 +18,7 @@ struct BenchSegment {
   std::string name;
   std::uint64_t steps = 0;
   double seconds = 0;
-  std::size_t contacts = 0;           ///< particle–particle contacts at the end
+  std::size_t contacts = 0;  ///< particle–particle contacts at the end
   std::size_t particles_at_end = 0;
   double particle_steps_per_s_per_core = 0;
 };

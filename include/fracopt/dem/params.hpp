@@ -30,8 +30,8 @@ struct Adhesion {
   bool enabled = false;  ///< coating on (coated proppant) or off (conventional sand)
   double k = 0.0;        ///< K [Pa]; see physics::adhesion_k_from_max
   physics::AdhesionArea area = physics::AdhesionArea::kPaper;
-  bool wall = false;     ///< particle–wall adhesion (area π(R δ − δ²/4) with R* = R_i, same K)
-  bool softening = true; ///< scale by P/P_max of the pair (false: P/P_max = 1, as sjkr)
+  bool wall = false;  ///< particle–wall adhesion (area π(R δ − δ²/4) with R* = R_i, same K)
+  bool softening = true;  ///< scale by P/P_max of the pair (false: P/P_max = 1, as sjkr)
   physics::SofteningLaw law{};
 };
 
@@ -42,9 +42,9 @@ enum class Face : int { kXMin = 0, kXMax, kYMin, kYMax, kZMin, kZMax };
 /// @brief Everything the engine needs besides the particles.
 struct Params {
   std::array<double, 3> box{0.3, 0.06, 0.002};     ///< slot extent Lx, Ly, Lz [m]
-  std::array<bool, 6> open{};                       ///< per Face: open (removes particles) or solid
+  std::array<bool, 6> open{};                      ///< per Face: open (removes particles) or solid
   std::array<double, 3> gravity{0.0, -9.81, 0.0};  ///< [m/s²]
-  double particle_density = 2200;                   ///< ρ_p [kg/m³]
+  double particle_density = 2200;                  ///< ρ_p [kg/m³]
   Material particle{};
   Material wall{1.7584e10, 0.12};
   ContactCoefficients pp{0.3, 0.5, 0.1};
@@ -57,7 +57,7 @@ struct Params {
   double skin = 0.0;             ///< Verlet skin [m]; 0: 0.25 × max_radius (docs/dem.md)
   double max_radius = 2e-4;      ///< largest radius the scene will hold (sets the cell size) [m]
   int threads = 1;               ///< OpenMP threads (results deterministic for a fixed count)
-  int sort_every = 20;            ///< re-sort particles by cell every this many list rebuilds
+  int sort_every = 20;           ///< re-sort particles by cell every this many list rebuilds
   int softening_update_steps = 100;  ///< steps between refreshes of each particle's P/P_max
 };
 

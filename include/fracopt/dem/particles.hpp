@@ -27,24 +27,24 @@ class Particles {
 
   std::size_t size() const { return id.size(); }
 
-  Column<std::uint64_t> id;        ///< permanent particle id
-  Column<double> x, y, z;          ///< position [m]
-  Column<double> vx, vy, vz;       ///< velocity [m/s]
-  Column<double> wx, wy, wz;       ///< angular velocity [rad/s]
-  Column<double> fx, fy, fz;       ///< contact + adhesion force of the last step [N]
-  Column<double> tx, ty, tz;       ///< contact torque of the last step [N m]
-  Column<double> radius;           ///< [m]
-  Column<double> mass;             ///< [kg]
-  Column<double> age;              ///< wetted age [s] (advances with model time)
-  Column<std::uint8_t> sleeping;   ///< 1: not integrated (velocity held at zero)
+  Column<std::uint64_t> id;       ///< permanent particle id
+  Column<double> x, y, z;         ///< position [m]
+  Column<double> vx, vy, vz;      ///< velocity [m/s]
+  Column<double> wx, wy, wz;      ///< angular velocity [rad/s]
+  Column<double> fx, fy, fz;      ///< contact + adhesion force of the last step [N]
+  Column<double> tx, ty, tz;      ///< contact torque of the last step [N m]
+  Column<double> radius;          ///< [m]
+  Column<double> mass;            ///< [kg]
+  Column<double> age;             ///< wetted age [s] (advances with model time)
+  Column<std::uint8_t> sleeping;  ///< 1: not integrated (velocity held at zero)
   // Coupling arrays, zero in dry scenes (set by the fluid coupling before each step).
-  Column<double> drag_k;           ///< drag exchange coefficient V_p β/(1−ε) [kg/s]
-  Column<double> ufx, ufy, ufz;    ///< fluid velocity at the particle [m/s]
+  Column<double> drag_k;                  ///< drag exchange coefficient V_p β/(1−ε) [kg/s]
+  Column<double> ufx, ufy, ufz;           ///< fluid velocity at the particle [m/s]
   Column<double> fext_x, fext_y, fext_z;  ///< external force (pressure gradient, buoyancy) [N]
-  Column<double> jx, jy, jz;       ///< drag impulse accumulated since reset_drag_impulse [N s]
+  Column<double> jx, jy, jz;  ///< drag impulse accumulated since reset_drag_impulse [N s]
   // Per-particle wall contact history, one per Face (internal to the System).
-  Column<double> wall_xi[6][3];    ///< tangential displacement [m]
-  Column<double> wall_roll[6][3];  ///< epsd2 rolling torque [N m]
+  Column<double> wall_xi[6][3];        ///< tangential displacement [m]
+  Column<double> wall_roll[6][3];      ///< epsd2 rolling torque [N m]
   Column<double> x_ref, y_ref, z_ref;  ///< positions at the last neighbour-list build
   Column<std::uint8_t> wall_touch;     ///< bit f set: in contact with Face f in the last step
 

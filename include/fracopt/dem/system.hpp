@@ -22,16 +22,16 @@ namespace fracopt::dem {
 
 /// @brief Injection through the inlet span on the left face (x = 0).
 struct InjectorSpec {
-  bool pulsed = false;       ///< false: continuous
-  double pulse_s = 0.5;      ///< sand-laden pulse length [s] (pulsed)
-  double gap_s = 0.5;        ///< clean-fluid gap [s] (pulsed)
-  double start_s = 0.0;      ///< model time the schedule starts [s]
-  double duration_s = 1.0;   ///< schedule length [s]
-  double y_min = 0.0;        ///< inlet span bottom [m]
-  double y_max = 0.06;       ///< inlet span top [m]
-  double velocity = 0.27;    ///< slurry velocity; particles enter at (v, 0, 0) [m/s]
+  bool pulsed = false;          ///< false: continuous
+  double pulse_s = 0.5;         ///< sand-laden pulse length [s] (pulsed)
+  double gap_s = 0.5;           ///< clean-fluid gap [s] (pulsed)
+  double start_s = 0.0;         ///< model time the schedule starts [s]
+  double duration_s = 1.0;      ///< schedule length [s]
+  double y_min = 0.0;           ///< inlet span bottom [m]
+  double y_max = 0.06;          ///< inlet span top [m]
+  double velocity = 0.27;       ///< slurry velocity; particles enter at (v, 0, 0) [m/s]
   double concentration = 0.08;  ///< particle volume / slurry volume
-  double radius = 2e-4;      ///< mean radius [m]
+  double radius = 2e-4;         ///< mean radius [m]
   double size_spread = 0.0;  ///< relative standard deviation of the radius (clipped to ±3σ, >0.5R)
   double age_s = 0.0;        ///< wetted age at entry [s] (the softening offset lives in the law)
   double interval_s = 0.0;   ///< time between insertion batches; 0: one diameter of slurry travel
@@ -53,9 +53,9 @@ struct FillSpec {
 
 /// @brief One current particle–particle contact (δ > 0).
 struct ContactInfo {
-  std::uint32_t i, j;         ///< current indices
-  std::uint64_t id_i, id_j;   ///< permanent ids
-  double overlap;             ///< δ [m]
+  std::uint32_t i, j;        ///< current indices
+  std::uint64_t id_i, id_j;  ///< permanent ids
+  double overlap;            ///< δ [m]
 };
 
 /// @brief Connected components of the adhesive contact graph.
@@ -71,7 +71,7 @@ struct Diagnostics {
   double rotational_energy = 0;  ///< [J]
   std::size_t contacts = 0;      ///< particle–particle contacts of the last step
   std::size_t wall_contacts = 0;
-  bool finite = true;            ///< every position and velocity finite
+  bool finite = true;  ///< every position and velocity finite
 };
 
 /// @brief Counts of particles that entered and left.
@@ -171,8 +171,8 @@ class System {
   // Half neighbour list (j > i) in CSR form, with per-entry contact history.
   std::vector<std::uint32_t> nb_start_;
   Column<std::uint32_t> nb_j_;
-  Column<double> hxi_[3];    ///< tangential displacement ξ of i relative to j [m]
-  Column<double> hroll_[3];  ///< epsd2 rolling torque history [N m]
+  Column<double> hxi_[3];       ///< tangential displacement ξ of i relative to j [m]
+  Column<double> hroll_[3];     ///< epsd2 rolling torque history [N m]
   Column<std::uint32_t> nb_i_;  ///< owner i of each entry (for the compacted pair passes)
   std::vector<std::uint32_t> cell_start_;
   struct PairScratch {

@@ -29,8 +29,8 @@ inline double paper_adhesion_area(double r_star, double overlap) {
 
 /// @brief sjkr intersection area of two spheres R_i, R_j [m] at centre distance r [m].
 inline double sjkr_lens_area(double r_i, double r_j, double r) {
-  const double a = -0.25 * std::numbers::pi * (r - r_i - r_j) * (r + r_i - r_j) *
-                   (r - r_i + r_j) * (r + r_i + r_j) / (r * r);
+  const double a = -0.25 * std::numbers::pi * (r - r_i - r_j) * (r + r_i - r_j) * (r - r_i + r_j) *
+                   (r + r_i + r_j) / (r * r);
   return a > 0.0 ? a : 0.0;
 }
 

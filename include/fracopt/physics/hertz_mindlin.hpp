@@ -6,8 +6,9 @@
 /// Normal:      F_n = 4/3 E* √R* δ^{3/2} − c_n v_n,  S_n = 2 E* √(R* δ),
 ///              c_n = −2 √(5/6) β √(S_n m*),  β = ln e / √(ln² e + π²)
 /// Tangential:  S_t = 8 G* √(R* δ), F_t = −S_t ξ − c_t v_t (ξ the accumulated tangential
-///              displacement, projected into the current tangent plane), c_t = −2 √(5/6) β √(S_t m*),
-///              capped at μ_s |F_n| (F_n the Hertz force without adhesion; damping off while sliding).
+///              displacement, projected into the current tangent plane), c_t = −2 √(5/6) β √(S_t
+///              m*), capped at μ_s |F_n| (F_n the Hertz force without adhesion; damping off while
+///              sliding).
 /// Effective values (LIGGGHTS global_properties.cpp):
 ///   1/E* = (1−ν_i²)/E_i + (1−ν_j²)/E_j,  1/G* = 2(2−ν_i)(1+ν_i)/E_i + 2(2−ν_j)(1+ν_j)/E_j,
 ///   R* = R_i R_j/(R_i+R_j) (wall: R_i), m* = m_i m_j/(m_i+m_j) (wall: m_i).
@@ -36,7 +37,8 @@ inline double effective_shear(double e_i, double nu_i, double e_j, double nu_j) 
   return 1.0 / (2.0 * (2.0 - nu_i) * (1.0 + nu_i) / e_i + 2.0 * (2.0 - nu_j) * (1.0 + nu_j) / e_j);
 }
 
-/// @brief Damping ratio β = ln e / √(ln² e + π²) for a coefficient of restitution 0 < e ≤ 1 (β ≤ 0).
+/// @brief Damping ratio β = ln e / √(ln² e + π²) for a coefficient of restitution 0 < e ≤ 1 (β ≤
+/// 0).
 inline double restitution_beta(double e) {
   const double l = std::log(e);
   return l / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
@@ -49,10 +51,10 @@ inline double hertz_elastic_force(double e_star, double r_star, double overlap) 
 
 /// @brief Stiffnesses and damping of one Hertz–Mindlin contact at overlap δ.
 struct HertzContact {
-  double kn;        ///< secant normal stiffness 4/3 E*√(R*δ) [N/m]; elastic force = kn δ
-  double cn;        ///< normal damping coefficient [kg/s], ≥ 0
-  double kt;        ///< tangential stiffness S_t = 8 G*√(R*δ) [N/m]
-  double ct;        ///< tangential damping coefficient [kg/s], ≥ 0
+  double kn;  ///< secant normal stiffness 4/3 E*√(R*δ) [N/m]; elastic force = kn δ
+  double cn;  ///< normal damping coefficient [kg/s], ≥ 0
+  double kt;  ///< tangential stiffness S_t = 8 G*√(R*δ) [N/m]
+  double ct;  ///< tangential damping coefficient [kg/s], ≥ 0
 };
 
 /// @brief Hertz–Mindlin stiffness and damping for overlap δ > 0 [m].
@@ -81,8 +83,8 @@ inline double hertz_normal_force(const HertzContact& c, double overlap, double v
 /// @param mu      static friction coefficient
 /// @param ft      tangential force on i [N] (out)
 /// @return true when the contact slides (|F_t| = μ |F_n|)
-inline bool tangential_force(const HertzContact& c, double xi[3], const double vt[3],
-                             double fn_abs, double mu, double ft[3]) {
+inline bool tangential_force(const HertzContact& c, double xi[3], const double vt[3], double fn_abs,
+                             double mu, double ft[3]) {
   const double fs0 = -c.kt * xi[0], fs1 = -c.kt * xi[1], fs2 = -c.kt * xi[2];
   const double fs2sum = fs0 * fs0 + fs1 * fs1 + fs2 * fs2;
   const double limit = mu * fn_abs;

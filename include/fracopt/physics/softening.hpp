@@ -11,11 +11,11 @@ namespace fracopt::physics {
 
 /// @brief Softening law parameters.
 struct SofteningLaw {
-  double a = 7.6118;           ///< slope of P against ln(t/min)
-  double b = 22.435;           ///< P at t = 1 min
-  double saturation_min = 10;  ///< softening time at which P saturates [min]
-  double time_scale = 2;       ///< softening minutes per model second
-  double age_at_inlet_min = 0; ///< softening already done when a particle enters [min]
+  double a = 7.6118;            ///< slope of P against ln(t/min)
+  double b = 22.435;            ///< P at t = 1 min
+  double saturation_min = 10;   ///< softening time at which P saturates [min]
+  double time_scale = 2;        ///< softening minutes per model second
+  double age_at_inlet_min = 0;  ///< softening already done when a particle enters [min]
 };
 
 /// @brief Unclamped-above penetration degree a ln(t) + b, clamped at 0 (t ≤ 0 gives 0); t [min].
