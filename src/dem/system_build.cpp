@@ -140,45 +140,76 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       member[pos[new_cell[k]]++] = static_cast<std::uint32_t>(k);
     }
   }
-  std::vector<std::uint32_t> found;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const std::uint32_t c0 = new_cell[i];
-    const int iz = static_cast<int>(c0 % nz), iy = static_cast<int>((c0 / nz) % ny),
-              ix = static_cast<int>(c0 / (static_cast<std::size_t>(nz) * ny));
-    found.clear();
-    for (int a = -1; a <= 1; ++a)
-      for (int b = -1; b <= 1; ++b)
-        for (int d = -1; d <= 1; ++d) {
-          const int jx = ix + a, jy = iy + b, jz = iz + d;
-          if (jx < 0 || jx >= nx || jy < 0 || jy >= ny || jz < 0 || jz >= nz) continue;
-          const std::size_t c1 = (static_cast<std::size_t>(jx) * ny + jy) * nz + jz;
-          for (std::uint32_t q = cell_start_[c1]; q < cell_start_[c1 + 1]; ++q) {
-            const std::uint32_t j = member[q];
-            if (j <= i) continue;
-            const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-            const double cut = rad[i] + rad[j] + skin_;
-            if (dx * dx + dy * dy + dz * dz < cut * cut) found.push_back(j);
+  // Threads build contiguous ranges of i into their own buffers, concatenated in range order:
+  // the list is the same for any thread count.
+  const int nb = std::max(1, std::min(p_.threads, static_cast<int>(n / 256) + 1));
+  struct Part {
+    std::vector<std::uint32_t> j;
+    std::vector<double> h[6];
+  };
+  std::vector<Part> parts(nb);
+#pragma omp parallel for num_threads(nb) schedule(static, 1)
+  for (int t = 0; t < nb; ++t) {
+    Part& pt = parts[t];
+    const std::uint32_t a0 = static_cast<std::uint32_t>(n * t / nb);
+    const std::uint32_t a1 = static_cast<std::uint32_t>(n * (t + 1) / nb);
+    for (std::uint32_t i = a0; i < a1; ++i) {
+      const std::uint32_t c0 = new_cell[i];
+      const int iz = static_cast<int>(c0 % nz), iy = static_cast<int>((c0 / nz) % ny),
+                ix = static_cast<int>(c0 / (static_cast<std::size_t>(nz) * ny));
+      const std::size_t before = pt.j.size();
+      for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b)
+          for (int d = -1; d <= 1; ++d) {
+            const int jx = ix + a, jy = iy + b, jz = iz + d;
+            if (jx < 0 || jx >= nx || jy < 0 || jy >= ny || jz < 0 || jz >= nz) continue;
+            const std::size_t c1 = (static_cast<std::size_t>(jx) * ny + jy) * nz + jz;
+            for (std::uint32_t q = cell_start_[c1]; q < cell_start_[c1 + 1]; ++q) {
+              const std::uint32_t j = member[q];
+              if (j <= i) continue;
+              const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+              const double cut = rad[i] + rad[j] + skin_;
+              if (dx * dx + dy * dy + dz * dz < cut * cut) pt.j.push_back(j);
+            }
           }
+      for (std::size_t e = before; e < pt.j.size(); ++e) {
+        const std::uint32_t j = pt.j[e];
+        double hv[6] = {0, 0, 0, 0, 0, 0};
+        for (std::uint32_t q = old_start[i]; q < old_start[i + 1]; ++q) {
+          const OldContact& oc = old[old_sorted[q]];
+          if (oc.b != j) continue;
+          for (int c = 0; c < 3; ++c) {
+            hv[c] = oc.xi[c];
+            hv[3 + c] = oc.roll[c];
+          }
+          break;
         }
-    for (std::uint32_t j : found) {
-      nb_j_.push_back(j);
-      nb_i_.push_back(i);
-      double xi[3] = {0, 0, 0}, ro[3] = {0, 0, 0};
-      for (std::uint32_t q = old_start[i]; q < old_start[i + 1]; ++q) {
-        const OldContact& oc = old[old_sorted[q]];
-        if (oc.b != j) continue;
-        for (int c = 0; c < 3; ++c) {
-          xi[c] = oc.xi[c];
-          ro[c] = oc.roll[c];
-        }
-        break;
+        for (int c = 0; c < (epsd2 ? 6 : 3); ++c) pt.h[c].push_back(hv[c]);
       }
-      for (int c = 0; c < 3; ++c) {
-        hxi_[c].push_back(xi[c]);
-        if (epsd2) hroll_[c].push_back(ro[c]);
-      }
+      nb_start_[i + 1] = static_cast<std::uint32_t>(pt.j.size() - before);
     }
-    nb_start_[i + 1] = static_cast<std::uint32_t>(nb_j_.size());
+  }
+  for (std::size_t i = 0; i < n; ++i) nb_start_[i + 1] += nb_start_[i];
+  const std::size_t total = nb_start_[n];
+  nb_j_.resize(total);
+  nb_i_.resize(total);
+  for (int c = 0; c < 3; ++c) {
+    hxi_[c].resize(total);
+    if (epsd2) hroll_[c].resize(total);
+  }
+#pragma omp parallel for num_threads(nb) schedule(static, 1)
+  for (int t = 0; t < nb; ++t) {
+    const Part& pt = parts[t];
+    const std::uint32_t a0 = static_cast<std::uint32_t>(n * t / nb);
+    const std::uint32_t a1 = static_cast<std::uint32_t>(n * (t + 1) / nb);
+    const std::size_t off = nb_start_[a0];
+    std::copy(pt.j.begin(), pt.j.end(), nb_j_.data() + off);
+    for (std::uint32_t i = a0; i < a1; ++i)
+      std::fill(nb_i_.data() + nb_start_[i], nb_i_.data() + nb_start_[i + 1], i);
+    for (int c = 0; c < 3; ++c) {
+      std::copy(pt.h[c].begin(), pt.h[c].end(), hxi_[c].data() + off);
+      if (epsd2) std::copy(pt.h[3 + c].begin(), pt.h[3 + c].end(), hroll_[c].data() + off);
+    }
   }
 
   // 5. Reference positions, thread blocks (balanced by list entries) and their reach.
