@@ -42,7 +42,10 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
            c(pz, inv[2], nz);
   };
   std::vector<std::uint32_t> cell(n_old);
-  std::vector<std::uint32_t> count(ncells + 1, 0);
+  // The grid has far more cells than particles (x-major, mostly empty above the bed): reuse
+  // its arrays instead of allocating them per rebuild.
+  cell_start_.assign(ncells + 1, 0);
+  std::vector<std::uint32_t>& count = cell_start_;
   for (std::size_t i = 0; i < n_old; ++i) {
     if (!keep[i]) continue;
     cell[i] = static_cast<std::uint32_t>(cell_of(pa_.x[i], pa_.y[i], pa_.z[i]));
@@ -57,10 +60,10 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
   std::vector<std::uint32_t> order(n);
   std::vector<std::uint32_t> new_index(n_old, kGone);
   if (sort_now) {
-    std::vector<std::uint32_t> pos(count.begin(), count.end() - 1);
+    cell_pos_.assign(count.begin(), count.end() - 1);
     for (std::size_t i = 0; i < n_old; ++i) {
       if (!keep[i]) continue;
-      const std::uint32_t k = pos[cell[i]]++;
+      const std::uint32_t k = cell_pos_[cell[i]]++;
       order[k] = static_cast<std::uint32_t>(i);
       new_index[i] = k;
     }
@@ -117,7 +120,7 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     }
   }
 
-  // 4. The half list: every j > i within R_i + R_j + skin, over the forward cell stencil.
+  // 4. The half list: every j > i within R_i + R_j + skin, over the 27 neighbouring cells.
   const double* x = pa_.x.data();
   const double* y = pa_.y.data();
   const double* z = pa_.z.data();
@@ -129,16 +132,16 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     hxi_[c].clear();
     hroll_[c].clear();
   }
-  // Cell members by index (counting sort of the new indices).
+  // Cell members by index (identity after a sort, else a counting sort of the new indices).
   std::vector<std::uint32_t> member(n);
   std::vector<std::uint32_t> new_cell(n);
-  cell_start_ = count;
-  {
-    std::vector<std::uint32_t> pos(count.begin(), count.end() - 1);
-    for (std::size_t k = 0; k < n; ++k) {
-      new_cell[k] = cell[order[k]];
-      member[pos[new_cell[k]]++] = static_cast<std::uint32_t>(k);
-    }
+  for (std::size_t k = 0; k < n; ++k) new_cell[k] = cell[order[k]];
+  if (sort_now) {
+    for (std::size_t k = 0; k < n; ++k) member[k] = static_cast<std::uint32_t>(k);
+  } else {
+    cell_pos_.assign(count.begin(), count.end() - 1);
+    for (std::size_t k = 0; k < n; ++k)
+      member[cell_pos_[new_cell[k]]++] = static_cast<std::uint32_t>(k);
   }
   // Threads build contiguous ranges of i into their own buffers, concatenated in range order:
   // the list is the same for any thread count.

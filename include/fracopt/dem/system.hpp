@@ -175,6 +175,7 @@ class System {
   Column<double> hroll_[3];     ///< epsd2 rolling torque history [N m]
   Column<std::uint32_t> nb_i_;  ///< owner i of each entry (for the compacted pair passes)
   std::vector<std::uint32_t> cell_start_;
+  std::vector<std::uint32_t> cell_pos_;
   struct PairScratch {
     Column<std::uint32_t> touch;
     Column<double> f0, f1, f2, ti0, ti1, ti2, tj0, tj1, tj2;
