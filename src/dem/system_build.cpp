@@ -42,25 +42,40 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
            c(pz, inv[2], nz);
   };
   std::vector<std::uint32_t> cell(n_old);
-  std::vector<std::uint32_t> count(ncells + 1, 0);
+  // The grid has far more cells than particles (x-major, mostly empty above the bed): reuse
+  // its arrays instead of allocating them per rebuild.
+  cell_start_.assign(ncells + 1, 0);
+  std::vector<std::uint32_t>& count = cell_start_;
   for (std::size_t i = 0; i < n_old; ++i) {
     if (!keep[i]) continue;
     cell[i] = static_cast<std::uint32_t>(cell_of(pa_.x[i], pa_.y[i], pa_.z[i]));
     ++count[cell[i] + 1];
   }
   for (std::size_t c = 0; c < ncells; ++c) count[c + 1] += count[c];
-  cell_start_ = count;
   const std::size_t n = count[ncells];
+  // Re-sort by cell every sort_every rebuilds (and whenever particles are dropped or added);
+  // otherwise keep the order and only compact.
+  const bool sort_now = drop != nullptr || n_old != listed || p_.sort_every <= 1 ||
+                        rebuilds_since_sort_ + 1 >= static_cast<std::size_t>(p_.sort_every);
   std::vector<std::uint32_t> order(n);
   std::vector<std::uint32_t> new_index(n_old, kGone);
-  {
-    std::vector<std::uint32_t> pos(count.begin(), count.end() - 1);
+  if (sort_now) {
+    cell_pos_.assign(count.begin(), count.end() - 1);
     for (std::size_t i = 0; i < n_old; ++i) {
       if (!keep[i]) continue;
-      const std::uint32_t k = pos[cell[i]]++;
+      const std::uint32_t k = cell_pos_[cell[i]]++;
       order[k] = static_cast<std::uint32_t>(i);
       new_index[i] = k;
     }
+    rebuilds_since_sort_ = 0;
+  } else {
+    std::uint32_t k = 0;
+    for (std::size_t i = 0; i < n_old; ++i) {
+      if (!keep[i]) continue;
+      order[k] = static_cast<std::uint32_t>(i);
+      new_index[i] = k++;
+    }
+    ++rebuilds_since_sort_;
   }
 
   // 2. Contact history of the old list, renamed to new indices (owner = smaller index).
@@ -74,7 +89,8 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       const std::uint32_t a = new_index[i], b = new_index[nb_j_[k]];
       if (a == kGone || b == kGone) continue;
       const double s = a < b ? 1.0 : -1.0;
-      OldContact oc{std::min(a, b), std::max(a, b),
+      OldContact oc{std::min(a, b),
+                    std::max(a, b),
                     {s * hxi_[0][k], s * hxi_[1][k], s * hxi_[2][k]},
                     {0, 0, 0}};
       if (epsd2)
@@ -104,7 +120,7 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     }
   }
 
-  // 4. The half list: every j > i within R_i + R_j + skin, over the forward cell stencil.
+  // 4. The half list: every j > i within R_i + R_j + skin, over the 27 neighbouring cells.
   const double* x = pa_.x.data();
   const double* y = pa_.y.data();
   const double* z = pa_.z.data();
@@ -116,50 +132,88 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     hxi_[c].clear();
     hroll_[c].clear();
   }
-  std::vector<std::uint32_t> found;
-  for (int ix = 0; ix < nx; ++ix)
-    for (int iy = 0; iy < ny; ++iy)
-      for (int iz = 0; iz < nz; ++iz) {
-        const std::size_t c0 = (static_cast<std::size_t>(ix) * ny + iy) * nz + iz;
-        for (std::uint32_t i = cell_start_[c0]; i < cell_start_[c0 + 1]; ++i) {
-          found.clear();
-          for (int a = 0; a <= 1; ++a)
-            for (int b = (a == 0 ? 0 : -1); b <= 1; ++b)
-              for (int d = ((a == 0 && b == 0) ? 0 : -1); d <= 1; ++d) {
-                const int jx = ix + a, jy = iy + b, jz = iz + d;
-                if (jx >= nx || jy < 0 || jy >= ny || jz < 0 || jz >= nz) continue;
-                const std::size_t c1 = (static_cast<std::size_t>(jx) * ny + jy) * nz + jz;
-                const std::uint32_t lo = (c1 == c0) ? i + 1 : cell_start_[c1];
-                for (std::uint32_t j = lo; j < cell_start_[c1 + 1]; ++j) {
-                  const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-                  const double cut = rad[i] + rad[j] + skin_;
-                  if (dx * dx + dy * dy + dz * dz < cut * cut) found.push_back(j);
-                }
-              }
-          std::sort(found.begin(), found.end());
-          for (std::uint32_t j : found) {
-            nb_j_.push_back(j);
-            nb_i_.push_back(i);
-            double xi[3] = {0, 0, 0}, ro[3] = {0, 0, 0};
-            for (std::uint32_t q = old_start[i]; q < old_start[i + 1]; ++q) {
-              const OldContact& oc = old[old_sorted[q]];
-              if (oc.b != j) continue;
-              for (int c = 0; c < 3; ++c) {
-                xi[c] = oc.xi[c];
-                ro[c] = oc.roll[c];
-              }
-              break;
-            }
-            for (int c = 0; c < 3; ++c) {
-              hxi_[c].push_back(xi[c]);
-              hroll_[c].push_back(ro[c]);
+  // Cell members by index (identity after a sort, else a counting sort of the new indices).
+  std::vector<std::uint32_t> member(n);
+  std::vector<std::uint32_t> new_cell(n);
+  for (std::size_t k = 0; k < n; ++k) new_cell[k] = cell[order[k]];
+  if (sort_now) {
+    for (std::size_t k = 0; k < n; ++k) member[k] = static_cast<std::uint32_t>(k);
+  } else {
+    cell_pos_.assign(count.begin(), count.end() - 1);
+    for (std::size_t k = 0; k < n; ++k)
+      member[cell_pos_[new_cell[k]]++] = static_cast<std::uint32_t>(k);
+  }
+  // Threads build contiguous ranges of i into their own buffers, concatenated in range order:
+  // the list is the same for any thread count.
+  const int nb = std::max(1, std::min(p_.threads, static_cast<int>(n / 256) + 1));
+  struct Part {
+    std::vector<std::uint32_t> j;
+    std::vector<double> h[6];
+  };
+  std::vector<Part> parts(nb);
+#pragma omp parallel for num_threads(nb) schedule(static, 1)
+  for (int t = 0; t < nb; ++t) {
+    Part& pt = parts[t];
+    const std::uint32_t a0 = static_cast<std::uint32_t>(n * t / nb);
+    const std::uint32_t a1 = static_cast<std::uint32_t>(n * (t + 1) / nb);
+    for (std::uint32_t i = a0; i < a1; ++i) {
+      const std::uint32_t c0 = new_cell[i];
+      const int iz = static_cast<int>(c0 % nz), iy = static_cast<int>((c0 / nz) % ny),
+                ix = static_cast<int>(c0 / (static_cast<std::size_t>(nz) * ny));
+      const std::size_t before = pt.j.size();
+      for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b)
+          for (int d = -1; d <= 1; ++d) {
+            const int jx = ix + a, jy = iy + b, jz = iz + d;
+            if (jx < 0 || jx >= nx || jy < 0 || jy >= ny || jz < 0 || jz >= nz) continue;
+            const std::size_t c1 = (static_cast<std::size_t>(jx) * ny + jy) * nz + jz;
+            for (std::uint32_t q = cell_start_[c1]; q < cell_start_[c1 + 1]; ++q) {
+              const std::uint32_t j = member[q];
+              if (j <= i) continue;
+              const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+              const double cut = rad[i] + rad[j] + skin_;
+              if (dx * dx + dy * dy + dz * dz < cut * cut) pt.j.push_back(j);
             }
           }
-          nb_start_[i + 1] = static_cast<std::uint32_t>(nb_j_.size());
+      for (std::size_t e = before; e < pt.j.size(); ++e) {
+        const std::uint32_t j = pt.j[e];
+        double hv[6] = {0, 0, 0, 0, 0, 0};
+        for (std::uint32_t q = old_start[i]; q < old_start[i + 1]; ++q) {
+          const OldContact& oc = old[old_sorted[q]];
+          if (oc.b != j) continue;
+          for (int c = 0; c < 3; ++c) {
+            hv[c] = oc.xi[c];
+            hv[3 + c] = oc.roll[c];
+          }
+          break;
         }
+        for (int c = 0; c < (epsd2 ? 6 : 3); ++c) pt.h[c].push_back(hv[c]);
       }
-  // Cells are visited in linear order and particles are sorted by cell, so nb_start_ is filled
-  // for every i in increasing order.
+      nb_start_[i + 1] = static_cast<std::uint32_t>(pt.j.size() - before);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) nb_start_[i + 1] += nb_start_[i];
+  const std::size_t total = nb_start_[n];
+  nb_j_.resize(total);
+  nb_i_.resize(total);
+  for (int c = 0; c < 3; ++c) {
+    hxi_[c].resize(total);
+    if (epsd2) hroll_[c].resize(total);
+  }
+#pragma omp parallel for num_threads(nb) schedule(static, 1)
+  for (int t = 0; t < nb; ++t) {
+    const Part& pt = parts[t];
+    const std::uint32_t a0 = static_cast<std::uint32_t>(n * t / nb);
+    const std::uint32_t a1 = static_cast<std::uint32_t>(n * (t + 1) / nb);
+    const std::size_t off = nb_start_[a0];
+    std::copy(pt.j.begin(), pt.j.end(), nb_j_.data() + off);
+    for (std::uint32_t i = a0; i < a1; ++i)
+      std::fill(nb_i_.data() + nb_start_[i], nb_i_.data() + nb_start_[i + 1], i);
+    for (int c = 0; c < 3; ++c) {
+      std::copy(pt.h[c].begin(), pt.h[c].end(), hxi_[c].data() + off);
+      if (epsd2) std::copy(pt.h[3 + c].begin(), pt.h[3 + c].end(), hroll_[c].data() + off);
+    }
+  }
 
   // 5. Reference positions, thread blocks (balanced by list entries) and their reach.
   for (std::size_t i = 0; i < n; ++i) {
