@@ -5,7 +5,8 @@ add_executable(fracopt
   cmd_optimize.cpp
   cmd_sweep.cpp
   cmd_report.cpp
-  cmd_bench.cpp)
+  cmd_bench.cpp
+  results_extras.cpp)
 target_link_libraries(fracopt PRIVATE fracopt_options cxxopts::cxxopts)
 # Link every module that exists; the CLI is the top of the dependency order.
 foreach(m IN LISTS FRACOPT_MODULES)

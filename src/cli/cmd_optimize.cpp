@@ -1,31 +1,117 @@
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include <H5Cpp.h>
 #include <cxxopts.hpp>
 
-#include <iostream>
-
 #include "fracopt/design/errors.hpp"
+#include "fracopt/design/load.hpp"
+#include "fracopt/io/hdf5_util.hpp"
+#include "fracopt/optimize/evaluation.hpp"
+#include "fracopt/optimize/optimizer.hpp"
+#include "fracopt/optimize/simulation_objective.hpp"
+
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "results_extras.hpp"
+#include "stop_signal.hpp"
 
 namespace fracopt::cli {
 
+namespace {
+
+std::string describe_point(const std::vector<optimize::Variable>& vars,
+                           const std::vector<double>& x) {
+  std::ostringstream s;
+  s.precision(4);
+  for (std::size_t k = 0; k < vars.size() && k < x.size(); ++k) {
+    s << (k ? "  " : "") << vars[k].name << "=" << x[k];
+  }
+  return s.str();
+}
+
+}  // namespace
+
 int cmd_optimize(int argc, char** argv) {
-  cxxopts::Options opts(argv[0], "Search pump rate, viscosity, concentration and pulse gap for the highest pore volume ratio.");
+  cxxopts::Options opts(argv[0],
+                        "Search pump rate, viscosity, concentration and pulse gap for the highest "
+                        "pore volume ratio.\nEvery evaluation is journalled to OUT.journal as it "
+                        "finishes; --resume re-uses them and repeats none.");
   // clang-format off
   opts.add_options()
-    ("design", "design file (JSON)", cxxopts::value<std::string>())
-    ("out", "results file (HDF5)", cxxopts::value<std::string>())
-    ("resume", "continue a killed run from its results file")
-    ("max-evals", "evaluation budget (overrides the design)", cxxopts::value<int>())
+    ("design", "design file (JSON) with an optimization block", cxxopts::value<std::string>())
+    ("out", "results file (HDF5); default DIR/optimize.h5 with --report, else NAME.opt.h5", cxxopts::value<std::string>())
+    ("resume", "continue a killed run from its journal")
+    ("max-evals", "screening budget (overrides the design)", cxxopts::value<int>())
+    ("threads", "OpenMP threads per evaluation, 0 = all cores", cxxopts::value<int>()->default_value("0"))
     ("report", "write the stage-design report into this folder", cxxopts::value<std::string>())
-    ("quiet", "no progress line")
+    ("quiet", "no progress lines")
     ("h,help", "show this help");
   // clang-format on
+  opts.parse_positional({"design"});
+  opts.positional_help("DESIGN.json");
   const auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << '\n';
     return kOk;
   }
-  throw NotImplemented("the optimize engine arrives with its issue");
+  if (!args.count("design")) throw InputError("fracopt optimize: a design file is required");
+  const design::Design d = design::load_design_file(args["design"].as<std::string>());
+  std::vector<std::string> notes;
+  const auto vars = optimize::design_variables(d, &notes);
+  auto options = optimize::options_from_design(d);
+  if (args.count("max-evals")) options.max_evaluations = args["max-evals"].as<int>();
+  const int threads = args["threads"].as<int>();
+
+  std::string report_dir = args.count("report") ? args["report"].as<std::string>() : "";
+  std::string out = args.count("out")     ? args["out"].as<std::string>()
+                    : !report_dir.empty() ? report_dir + "/optimize.h5"
+                                          : d.name + ".opt.h5";
+  if (!report_dir.empty()) std::filesystem::create_directories(report_dir);
+  const auto parent = std::filesystem::absolute(out).parent_path();
+  if (!std::filesystem::is_directory(parent)) {
+    throw InputError("--out " + out + ": folder " + parent.string() + " does not exist");
+  }
+  const bool resume = args.count("resume") > 0;
+  const std::string journal = optimize::journal_path_for(out);
+  if (resume && !std::filesystem::exists(journal)) {
+    throw InputError("--resume: no journal " + journal + " to resume from");
+  }
+
+  optimize::Optimizer optimizer(vars, options);  // validates: InputError lists every problem
+  std::vector<std::string> names;
+  for (const auto& v : vars) names.push_back(v.name);
+  const auto simulate = optimize::make_simulation_evaluator(d, names, threads);
+  install_stop_handler();
+  const optimize::Evaluator evaluate = [&](const optimize::EvaluationRequest& req) {
+    if (stop_requested()) throw optimize::StopRun("stopped by signal; resume with --resume");
+    return simulate(req);
+  };
+  const bool quiet = args.count("quiet") > 0;
+  for (const auto& n : notes) std::cerr << "fracopt optimize: " << n << '\n';
+  const auto summary = optimizer.run(evaluate, {journal, resume}, [&](const optimize::Progress& p) {
+    if (quiet || !p.last) return;
+    std::fprintf(stderr, "[%s %3d/%d] %s  →  C = %.4f  (%s, seed %llu, %.1f s%s)  best %.4f\n",
+                 p.phase.c_str(), p.evaluations, p.budget, describe_point(vars, p.last->x).c_str(),
+                 p.last->objective, p.last->fidelity.c_str(),
+                 static_cast<unsigned long long>(p.last->seed), p.last->wall_time_s,
+                 p.last->ok ? "" : ", FAILED", p.best_value);
+  });
+  if (!summary.completed) {
+    std::cerr << "fracopt optimize: stopped before the end (" << summary.termination
+              << "); the journal " << journal << " keeps every finished evaluation: rerun with "
+              << "--resume\n";
+    return kOtherError;
+  }
+  optimize::write_results(out, summary,
+                          [&](H5::H5File& file) { write_design_and_stage(file, d, summary); });
+  std::cout << summary.brief_report() << "results: " << out << '\n';
+  if (!report_dir.empty()) {
+    write_report_if_available(out, report_dir);
+  }
+  return kOk;
 }
 
 }  // namespace fracopt::cli

@@ -1,15 +1,17 @@
-#include <cxxopts.hpp>
-
 #include <iostream>
 
+#include <cxxopts.hpp>
+
 #include "fracopt/design/errors.hpp"
+
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
 namespace fracopt::cli {
 
 int cmd_report(int argc, char** argv) {
-  cxxopts::Options opts(argv[0], "Write the stage-design report (Markdown and HTML) from a results file.");
+  cxxopts::Options opts(argv[0],
+                        "Write the stage-design report (Markdown and HTML) from a results file.");
   // clang-format off
   opts.add_options()
     ("results", "results file (HDF5)", cxxopts::value<std::string>())

@@ -1,9 +1,9 @@
-#include <cxxopts.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+
+#include <cxxopts.hpp>
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/load.hpp"
@@ -11,6 +11,7 @@
 #include "fracopt/sim/fidelity.hpp"
 #include "fracopt/sim/scene.hpp"
 #include "fracopt/sim/simulation.hpp"
+
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "progress_line.hpp"
@@ -76,8 +77,8 @@ int cmd_simulate(int argc, char** argv) {
   std::optional<io::ResultsObserver> results;
   if (out) results.emplace(*out, d);
   ProgressLine line(args.count("quiet") == 0);
-  const sim::RunResult r = sim::run_simulation(
-      scene, results ? &*results : nullptr, [&](const sim::Progress& p) { line.show(p); });
+  const sim::RunResult r = sim::run_simulation(scene, results ? &*results : nullptr,
+                                               [&](const sim::Progress& p) { line.show(p); });
   line.clear();
 
   const io::Summary summary = io::make_summary(scene, r);

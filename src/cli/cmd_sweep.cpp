@@ -1,8 +1,9 @@
-#include <cxxopts.hpp>
-
 #include <iostream>
 
+#include <cxxopts.hpp>
+
 #include "fracopt/design/errors.hpp"
+
 #include "commands.hpp"
 #include "exit_codes.hpp"
 

@@ -1,12 +1,13 @@
 // fracopt: the command-line front end. The only place that parses argv or prints to the terminal.
-#include <cxxopts.hpp>
-
 #include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
 
+#include <cxxopts.hpp>
+
 #include "fracopt/design/errors.hpp"
+
 #include "commands.hpp"
 #include "exit_codes.hpp"
 

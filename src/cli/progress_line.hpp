@@ -12,7 +12,8 @@ class ProgressLine {
   explicit ProgressLine(bool enabled) : enabled_(enabled) {}
   void show(const sim::Progress& p) {
     if (!enabled_) return;
-    std::fprintf(stderr, "\r  t = %6.3f / %.3f s   %8zu particles   %6.0f s elapsed   ~%.0f s left   ",
+    std::fprintf(stderr,
+                 "\r  t = %6.3f / %.3f s   %8zu particles   %6.0f s elapsed   ~%.0f s left   ",
                  p.time_s, p.duration_s, p.particles, p.wall_s, p.eta_s);
     std::fflush(stderr);
     shown_ = true;

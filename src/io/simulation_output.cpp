@@ -58,13 +58,13 @@ void ResultsObserver::on_start(const cfd::Grid* grid) {
 }
 
 void ResultsObserver::on_series(const sim::SeriesPoint& p) {
-  writer_->append_series({p.time_s, p.injected, p.settled, p.exited, p.bank_height_m,
-                          p.pore_volume_ratio});
+  writer_->append_series(
+      {p.time_s, p.injected, p.settled, p.exited, p.bank_height_m, p.pore_volume_ratio});
 }
 
 void ResultsObserver::on_snapshot(const sim::SnapshotView& s) {
-  const ParticleSnapshotView particles{s.x, s.y, s.z, s.vx, s.vy, s.vz, s.radius, s.age_s,
-                                       s.cluster};
+  const ParticleSnapshotView particles{s.x,  s.y,      s.z,     s.vx,     s.vy,
+                                       s.vz, s.radius, s.age_s, s.cluster};
   if (s.has_fluid) {
     const FluidSnapshotView fluid{s.ux, s.uy, s.uz, s.pressure, s.void_fraction};
     writer_->write_snapshot(s.time_s, particles, &fluid);

@@ -67,8 +67,8 @@ OptimizerOptions options_from_design(const design::Design& d) {
   return o;
 }
 
-Evaluator make_simulation_evaluator(const design::Design& design,
-                                    std::vector<std::string> names, int threads) {
+Evaluator make_simulation_evaluator(const design::Design& design, std::vector<std::string> names,
+                                    int threads) {
   return [design, names = std::move(names), threads](const EvaluationRequest& req) {
     EvaluationResult out;
     design::Design d = design;

@@ -7,7 +7,8 @@ namespace {
 // Knob values per preset. `standard` keeps the paper's materials and runs at its DEM step
 // (3e-6 s for Table 1, 0.93 of the Rayleigh time) and fluid step (3e-4 s); `reference` resolves
 // contacts three times finer; `screening` softens the contacts fourfold, which doubles the
-// Rayleigh-limited step (T_R ∝ G^-1/2), and takes a longer fluid step.
+// Rayleigh-limited step (T_R ∝ G^-1/2), resolves the fastest contact with 4 steps (restitution
+// about 10 % off, reports/stability) and takes a longer fluid step.
 Fidelity preset_knobs(design::FidelityPreset preset) {
   Fidelity f;
   f.preset = preset;
@@ -25,7 +26,7 @@ Fidelity preset_knobs(design::FidelityPreset preset) {
     case design::FidelityPreset::kScreening:
       f.stiffness_scale = 0.25;
       f.rayleigh_fraction = 0.93;
-      f.steps_per_contact = 6.0;
+      f.steps_per_contact = 4.0;
       f.cfd_dt_s = 5e-4;
       break;
   }
@@ -57,7 +58,7 @@ nlohmann::json to_json(const Fidelity& f) {
       {"dem_dt_s", f.dem_dt_s},
       {"rayleigh_fraction", f.rayleigh_fraction},
       {"steps_per_contact", f.steps_per_contact},
-      {"impact_speed_m_s", f.impact_speed_m_s},
+      {"impact_speed_factor", f.impact_speed_factor},
       {"cfd_dt_s", f.cfd_dt_s},
       {"steady_stop", f.steady_stop},
       {"steady_tolerance", f.steady_tolerance},

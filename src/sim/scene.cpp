@@ -1,10 +1,10 @@
 #include "fracopt/sim/scene.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include <omp.h>
 
 #include "fracopt/dem/timestep.hpp"
 #include "fracopt/physics/adhesion.hpp"
@@ -48,6 +48,10 @@ std::string fmt(double v) {
   return s.str();
 }
 
+// Still-fluid scenes have no slurry velocity: contacts still need resolving for particles
+// rearranging in the bank and the fill's first fall.
+constexpr double kMinImpactSpeed_m_s = 0.1;
+
 }  // namespace
 
 Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed, int threads) {
@@ -65,9 +69,9 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   dem::Params& p = s.dem;
   p.box = {d.slot.length_m, d.slot.height_m, d.slot.width_m};
   p.particle_density = d.proppant.density_kg_m3;
-  p.particle = {youngs_from_shear(d.proppant.shear_modulus_Pa * f.stiffness_scale,
-                                  d.proppant.poisson_ratio),
-                d.proppant.poisson_ratio};
+  p.particle = {
+      youngs_from_shear(d.proppant.shear_modulus_Pa * f.stiffness_scale, d.proppant.poisson_ratio),
+      d.proppant.poisson_ratio};
   p.wall = {youngs_from_shear(d.wall.shear_modulus_Pa * f.stiffness_scale, d.wall.poisson_ratio),
             d.wall.poisson_ratio};
   const auto& cpp = d.contact.particle_particle;
@@ -77,8 +81,8 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   p.rolling = rolling_model(d.contact.rolling_model);
   p.max_radius = r_max;
   p.dt_radius = r_min;
-  p.threads = threads > 0 ? threads : (d.numerics.threads > 0 ? d.numerics.threads
-                                                               : omp_get_max_threads());
+  p.threads =
+      threads > 0 ? threads : (d.numerics.threads > 0 ? d.numerics.threads : omp_get_max_threads());
 
   const auto& coat = d.proppant.coating;
   if (coat.enabled && coat.max_adhesion_force_N > 0.0) {
@@ -103,16 +107,20 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   p.open = {};
   p.open[static_cast<int>(dem::Face::kXMax)] = flowing;  // the outlet removes what leaves
 
-  // Impact speed for the Hertz limit: the slurry velocity or the fidelity's floor, whichever is
-  // faster (a dry fall from the slot's top reaches √(2 g H)).
+  // Impact speed for the Hertz limit. Dry, a particle falling the slot's height hits at
+  // √(2 g H); in fluid, particles settle at mm/s and the fastest impacts are slurry-borne, so
+  // the bound is the fidelity's factor times the slurry velocity (docs/simulation.md).
+  const bool dry = f.fluid_model == design::FluidModel::kNone;
   const double fall_speed = std::sqrt(2.0 * 9.81 * d.slot.height_m);
-  p.dt_impact_speed = std::max({f.impact_speed_m_s, d.injection.velocity_m_s, fall_speed});
+  p.dt_impact_speed =
+      dry ? fall_speed
+          : std::max(f.impact_speed_factor * d.injection.velocity_m_s, kMinImpactSpeed_m_s);
   if (f.dem_dt_s > 0.0) {
     p.dt = f.dem_dt_s;
   } else {
-    p.dt = dem::choose_time_step(p, r_min, p.dt_impact_speed, f.rayleigh_fraction,
-                                 f.steps_per_contact)
-               .chosen_s;
+    p.dt =
+        dem::choose_time_step(p, r_min, p.dt_impact_speed, f.rayleigh_fraction, f.steps_per_contact)
+            .chosen_s;
   }
 
   // --- injection and initial fill ------------------------------------------------------------
@@ -156,7 +164,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   }
   cfd::FluidParams& fp = s.fluid;
   fp.model = f.fluid_model == design::FluidModel::k3d ? cfd::FluidModel::three_d
-                                                       : cfd::FluidModel::depth_averaged;
+                                                      : cfd::FluidModel::depth_averaged;
   fp.length = d.slot.length_m;
   fp.height = d.slot.height_m;
   fp.width = d.slot.width_m;
@@ -173,7 +181,8 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   s.coupling.viscosity = d.fluid.viscosity_Pa_s;
 
   // Whole DEM steps per fluid step.
-  s.substeps = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(f.cfd_dt_s / p.dt)));
+  s.substeps =
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(f.cfd_dt_s / p.dt)));
   s.cfd_dt_s = static_cast<double>(s.substeps) * p.dt;
 
   // --- observation ---------------------------------------------------------------------------

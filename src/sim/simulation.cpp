@@ -24,11 +24,13 @@ std::span<const T> view(const dem::Column<T>& c) {
 }
 
 cfd::ParticleArrays particle_arrays(const dem::Particles& pa) {
-  return {view(pa.x), view(pa.y), view(pa.z), view(pa.vx), view(pa.vy), view(pa.vz),
-          view(pa.radius)};
+  return {view(pa.x),  view(pa.y),  view(pa.z),     view(pa.vx),
+          view(pa.vy), view(pa.vz), view(pa.radius)};
 }
 
-double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+double sphere_volume(double r) {
+  return 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
 
 std::string at_time(double t) {
   std::ostringstream s;
@@ -65,7 +67,10 @@ void load_still_fluid_terms(const cfd::Coupling& coupling, cfd::Fluid& fluid,
 class Loop {
  public:
   Loop(const Scene& scene, Observer* observer, const std::function<void(const Progress&)>& cb)
-      : scene_(scene), observer_(observer), progress_(cb), system_(scene.dem),
+      : scene_(scene),
+        observer_(observer),
+        progress_(cb),
+        system_(scene.dem),
         tracker_(scene.settle) {
     if (scene.fill) system_.fill_random(*scene.fill);
     if (scene.injector) system_.set_injector(*scene.injector);
@@ -274,8 +279,7 @@ class Loop {
       if (last.time_s - it->time_s > f.steady_window_s) return true;
       const double dh = std::abs(it->bank_height_m - last.bank_height_m);
       const double dc = std::abs(it->pore_volume_ratio - last.pore_volume_ratio);
-      if (dh > f.steady_tolerance * std::max(last.bank_height_m, 1e-9) ||
-          dc > f.steady_tolerance)
+      if (dh > f.steady_tolerance * std::max(last.bank_height_m, 1e-9) || dc > f.steady_tolerance)
         return false;
     }
     return false;
@@ -313,8 +317,7 @@ class Loop {
     for (const auto& d : result_.stages.diagnostics) result_.diagnostics.push_back("stages: " + d);
     if (result_.clamped_cell_steps > 0) {
       result_.diagnostics.push_back("void fraction clamped to the floor in " +
-                                    std::to_string(result_.clamped_cell_steps) +
-                                    " cell-steps");
+                                    std::to_string(result_.clamped_cell_steps) + " cell-steps");
     }
     if (!result_.ok) result_.diagnostics.push_back("failed: " + result_.failure);
   }

@@ -1,12 +1,12 @@
 // End-to-end check of `fracopt simulate`: exit code, the summary JSON contract (DESIGN.md §6), the
 // results file and its sidecar.
-#include <gtest/gtest.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "fracopt/io/results_reader.hpp"
 
@@ -28,9 +28,10 @@ int run(const std::string& command, std::string* out = nullptr) {
 class SimulateCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fracopt-simulate-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("fracopt-simulate-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -81,7 +82,8 @@ TEST_F(SimulateCli, WritesTheSummaryContractAndTheResultsFile) {
 
 TEST_F(SimulateCli, BadDesignExitsTwoAndWritesNothing) {
   const fs::path bad = dir_ / "bad.json";
-  std::ofstream(bad) << R"({"schema": "fracopt.design/1", "name": "x", "fluid": {"viscosity_mPa_s": -3}})";
+  std::ofstream(bad)
+      << R"({"schema": "fracopt.design/1", "name": "x", "fluid": {"viscosity_mPa_s": -3}})";
   const fs::path out = dir_ / "o.h5", summary = dir_ / "o.json";
   EXPECT_EQ(run(exe_ + " simulate " + bad.string() + " --out " + out.string() + " --summary " +
                 summary.string()),
@@ -97,14 +99,15 @@ TEST_F(SimulateCli, UnstableRunExitsThreeWithAFailedSummary) {
   d["numerics"]["dem_dt_s"] = 5e-5;  // far above the Hertz contact time
   const fs::path unstable = dir_ / "unstable.json", summary = dir_ / "u.json", out = dir_ / "u.h5";
   std::ofstream(unstable) << d.dump();
-  EXPECT_EQ(run(exe_ + " simulate " + unstable.string() + " --quiet --summary " +
-                summary.string() + " --out " + out.string()),
+  EXPECT_EQ(run(exe_ + " simulate " + unstable.string() + " --quiet --summary " + summary.string() +
+                " --out " + out.string()),
             3);
   std::ifstream sin(summary);
   const auto j = nlohmann::json::parse(sin);
   EXPECT_EQ(j.at("status"), "failed");
   bool named = false;
-  for (const auto& msg : j.at("diagnostics")) named = named || msg.get<std::string>().find("failed:") == 0;
+  for (const auto& msg : j.at("diagnostics"))
+    named = named || msg.get<std::string>().find("failed:") == 0;
   EXPECT_TRUE(named) << j.at("diagnostics").dump();
   EXPECT_TRUE(fs::exists(out)) << "what a failed run wrote is kept";
 }

@@ -1,11 +1,13 @@
-#include <gtest/gtest.h>
+#include "fracopt/sim/simulation.hpp"
 
 #include <cmath>
 #include <numbers>
 
+#include <gtest/gtest.h>
+
 #include "fracopt/sim/fidelity.hpp"
 #include "fracopt/sim/scene.hpp"
-#include "fracopt/sim/simulation.hpp"
+
 #include "scene_json.hpp"
 
 namespace fracopt::sim {
@@ -31,7 +33,8 @@ class LastSnapshot : public Observer {
 // One particle released in still fluid mid-slot, far from the floor.
 design::Design settling_design(double viscosity_mPa_s) {
   return small_design(R"(
-    "fluid": {"viscosity_mPa_s": )" + std::to_string(viscosity_mPa_s) + R"(},
+    "fluid": {"viscosity_mPa_s": )" +
+                      std::to_string(viscosity_mPa_s) + R"(},
     "proppant": {"coating": {"enabled": false}},
     "injection": {"velocity_m_s": 0, "concentration": 0, "inlet": {"y_min_mm": 0, "y_max_mm": 20},
                   "schedule": {"mode": "continuous", "duration_s": 0.15}},
@@ -70,7 +73,8 @@ TEST(Simulation, StillFluidSceneSolvesNoFluidAndSettlesAtTerminalVelocity) {
 design::Design flowing_design(bool coated) {
   return small_design(R"(
     "fluid": {"viscosity_mPa_s": 20},
-    "proppant": {"coating": {"enabled": )" + std::string(coated ? "true" : "false") + R"(,
+    "proppant": {"coating": {"enabled": )" +
+                      std::string(coated ? "true" : "false") + R"(,
                  "max_adhesion_force_N": 1e-4,
                  "softening": {"time_scale": 60, "age_at_inlet_min": 10}}},
     "injection": {"velocity_m_s": 0.05, "concentration": 0.08, "inlet": {"y_min_mm": 0, "y_max_mm": 20},
@@ -97,7 +101,8 @@ TEST(Simulation, SameSeedAndThreadsGiveTheSameRun) {
 
 TEST(Simulation, UncoatedSandFormsNoClustersAndCoatedSandDoes) {
   const auto sand = flowing_design(false);
-  const Scene s_sand = make_scene(sand, make_fidelity(sand, design::FidelityPreset::kScreening), 3, 1);
+  const Scene s_sand =
+      make_scene(sand, make_fidelity(sand, design::FidelityPreset::kScreening), 3, 1);
   EXPECT_FALSE(s_sand.dem.adhesion.enabled);
   const RunResult r_sand = run_simulation(s_sand, nullptr);
   ASSERT_TRUE(r_sand.ok) << r_sand.failure;

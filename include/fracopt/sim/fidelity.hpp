@@ -26,8 +26,10 @@ struct Fidelity {
   double dem_dt_s = 0.0;            ///< fixed DEM step; 0: from the Rayleigh and Hertz limits
   double rayleigh_fraction = 0.3;   ///< share of the Rayleigh time allowed for the automatic step
   double steps_per_contact = 10.0;  ///< steps resolving the Hertz contact at impact_speed
-  double impact_speed_m_s = 1.0;    ///< fastest expected impact for the automatic step
-  double cfd_dt_s = 3e-4;           ///< fluid step; the DEM sub-steps inside it
+  /// Fastest expected impact, as a multiple of the slurry velocity, for the automatic step
+  /// (dry scenes use the free-fall speed over the slot height instead).
+  double impact_speed_factor = 1.5;
+  double cfd_dt_s = 3e-4;  ///< fluid step; the DEM sub-steps inside it
   /// Stop early once the bank height and pore volume ratio have stayed within steady_tolerance
   /// for steady_window_s after the injection schedule has ended.
   bool steady_stop = false;

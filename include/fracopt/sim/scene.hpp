@@ -12,9 +12,9 @@
 
 #include "fracopt/cfd/coupling.hpp"
 #include "fracopt/cfd/fluid.hpp"
-#include "fracopt/design/design.hpp"
 #include "fracopt/dem/params.hpp"
 #include "fracopt/dem/system.hpp"
+#include "fracopt/design/design.hpp"
 #include "fracopt/metrics/sandbank.hpp"
 #include "fracopt/metrics/settle_tracker.hpp"
 #include "fracopt/sim/fidelity.hpp"
