@@ -1,2 +1,3 @@
 fracopt_test(field_units_test SOURCES units_test.cpp DEPS fracopt_field)
 fracopt_test(field_similarity_test SOURCES similarity_test.cpp DEPS fracopt_field)
+fracopt_test(field_stage_design_test SOURCES stage_design_test.cpp DEPS fracopt_field)
