@@ -1,27 +1,41 @@
-#include <cxxopts.hpp>
-
 #include <iostream>
 
+#include <cxxopts.hpp>
+
 #include "fracopt/design/errors.hpp"
+#include "fracopt/report/report.hpp"
+
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
 namespace fracopt::cli {
 
 int cmd_report(int argc, char** argv) {
-  cxxopts::Options opts(argv[0], "Write the stage-design report (Markdown and HTML) from a results file.");
+  cxxopts::Options opts(argv[0],
+                        "Write the stage-design report (Markdown and HTML) from a results file.");
   // clang-format off
   opts.add_options()
-    ("results", "results file (HDF5)", cxxopts::value<std::string>())
-    ("out", "output folder", cxxopts::value<std::string>())
+    ("results", "results file (HDF5) of fracopt simulate or optimize", cxxopts::value<std::string>())
+    ("out", "output folder (created; report.md, report.html, charts/)", cxxopts::value<std::string>())
+    ("gnuplot", "gnuplot executable", cxxopts::value<std::string>()->default_value("gnuplot"))
     ("h,help", "show this help");
   // clang-format on
+  opts.parse_positional({"results"});
+  opts.positional_help("RESULTS.h5 --out DIR");
   const auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << '\n';
     return kOk;
   }
-  throw NotImplemented("the report engine arrives with its issue");
+  if (!args.count("results")) throw InputError(std::string(argv[0]) + ": missing RESULTS.h5");
+  if (!args.count("out")) throw InputError(std::string(argv[0]) + ": missing --out DIR");
+  report::ReportOptions options;
+  options.gnuplot = args["gnuplot"].as<std::string>();
+  const auto out = report::write_report(args["results"].as<std::string>(),
+                                        args["out"].as<std::string>(), options);
+  for (const auto& w : out.warnings) std::cerr << "fracopt report: warning: " << w << '\n';
+  std::cout << out.html.string() << '\n' << out.markdown.string() << '\n';
+  return kOk;
 }
 
 }  // namespace fracopt::cli

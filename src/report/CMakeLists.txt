@@ -1,0 +1,4 @@
+# The stage-design report: results file -> report.md, report.html, charts (gnuplot subprocess).
+fracopt_module(report
+  SOURCES document.cpp gnuplot.cpp charts.cpp sections.cpp report_input.cpp report.cpp
+  DEPS fracopt_field fracopt_io fracopt_design)

@@ -1,0 +1,116 @@
+// GCC 12 reports -Warray-bounds inside std::map when nlohmann::json objects are built at -O2
+// and above (a known false positive of that compiler); it says nothing about this file.
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#include "fracopt/report/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "fracopt/io/atomic_file.hpp"
+
+#include "charts.hpp"
+#include "sections.hpp"
+
+namespace fracopt::report {
+
+namespace fs = std::filesystem;
+
+Document build_report(const ReportInput& in, const ReportOptions& options,
+                      std::vector<Figure>* figures, std::vector<std::string>* warnings) {
+  const Gnuplot gnuplot(options.gnuplot);
+  // Draws a chart into a Figure; a failure becomes a warning and a note in the text.
+  const auto draw = [&](const std::optional<ChartSpec>& spec, const std::string& title,
+                        const std::string& caption, std::vector<Block>& blocks) {
+    if (!spec) return;
+    const ChartImage img = gnuplot.draw(*spec);
+    if (img.error) {
+      warnings->push_back("chart '" + spec->name + "' not drawn: " + *img.error);
+      blocks.push_back(Paragraph{"Chart \"" + title + "\" not drawn: " + *img.error, true});
+      return;
+    }
+    Figure f{title, img.file, img.mime, img.content, caption};
+    figures->push_back(f);
+    blocks.push_back(f);
+  };
+
+  Document doc;
+  const std::string name = sections::design_string(in.design_raw, "name");
+  doc.title = (in.optimize ? "Stage design report: " : "Simulation report: ") + name;
+  doc.subtitle = sections::design_string(in.design_raw, "description");
+
+  doc.sections.push_back(sections::overview(in));
+  bool stage_from_file = false;
+  const nlohmann::json stage = stage_design_of(in, &stage_from_file);
+  if (in.optimize) {
+    doc.sections.push_back(sections::stage_and_well(in));
+    doc.sections.push_back(sections::optimum(in));
+    Section hist{"Optimization history", {}};
+    if (in.extra.evaluations) {
+      const auto& rows = *in.extra.evaluations;
+      draw(charts::history(rows), "Pore volume ratio per evaluation",
+           "Each evaluation in the order it finished, with the best value found so far. "
+           "Failed evaluations are drawn at C = 0; the optimizer saw the documented penalty.",
+           hist.blocks);
+      draw(charts::variables(rows, in.extra.optimum.value_or(nlohmann::json::object())),
+           "Pore volume ratio against each variable",
+           "Blue: evaluations whose other variables lie within 25 % of their explored range "
+           "of the optimum; grey: the rest; red cross: the confirmed optimum.",
+           hist.blocks);
+      hist.blocks.push_back(sections::fidelity_use_table(rows));
+    } else {
+      hist.blocks.push_back(Paragraph{"The file holds no /evaluations table.", true});
+    }
+    doc.sections.push_back(std::move(hist));
+  }
+  doc.sections.push_back(sections::stage_design(in, stage, stage_from_file));
+  if (stage.value("available", false)) doc.sections.push_back(sections::pump_schedule(stage));
+
+  if (in.summary) {
+    Section sim = sections::simulation(in);
+    draw(charts::bank_profile(*in.summary, in.design), "Sandbank profile H(x)",
+         "Height of the highest settled particle in each fluid-grid column at the end of the "
+         "run; dashed lines: bank edges g_L and g_R of eq. (16).",
+         sim.blocks);
+    if (in.last_snapshot) {
+      char t[64];
+      std::snprintf(t, sizeof t, "%.3g", in.last_snapshot->time_s);
+      draw(charts::sandbank(*in.last_snapshot, in.design), "Sandbank from the particle snapshot",
+           "Every particle of the last snapshot (model time " + std::string(t) +
+               " s), seen through the slot face; colour: adhesive cluster, grey: in no cluster.",
+           sim.blocks);
+    }
+    if (in.series) {
+      draw(charts::pore_ratio_and_height(*in.series), "Pore volume ratio and bank height",
+           "C(t) of eqs. (15)-(16) and the highest bank column, model time.", sim.blocks);
+      draw(charts::particle_counts(*in.series), "Particle counts", "", sim.blocks);
+    }
+    doc.sections.push_back(std::move(sim));
+  }
+  doc.sections.push_back(sections::design_inputs(in));
+  doc.sections.push_back(sections::fidelity(in));
+  doc.sections.push_back(sections::assumptions(in, stage));
+  doc.sections.push_back(sections::limitations());
+  return doc;
+}
+
+ReportOutput write_report(const fs::path& results_path, const fs::path& out_dir,
+                          const ReportOptions& options) {
+  const ReportInput in = read_report_input(results_path);  // nothing written before this passes
+  ReportOutput out;
+  std::vector<Figure> figures;
+  const Document doc = build_report(in, options, &figures, &out.warnings);
+  fs::create_directories(out_dir / "charts");
+  for (const auto& f : figures) {
+    io::write_text_atomically(out_dir / f.file, f.content);
+    out.charts.push_back(out_dir / f.file);
+  }
+  out.markdown = out_dir / "report.md";
+  out.html = out_dir / "report.html";
+  io::write_text_atomically(out.markdown, render_markdown(doc));
+  io::write_text_atomically(out.html, render_html(doc));
+  return out;
+}
+
+}  // namespace fracopt::report

@@ -1,0 +1,27 @@
+#pragma once
+// The report's sections, each built from the results file's content alone.
+
+#include <string>
+
+#include "fracopt/report/report.hpp"
+
+namespace fracopt::report::sections {
+
+/// A string member of the stored design JSON ("" when absent; a non-string is shown as JSON).
+std::string design_string(const nlohmann::json& object, const char* key);
+/// Fixed-point text with `digits` decimals ("–" for a non-finite value).
+std::string fixed(double v, int digits);
+
+Section overview(const ReportInput& in);
+Section stage_and_well(const ReportInput& in);
+Section optimum(const ReportInput& in);
+Table fidelity_use_table(const io::EvaluationRows& rows);
+Section stage_design(const ReportInput& in, const nlohmann::json& stage, bool from_file);
+Section pump_schedule(const nlohmann::json& stage);
+Section simulation(const ReportInput& in);
+Section design_inputs(const ReportInput& in);
+Section fidelity(const ReportInput& in);
+Section assumptions(const ReportInput& in, const nlohmann::json& stage);
+Section limitations();
+
+}  // namespace fracopt::report::sections

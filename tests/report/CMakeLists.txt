@@ -1,0 +1,1 @@
+fracopt_test(report_test SOURCES report_test.cpp DEPS fracopt_report)
