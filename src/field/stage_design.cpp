@@ -116,12 +116,12 @@ StageDesign build_stage_design(const design::Design& d, const ModelPoint& p) {
   const double tol = 1e-9 * out.pump_rate_limit_max_m3_min;
   if (q < out.pump_rate_limit_min_m3_min - tol) {
     out.pump_rate_status = "below_minimum";
-    out.diagnostics.push_back("pump rate " + fixed(q, 2) + " m3/min is below the stage's minimum " +
+    out.diagnostics.push_back("Pump rate " + fixed(q, 2) + " m3/min is below the stage's minimum " +
                               fixed(out.pump_rate_limit_min_m3_min, 2) +
                               " m3/min (not clipped: the model ran at this rate)");
   } else if (q > out.pump_rate_limit_max_m3_min + tol) {
     out.pump_rate_status = "above_maximum";
-    out.diagnostics.push_back("pump rate " + fixed(q, 2) + " m3/min is above the stage's maximum " +
+    out.diagnostics.push_back("Pump rate " + fixed(q, 2) + " m3/min is above the stage's maximum " +
                               fixed(out.pump_rate_limit_max_m3_min, 2) +
                               " m3/min (not clipped: the model ran at this rate)");
   } else {
@@ -148,7 +148,7 @@ StageDesign build_stage_design(const design::Design& d, const ModelPoint& p) {
     out.wellbore_volume_m3 = wellbore_volume_m3(st.measured_depth_m, *out.casing_id_m);
     out.transit_min = wellbore_transit_s(st.measured_depth_m, *out.casing_id_m, q_m3_s) / 60.0;
   } else {
-    out.diagnostics.push_back("casing OD " + fixed(st.casing_od_m * 1e3, 1) +
+    out.diagnostics.push_back("Casing OD " + fixed(st.casing_od_m * 1e3, 1) +
                               " mm is not in the casing table: wellbore volume, flush and transit "
                               "time unknown (flush left out of the schedule)");
   }
@@ -166,7 +166,7 @@ StageDesign build_stage_design(const design::Design& d, const ModelPoint& p) {
     out.softening = a;
     if (std::abs(law.age_at_inlet_min - a.transit_min) > 0.5) {
       out.diagnostics.push_back(
-          "the model lets proppant enter the slot at a softening age of " +
+          "The model lets proppant enter the slot at a softening age of " +
           fixed(law.age_at_inlet_min, 1) + " min, but in the field it reaches the perforations " +
           fixed(a.transit_min, 1) + " min after wetting (P/P_max = " + fixed(a.fraction, 2) + ")");
     }
@@ -174,7 +174,7 @@ StageDesign build_stage_design(const design::Design& d, const ModelPoint& p) {
 
   // Schedule: pad, then the pulsed (or continuous) slurry part, then the flush.
   if (q <= 0.0) {
-    out.diagnostics.push_back("zero pump rate: no schedule");
+    out.diagnostics.push_back("Zero pump rate: no schedule");
     return out;
   }
   const double stage_fluid = st.stage_fluid_m3;
@@ -183,7 +183,7 @@ StageDesign build_stage_design(const design::Design& d, const ModelPoint& p) {
   const double slurry_clean = stage_fluid - out.pad_m3 - out.flush_m3;
   out.reference_proppant_kg = st.stage_proppant_kg;
   if (slurry_clean <= kVolumeEps_m3) {
-    out.diagnostics.push_back("the stage's planned clean fluid (" + fixed(stage_fluid, 1) +
+    out.diagnostics.push_back("The stage's planned clean fluid (" + fixed(stage_fluid, 1) +
                               " m3) does not cover pad and flush: no schedule");
     return out;
   }
@@ -205,7 +205,7 @@ StageDesign build_stage_design(const design::Design& d, const ModelPoint& p) {
       on = !on;
     }
     if (left > kVolumeEps_m3)
-      out.diagnostics.push_back("schedule cut at " + std::to_string(kMaxSteps) + " steps");
+      out.diagnostics.push_back("Schedule cut at " + std::to_string(kMaxSteps) + " steps");
   } else {
     steps.push_back(slurry_step(slurry_clean, c, rho_p, q));
   }
@@ -228,7 +228,7 @@ StageDesign build_stage_design(const design::Design& d, const ModelPoint& p) {
   if (out.continuous_proppant_kg > 0.0) {
     out.proppant_saved_fraction = 1.0 - out.total_proppant_kg / out.continuous_proppant_kg;
   } else {
-    out.diagnostics.push_back("zero concentration: no proppant, nothing saved");
+    out.diagnostics.push_back("Zero concentration: no proppant, nothing saved");
   }
   if (out.reference_proppant_kg > 0.0)
     out.proppant_saved_vs_reference_fraction =

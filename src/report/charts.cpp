@@ -85,7 +85,7 @@ std::optional<ChartSpec> sandbank(const io::Snapshot& s, const design::Design& d
   c.png = true;
   const double aspect = d.slot.height_m / d.slot.length_m;
   c.width_px = 1100;
-  c.height_px = std::clamp(static_cast<int>(1000 * aspect) + 150, 260, 900);
+  c.height_px = std::clamp(static_cast<int>(900 * aspect) + 110, 240, 900);
   c.data = {{"particles.dat", data.str()}};
   std::ostringstream g;
   g << "set border lw 1 lc rgb '#555555'\nunset key\n"
@@ -221,6 +221,17 @@ std::optional<ChartSpec> variables(const io::EvaluationRows& r, const nlohmann::
   for (std::size_t v = 0; v < nv; ++v)
     if (ox.contains(r.variable_names[v]) && ox[r.variable_names[v]].is_number())
       at[v] = ox[r.variable_names[v]].get<double>();
+  // The search bounds frame each panel (points on a bound stay visible).
+  std::vector<double> bounds_lo(nv, NAN), bounds_hi(nv, NAN);
+  const auto& bounds = optimum.contains("bounds") ? optimum["bounds"] : nlohmann::json::object();
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto& name = r.variable_names[v];
+    if (bounds.is_object() && bounds.contains(name) && bounds[name].is_array() &&
+        bounds[name].size() == 2 && bounds[name][0].is_number() && bounds[name][1].is_number()) {
+      bounds_lo[v] = bounds[name][0].get<double>();
+      bounds_hi[v] = bounds[name][1].get<double>();
+    }
+  }
 
   ChartSpec c;
   c.name = "variables";
@@ -262,6 +273,14 @@ std::optional<ChartSpec> variables(const io::EvaluationRows& r, const nlohmann::
       c.data.push_back({"opt" + tag + ".dat", best.str()});
       plots.push_back("'opt" + tag +
                       ".dat' using 1:2 with points pt 3 ps 2.5 lw 2 lc rgb '#d62728'");
+    }
+    const double blo = std::isfinite(bounds_lo[v]) ? bounds_lo[v] : lo[v];
+    const double bhi = std::isfinite(bounds_hi[v]) ? bounds_hi[v] : hi[v];
+    if (bhi > blo) {
+      const double pad = 0.04 * (bhi - blo);
+      g << "set xrange [" << num(blo - pad) << ':' << num(bhi + pad) << "]\n";
+    } else {
+      g << "set xrange [*:*]\n";
     }
     g << "set xlabel '" << *variable_label(r.variable_names[v]) << "'\n"
       << "set ylabel 'C'\nset yrange [0:*]\n";

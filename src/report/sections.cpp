@@ -431,7 +431,10 @@ Section simulation(const ReportInput& in) {
 
 Section design_inputs(const ReportInput& in) {
   const auto& d = in.design;
-  Section s{"Model inputs (the design as simulated)", {}};
+  Section s{in.optimize ? "Model inputs (the design file; the optimizer varied the variables "
+                          "of the optimum table)"
+                        : "Model inputs (the design as simulated)",
+            {}};
   Table t;
   t.header = {"quantity", "value"};
   t.numeric = {false, true};
