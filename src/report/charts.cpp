@@ -188,7 +188,7 @@ std::optional<ChartSpec> history(const io::EvaluationRows& r) {
     plots.push_back("'best.dat' using 1:2 with steps lw 2 lc rgb '#333333' title 'best so far'");
   }
   std::ostringstream g;
-  g << kCommon << "set key bottom right box opaque\n"
+  g << kCommon << "set key below\n"
     << "set xlabel 'evaluation (order of completion)'\nset ylabel 'pore volume ratio C'\n"
     << "set xrange [0:" << r.size() + 1 << "]\nset yrange [0:*]\nplot ";
   for (std::size_t i = 0; i < plots.size(); ++i) g << (i ? ", " : "") << plots[i];

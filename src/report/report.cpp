@@ -56,7 +56,7 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
       draw(charts::variables(rows, in.extra.optimum.value_or(nlohmann::json::object())),
            "Pore volume ratio against each variable",
            "Blue: evaluations whose other variables lie within 25 % of their explored range "
-           "of the optimum; grey: the rest; red cross: the confirmed optimum.",
+           "of the optimum; grey: the rest; red star: the confirmed optimum.",
            hist.blocks);
       hist.blocks.push_back(sections::fidelity_use_table(rows));
     } else {
@@ -65,7 +65,7 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
     doc.sections.push_back(std::move(hist));
   }
   doc.sections.push_back(sections::stage_design(in, stage, stage_from_file));
-  if (stage.value("available", false)) doc.sections.push_back(sections::pump_schedule(stage));
+  if (sections::stage_available(stage)) doc.sections.push_back(sections::pump_schedule(stage));
 
   if (in.summary) {
     Section sim = sections::simulation(in);

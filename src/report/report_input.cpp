@@ -69,6 +69,8 @@ ReportInput read_report_input(const std::filesystem::path& path) {
 nlohmann::json stage_design_of(const ReportInput& in, bool* from_file) {
   *from_file = false;
   if (in.extra.stage_design) {
+    if (!in.extra.stage_design->is_object())
+      throw InputError(in.file_name + ": /stage_design attribute \"json\": not a JSON object");
     *from_file = true;
     return *in.extra.stage_design;
   }

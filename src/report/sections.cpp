@@ -66,6 +66,11 @@ std::string design_string(const json& object, const char* key) {
   return v.is_string() ? v.get<std::string>() : v.dump();
 }
 
+bool stage_available(const json& sd) {
+  return sd.is_object() && sd.contains("available") && sd["available"].is_boolean() &&
+         sd["available"].get<bool>();
+}
+
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return "–";
   char buf[64];
@@ -230,7 +235,7 @@ Table fidelity_use_table(const io::EvaluationRows& r) {
 
 Section stage_design(const ReportInput& in, const json& sd, bool from_file) {
   Section s{"Stage design (field units)", {}};
-  if (!sd.value("available", false)) {
+  if (!stage_available(sd)) {
     s.blocks.push_back(Paragraph{"No field mapping: " + design_string(sd, "reason") + ".", true});
     return s;
   }
@@ -511,7 +516,7 @@ Section assumptions(const ReportInput& in, const json& sd) {
       "Velocity similarity: the model keeps the field fracture's width and fluid, so the slot "
       "velocity equals the field's (same Reynolds number); pump rate Q = v · clusters · wings · "
       "fracture height · width.");
-  if (sd.value("available", false)) {
+  if (stage_available(sd)) {
     b.items.push_back(
         "Time scale factor " + fixed(num_at(sd, "time_scale_factor"), 1) +
         " (field s per model s), by fracture " +
@@ -527,7 +532,7 @@ Section assumptions(const ReportInput& in, const json& sd) {
                       " min; calibration time_scale = " + sig(soft.time_scale, 3) +
                       " softening minutes per model second (the paper's 10-minute lab softening "
                       "compressed into its 5 s run) — not the field clock, which runs " +
-                      (sd.value("available", false)
+                      (stage_available(sd)
                            ? fixed(num_at(sub(sd, "softening_clock"), "field_min_per_model_s"), 2) +
                                  " field minutes per model second"
                            : std::string("at a rate set by the stage")) +

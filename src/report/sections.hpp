@@ -9,6 +9,8 @@ namespace fracopt::report::sections {
 
 /// A string member of the stored design JSON ("" when absent; a non-string is shown as JSON).
 std::string design_string(const nlohmann::json& object, const char* key);
+/// True when a stage-design JSON is an object with "available": true (untrusted input).
+bool stage_available(const nlohmann::json& stage);
 /// Fixed-point text with `digits` decimals ("–" for a non-finite value).
 std::string fixed(double v, int digits);
 

@@ -72,14 +72,16 @@ class Report : public ::testing::Test {
     fracopt::io::ResultsWriter w(path, design.dump(), "fracopt.design/1", grid);
     for (int i = 0; i < 5; ++i)
       w.append_series({0.5 * i, 100u * i, 60u * i, 5u * i, 0.002 * i, 0.1 * i});
-    const std::size_t n = 200;
+    // Three pillars of stacked particles (a pulsed bank), every third particle in no cluster.
+    const std::size_t n = 3000;
     std::vector<double> x, y, z, v(n, 0.0), r(n, 0.2e-3), age(n, 1.0);
     std::vector<std::int32_t> cl;
     for (std::size_t i = 0; i < n; ++i) {
-      x.push_back(0.3 * (i + 0.5) / n);
-      y.push_back(0.2e-3 + 0.01 * std::abs(std::sin(0.05 * i)));
+      const std::size_t pillar = i % 3, k = i / 3, col = k % 40, layer = k / 40;
+      x.push_back(0.04 + 0.1 * pillar + 0.4e-3 * col + 0.2e-3 * (layer % 2));
+      y.push_back(0.2e-3 + 0.35e-3 * layer);
       z.push_back(0.0);
-      cl.push_back(i % 3 == 0 ? -1 : static_cast<std::int32_t>(i / 10));
+      cl.push_back(i % 3 == 0 ? -1 : static_cast<std::int32_t>(pillar + 3 * (layer / 8)));
     }
     w.write_snapshot(2.0, {x, y, z, v, v, v, r, age, cl});
     fracopt::io::Summary s;
@@ -118,7 +120,7 @@ class Report : public ::testing::Test {
       const char* status;
       double c, wall;
     };
-    const std::vector<Row> rows = {
+    std::vector<Row> rows = {
         {{0.22, 15, 0.05, 0.2}, "screen", "screening", "ok", 0.30, 40},
         {{0.30, 40, 0.07, 0.8}, "screen", "screening", "ok", 0.36, 42},
         {{0.27, 30, 0.06, 0.5}, "screen", "screening", "failed", NAN, NAN},
@@ -126,6 +128,23 @@ class Report : public ::testing::Test {
         {{0.28, 35, 0.065, 0.45}, "confirm", "standard", "ok", 0.39, 300},
         {{0.28, 35, 0.065, 0.45}, "confirm", "standard", "ok", 0.40, 310},
     };
+    // Twenty more screening points scattered over the bounds (a fixed LCG, no seeding).
+    std::uint64_t lcg = 12345;
+    const auto uniform = [&lcg] {
+      lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+      return static_cast<double>(lcg >> 11) / 9007199254740992.0;
+    };
+    for (int i = 0; i < 20; ++i) {
+      Row row{{0.2 + 0.15 * uniform(), 10 + 50 * uniform(), 0.04 + 0.04 * uniform(),
+               0.1 + 0.9 * uniform()},
+              "screen",
+              "screening",
+              "ok",
+              0.0,
+              35 + 10 * uniform()};
+      row.c = 0.38 - 3.0 * std::pow(row.x[0] - 0.28, 2) - 2.0 * std::pow(row.x[3] - 0.45, 2);
+      rows.insert(rows.begin() + 3, row);
+    }
     const std::size_t rs = 8 * 11;
     H5::CompType t(rs);
     const H5::StrType vstr(H5::PredType::C_S1, H5T_VARIABLE);
