@@ -164,6 +164,7 @@ std::optional<ChartSpec> history(const io::EvaluationRows& r) {
   }
   ChartSpec c;
   c.name = "history";
+  c.height_px = 460;
   std::vector<std::string> plots;
   if (any_screen) {
     c.data.push_back({"screen.dat", screen.str()});
@@ -188,7 +189,7 @@ std::optional<ChartSpec> history(const io::EvaluationRows& r) {
     plots.push_back("'best.dat' using 1:2 with steps lw 2 lc rgb '#333333' title 'best so far'");
   }
   std::ostringstream g;
-  g << kCommon << "set key below\n"
+  g << kCommon << "set key above nobox\n"
     << "set xlabel 'evaluation (order of completion)'\nset ylabel 'pore volume ratio C'\n"
     << "set xrange [0:" << r.size() + 1 << "]\nset yrange [0:*]\nplot ";
   for (std::size_t i = 0; i < plots.size(); ++i) g << (i ? ", " : "") << plots[i];
