@@ -64,8 +64,12 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
     }
     doc.sections.push_back(std::move(hist));
   }
-  doc.sections.push_back(sections::stage_design(in, stage, stage_from_file));
-  if (sections::stage_available(stage)) doc.sections.push_back(sections::pump_schedule(stage));
+  // An optimize report leads with the field design; a simulate report with its simulation.
+  const auto field_sections = [&] {
+    doc.sections.push_back(sections::stage_design(in, stage, stage_from_file));
+    if (sections::stage_available(stage)) doc.sections.push_back(sections::pump_schedule(stage));
+  };
+  if (in.optimize) field_sections();
 
   if (in.summary) {
     Section sim = sections::simulation(in);
@@ -88,6 +92,7 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
     }
     doc.sections.push_back(std::move(sim));
   }
+  if (!in.optimize) field_sections();
   doc.sections.push_back(sections::design_inputs(in));
   doc.sections.push_back(sections::fidelity(in));
   doc.sections.push_back(sections::assumptions(in, stage));
