@@ -59,6 +59,13 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
            "of the optimum; grey: the rest; red star: the confirmed optimum.",
            hist.blocks);
       hist.blocks.push_back(sections::fidelity_use_table(rows));
+      if (auto t = sections::screen_vs_confirm_table(rows)) {
+        hist.blocks.push_back(*t);
+        hist.blocks.push_back(Paragraph{
+            "The difference is what the cheaper preset costs in accuracy at the points this run "
+            "confirmed; the knob-by-knob calibration against the reference preset is in the "
+            "project's reports/."});
+      }
     } else {
       hist.blocks.push_back(Paragraph{"The file holds no /evaluations table.", true});
     }

@@ -233,6 +233,48 @@ Table fidelity_use_table(const io::EvaluationRows& r) {
   return t;
 }
 
+std::optional<Table> screen_vs_confirm_table(const io::EvaluationRows& r) {
+  // Points by their exact variables: confirmations repeat the screened point with new seeds.
+  std::map<std::vector<double>, std::pair<std::vector<double>, std::vector<double>>> points;
+  std::map<std::vector<double>, std::string> confirm_fidelity;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (r.status[i] != "ok" || !std::isfinite(r.pore_volume_ratio[i])) continue;
+    auto& p = points[r.x[i]];
+    if (r.phase[i] == "confirm") {
+      p.second.push_back(r.pore_volume_ratio[i]);
+      confirm_fidelity[r.x[i]] = r.fidelity[i];
+    } else {
+      p.first.push_back(r.pore_volume_ratio[i]);
+    }
+  }
+  Table t;
+  t.caption = "Screening against confirmation at the same point";
+  t.header = {"point", "screening C", "confirmation C (mean ± std-dev, n)", "fidelity",
+              "difference"};
+  t.numeric = {false, true, true, false, true};
+  const auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+  };
+  for (const auto& [x, p] : points) {
+    if (p.first.empty() || p.second.empty()) continue;
+    const double ms = mean(p.first), mc = mean(p.second);
+    double var = 0;
+    for (double c : p.second) var += (c - mc) * (c - mc);
+    const double sd = p.second.size() > 1 ? std::sqrt(var / (p.second.size() - 1)) : NAN;
+    std::string label;
+    for (std::size_t v = 0; v < x.size() && v < r.variable_names.size(); ++v)
+      label += (v ? ", " : "") + r.variable_names[v] + " " + sig(x[v], 4);
+    t.rows.push_back(
+        {label, fixed(ms, 3),
+         fixed(mc, 3) + " ± " + fixed(sd, 3) + " (" + std::to_string(p.second.size()) + ")",
+         confirm_fidelity[x], fixed(ms - mc, 3)});
+  }
+  if (t.rows.empty()) return std::nullopt;
+  return t;
+}
+
 Section stage_design(const ReportInput& in, const json& sd, bool from_file) {
   Section s{"Stage design (field units)", {}};
   if (!stage_available(sd)) {

@@ -1,6 +1,7 @@
 #pragma once
 // The report's sections, each built from the results file's content alone.
 
+#include <optional>
 #include <string>
 
 #include "fracopt/report/report.hpp"
@@ -18,6 +19,8 @@ Section overview(const ReportInput& in);
 Section stage_and_well(const ReportInput& in);
 Section optimum(const ReportInput& in);
 Table fidelity_use_table(const io::EvaluationRows& rows);
+/// Screening against confirmation at the same points (none when no point has both).
+std::optional<Table> screen_vs_confirm_table(const io::EvaluationRows& rows);
 Section stage_design(const ReportInput& in, const nlohmann::json& stage, bool from_file);
 Section pump_schedule(const nlohmann::json& stage);
 Section simulation(const ReportInput& in);

@@ -299,6 +299,9 @@ TEST_F(Report, OptimizeFileScheduleMatchesTheStoredOptimum) {
   EXPECT_NE(md.find("0.395 ± 0.007"), std::string::npos);  // confirmed optimum and its spread
   EXPECT_NE(md.find("| velocity\\_m\\_s | m/s | 0.2 | 0.35 | 0.28 |"), std::string::npos);
   EXPECT_NE(html.find("Optimization history"), std::string::npos);
+  // The optimum screened at 0.41 and confirmed at 0.39 and 0.40: mean 0.395, std-dev
+  // sqrt(2 x 0.005^2) = 0.00707, difference 0.41 - 0.395 = 0.015.
+  EXPECT_NE(md.find("| 0.410 | 0.395 ± 0.007 (2) | standard | 0.015 |"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
   bool from_file = false;
   const json sd = stage_design_of(read_report_input(h5), &from_file);
