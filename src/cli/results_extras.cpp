@@ -37,8 +37,8 @@ void write_design_and_stage(H5::H5File& file, const design::Design& d,
   if (const auto* r = optimum_record(summary)) write_json_group(file, "/summary", r->summary_json);
   const nlohmann::json optimum = summary.to_json();
   const nlohmann::json stage =
-      d.stage ? field::to_json(field::build_stage_design(
-                    d, field::model_point_with(d, optimum.at("x"))))
+      d.stage ? field::to_json(
+                    field::build_stage_design(d, field::model_point_with(d, optimum.at("x"))))
               : field::unavailable_stage_design_json("the design has no stage block");
   write_json_group(file, "/stage_design", stage.dump());
 }

@@ -1,3 +1,6 @@
 foreach(name options gaussian_process algorithms resume failures results_file)
   fracopt_test(optimize_${name} SOURCES ${name}_test.cpp DEPS fracopt_optimize)
 endforeach()
+fracopt_test(optimize_cli_test SOURCES optimize_cli_test.cpp DEPS fracopt_io)
+target_compile_definitions(optimize_cli_test PRIVATE FRACOPT_EXE="$<TARGET_FILE:fracopt>")
+add_dependencies(optimize_cli_test fracopt)
