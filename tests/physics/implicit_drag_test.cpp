@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
+#include "fracopt/physics/implicit_drag.hpp"
 
 #include <cmath>
 
-#include "fracopt/physics/implicit_drag.hpp"
+#include <gtest/gtest.h>
 
 namespace fracopt::physics {
 namespace {
@@ -27,8 +27,8 @@ TEST(ImplicitDrag, ZeroDragIsPlainNewton) {
 TEST(ImplicitDrag, SubstepsComposeToOneStep) {
   // The update is exact for constant coefficients, so two half steps equal one full step.
   const double m = 1e-9, k = 3e-6, u = 0.1, F = -2e-8, dt = 1e-3;
-  const double half = implicit_drag_velocity(implicit_drag_velocity(0.02, u, F, k, m, dt / 2), u,
-                                             F, k, m, dt / 2);
+  const double half =
+      implicit_drag_velocity(implicit_drag_velocity(0.02, u, F, k, m, dt / 2), u, F, k, m, dt / 2);
   EXPECT_NEAR(half, implicit_drag_velocity(0.02, u, F, k, m, dt), 1e-12);
 }
 

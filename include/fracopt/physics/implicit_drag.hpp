@@ -22,8 +22,7 @@ namespace fracopt::physics {
 /// @param m    particle mass [kg]
 /// @param dt   time step [s]
 /// @return velocity at the end of the step [m/s]
-inline double implicit_drag_velocity(double v0, double u, double F, double k, double m,
-                                     double dt) {
+inline double implicit_drag_velocity(double v0, double u, double F, double k, double m, double dt) {
   const double a = k * dt / m;
   if (a < 1e-12) return v0 + F * dt / m;
   // -expm1(-a) = 1 − e^{−a}, accurate for small a.
