@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "fracopt/io/xml_escape.hpp"
+
 namespace fracopt::io {
 namespace {
 
@@ -14,29 +16,7 @@ std::string number(double v) {
 
 // Results paths come from the user; the five XML specials must not break the document.
 std::string escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return xml_escape(s);
 }
 
 void data_item(std::ostringstream& x, const std::string& indent, const std::string& dims,

@@ -2,33 +2,12 @@
 
 #include <sstream>
 
+#include "fracopt/io/xml_escape.hpp"
+
 namespace fracopt::report {
 
 std::string html_escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char ch : text) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
+  return io::xml_escape(text);
 }
 
 std::string markdown_escape(std::string_view text) {

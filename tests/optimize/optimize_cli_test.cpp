@@ -10,19 +10,14 @@
 #include "fracopt/io/journal_file.hpp"
 #include "fracopt/io/optimize_results_reader.hpp"
 
+#include "../common/run_command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 int run(const std::string& command, std::string* out = nullptr) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  char buf[4096];
-  std::string text;
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) text.append(buf, n);
-  const int status = pclose(pipe);
-  if (out) *out = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return fracopt::testing::run_command(command + " 2>&1", out);
 }
 
 class OptimizeCli : public ::testing::Test {
