@@ -64,6 +64,21 @@ void load_still_fluid_terms(const cfd::Coupling& coupling, cfd::Fluid& fluid,
   load_particle_terms(terms, pa);
 }
 
+// "clusters: 190 (412 particles), largest 12; sizes 2–3: 150, 4–7: 35, 8–15: 5".
+std::string describe_clusters(const metrics::ClusterStats& c) {
+  std::ostringstream s;
+  s << "clusters: " << c.count << " (" << c.particles_in_clusters << " particles), largest "
+    << c.largest << "; sizes";
+  const char* sep = " ";
+  for (std::size_t k = 1; k < c.histogram.size(); ++k) {
+    if (c.histogram[k] == 0) continue;
+    s << sep << (std::size_t{1} << k) << "–" << ((std::size_t{1} << (k + 1)) - 1) << ": "
+      << c.histogram[k];
+    sep = ", ";
+  }
+  return s.str();
+}
+
 class Loop {
  public:
   Loop(const Scene& scene, Observer* observer, const std::function<void(const Progress&)>& cb)
@@ -315,6 +330,8 @@ class Loop {
     result_.wall_time_s = wall;
     for (const auto& d : bank_.diagnostics) result_.diagnostics.push_back("bank: " + d);
     for (const auto& d : result_.stages.diagnostics) result_.diagnostics.push_back("stages: " + d);
+    if (result_.clusters.count > 0)
+      result_.diagnostics.push_back(describe_clusters(result_.clusters));
     if (result_.clamped_cell_steps > 0) {
       result_.diagnostics.push_back("void fraction clamped to the floor in " +
                                     std::to_string(result_.clamped_cell_steps) + " cell-steps");

@@ -1,5 +1,6 @@
 #include "fracopt/sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -121,6 +122,14 @@ TEST(Simulation, UncoatedSandFormsNoClustersAndCoatedSandDoes) {
   std::size_t labelled = 0;
   for (auto c : last.cluster) labelled += c >= 0;
   EXPECT_EQ(labelled, r_coat.clusters.particles_in_clusters);
+  // The diagnostics list the clusters with their sizes.
+  const auto listed =
+      std::find_if(r_coat.diagnostics.begin(), r_coat.diagnostics.end(),
+                   [](const std::string& d) { return d.rfind("clusters: ", 0) == 0; });
+  ASSERT_NE(listed, r_coat.diagnostics.end());
+  EXPECT_NE(listed->find("largest " + std::to_string(r_coat.clusters.largest)), std::string::npos)
+      << *listed;
+  for (const auto& d : r_sand.diagnostics) EXPECT_NE(d.rfind("clusters: ", 0), 0u) << d;
 }
 
 TEST(Simulation, UnstableStepFailsWithADiagnostic) {
