@@ -7,6 +7,7 @@
 // system_forces.cpp (epsd2) calls those functions directly, and the tests run both.
 #include <algorithm>
 #include <cmath>
+#include <immintrin.h>
 #include <numbers>
 
 #include "fracopt/dem/system.hpp"
@@ -34,17 +35,46 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
   sc.touch.resize(k1 - k0);
   std::uint32_t* tl = sc.touch.data();
   std::uint32_t nt = 0;
-  for (std::uint32_t k = k0; k < k1; ++k) {
-    const std::uint32_t i = nbi[k], j = nbj[k];
+  std::uint32_t kc = k0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  // Eight entries at a time: gather both partners, compare, compress the touching entry indices
+  // (GCC does not vectorise a compaction by itself). Same test and order as the scalar loop.
+  {
+    const __m512d zero = _mm512_setzero_pd();
+    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    for (; kc + 8 <= k1; kc += 8) {
+      const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(nbi + kc));
+      const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(nbj + kc));
+      const __m512d dx =
+          _mm512_sub_pd(_mm512_i32gather_pd(vi, x, 8), _mm512_i32gather_pd(vj, x, 8));
+      const __m512d dy =
+          _mm512_sub_pd(_mm512_i32gather_pd(vi, y, 8), _mm512_i32gather_pd(vj, y, 8));
+      const __m512d dz =
+          _mm512_sub_pd(_mm512_i32gather_pd(vi, z, 8), _mm512_i32gather_pd(vj, z, 8));
+      const __m512d rs =
+          _mm512_add_pd(_mm512_i32gather_pd(vi, rad, 8), _mm512_i32gather_pd(vj, rad, 8));
+      const __m512d d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+      const __mmask8 m = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(rs, rs), _CMP_LT_OQ);
+      const __m256i kk = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(kc)), lane);
+      _mm256_mask_compressstoreu_epi32(tl + nt, m, kk);
+      nt += static_cast<std::uint32_t>(__builtin_popcount(m));
+      const __mmask8 off = static_cast<__mmask8>(~m);
+      _mm512_mask_storeu_pd(h0 + kc, off, zero);
+      _mm512_mask_storeu_pd(h1 + kc, off, zero);
+      _mm512_mask_storeu_pd(h2 + kc, off, zero);
+    }
+  }
+#endif
+  for (; kc < k1; ++kc) {
+    const std::uint32_t i = nbi[kc], j = nbj[kc];
     const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
     const double rs = rad[i] + rad[j];
     const bool touching = dx * dx + dy * dy + dz * dz < rs * rs;
-    tl[nt] = k;
+    tl[nt] = kc;
     nt += touching ? 1u : 0u;
-    const double keep = touching ? 1.0 : 0.0;
-    h0[k] *= keep;
-    h1[k] *= keep;
-    h2[k] *= keep;
+    h0[kc] = touching ? h0[kc] : 0.0;
+    h1[kc] = touching ? h1[kc] : 0.0;
+    h2[kc] = touching ? h2[kc] : 0.0;
   }
   contacts = nt;
 
