@@ -84,6 +84,12 @@ void System::compute_forces() {
       pair_forces_fast(t, i0, i1, G, c_local, ov_local);
       contacts += c_local;
       max_ov = std::max(max_ov, ov_local);
+      std::size_t w_local = 0;
+      if (wall_forces_fast(t, i0, i1, w_local, ov_local)) {
+        wall_contacts += w_local;
+        max_ov = std::max(max_ov, ov_local);
+        continue;
+      }
     }
     for (std::uint32_t i = i0; i < i1; ++i) {
       const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i], mi = mass[i];

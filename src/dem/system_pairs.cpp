@@ -208,3 +208,167 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
 }
 
 }  // namespace fracopt::dem
+
+namespace fracopt::dem {
+
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+bool System::wall_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, std::size_t& contacts,
+                              double& max_ov) {
+  if (p_.rolling == ph::RollingModel::kEpsd2) return false;
+  PairScratch& sc = scratch_[t];
+  const double* P[3] = {pa_.x.data(), pa_.y.data(), pa_.z.data()};
+  const double* rad = pa_.radius.data();
+  std::uint8_t* wtouch = pa_.wall_touch.data();
+  bool solid[6];
+  std::uint32_t nw[6] = {0, 0, 0, 0, 0, 0};
+  for (int f = 0; f < 6; ++f) {
+    solid[f] = !p_.open[f];
+    sc.wall[f].resize(i1 - i0);
+  }
+  // (W1) which particles touch which face: compare eight at a time, compress the touching
+  // indices per face, reset the history of contacts that just ended.
+  const __m512d zero = _mm512_setzero_pd();
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  std::uint32_t i = i0;
+  for (; i + 8 <= i1; i += 8) {
+    const __m512d r = _mm512_loadu_pd(rad + i);
+    const __m512i was =
+        _mm512_cvtepu8_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(wtouch + i)));
+    __m512i now = _mm512_setzero_si512();
+    const __m256i ii = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(i)), lane);
+    for (int f = 0; f < 6; ++f) {
+      if (!solid[f]) continue;
+      const int d = f / 2;
+      const __m512d pos = _mm512_loadu_pd(P[d] + i);
+      const __m512d dist = (f % 2 == 0) ? pos : _mm512_sub_pd(_mm512_set1_pd(p_.box[d]), pos);
+      const __mmask8 m = _mm512_cmp_pd_mask(_mm512_sub_pd(r, dist), zero, _CMP_GT_OQ);
+      const __m512i bit = _mm512_set1_epi64(1LL << f);
+      _mm256_mask_compressstoreu_epi32(sc.wall[f].data() + nw[f], m, ii);
+      nw[f] += static_cast<std::uint32_t>(__builtin_popcount(m));
+      now = _mm512_mask_or_epi64(now, m, now, bit);
+      const __mmask8 ended = _mm512_test_epi64_mask(was, bit) & static_cast<__mmask8>(~m);
+      if (ended)
+        for (int c = 0; c < 3; ++c)
+          _mm512_mask_storeu_pd(pa_.wall_xi[f][c].data() + i, ended, zero);
+    }
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(wtouch + i), _mm512_cvtepi64_epi8(now));
+  }
+  for (; i < i1; ++i) {
+    std::uint8_t now = 0;
+    for (int f = 0; f < 6; ++f) {
+      if (!solid[f]) continue;
+      const int d = f / 2;
+      const double dist = (f % 2 == 0) ? P[d][i] : p_.box[d] - P[d][i];
+      if (rad[i] - dist > 0.0) {
+        sc.wall[f][nw[f]++] = i;
+        now |= static_cast<std::uint8_t>(1u << f);
+      } else if (wtouch[i] & (1u << f)) {
+        for (int c = 0; c < 3; ++c) pa_.wall_xi[f][c][i] = 0.0;
+      }
+    }
+    wtouch[i] = now;
+  }
+
+  // (W2) the wall law per face over its touching particles (each once: no write conflicts).
+  const double* vel[3] = {pa_.vx.data(), pa_.vy.data(), pa_.vz.data()};
+  const double* wx = pa_.wx.data();
+  const double* wy = pa_.wy.data();
+  const double* wz = pa_.wz.data();
+  const double* mass = pa_.mass.data();
+  const double* pr = p_ratio_.data();
+  double* F[6] = {pa_.fx.data(), pa_.fy.data(), pa_.fz.data(),
+                  pa_.tx.data(), pa_.ty.data(), pa_.tz.data()};
+  const double dt = dt_;
+  const double es = e_pw_, gs = g_pw_;
+  const double damp = -2.0 * ph::kSqrtFiveOverSix * beta_pw_;
+  const double mu = p_.pw.static_friction;
+  const double mur = p_.rolling == ph::RollingModel::kCdt ? p_.pw.rolling_friction : 0.0;
+  const bool adh = p_.adhesion.enabled && p_.adhesion.k > 0 && p_.adhesion.wall;
+  const double K = adh ? p_.adhesion.k : 0.0;
+  const bool lens = p_.adhesion.area == ph::AdhesionArea::kSjkrLens;
+  const double pi = std::numbers::pi;
+  double ov = 0.0;
+  std::size_t count = 0;
+  for (int f = 0; f < 6; ++f) {
+    if (!solid[f] || nw[f] == 0) continue;
+    count += nw[f];
+    const int d = f / 2;
+    const bool lower = f % 2 == 0;
+    const double sgn = lower ? 1.0 : -1.0;
+    const double box = p_.box[d];
+    const double e0 = d == 0 ? sgn : 0.0, e1 = d == 1 ? sgn : 0.0, e2 = d == 2 ? sgn : 0.0;
+    const double* pd = P[d];
+    const double* vd = vel[d];
+    const double* vx = vel[0];
+    const double* vy = vel[1];
+    const double* vz = vel[2];
+    double* h0 = pa_.wall_xi[f][0].data();
+    double* h1 = pa_.wall_xi[f][1].data();
+    double* h2 = pa_.wall_xi[f][2].data();
+    const std::uint32_t* list = sc.wall[f].data();
+    const std::uint32_t n = nw[f];
+#pragma omp simd reduction(max : ov)
+    for (std::uint32_t q = 0; q < n; ++q) {
+      const std::uint32_t k = list[q];
+      const double ri = rad[k], mi = mass[k];
+      const double dist = lower ? pd[k] : box - pd[k];
+      const double delta = ri - dist;
+      ov = std::max(ov, delta / ri);
+      const double a = std::sqrt(ri * delta);
+      const double sn = 2.0 * es * a, kt = 8.0 * gs * a;
+      const double kn = 2.0 / 3.0 * sn;
+      const double cn = damp * std::sqrt(sn * mi), ct = damp * std::sqrt(kt * mi);
+      const double vn = sgn * vd[k];
+      const double wi0 = wx[k], wi1 = wy[k], wi2 = wz[k];
+      const double wc0 = dist * wi0, wc1 = dist * wi1, wc2 = dist * wi2;
+      const double vt0 = vx[k] - vn * e0 - (wc1 * e2 - wc2 * e1);
+      const double vt1 = vy[k] - vn * e1 - (wc2 * e0 - wc0 * e2);
+      const double vt2 = vz[k] - vn * e2 - (wc0 * e1 - wc1 * e0);
+      const double fn = kn * delta - cn * vn;
+      double s0 = h0[k] + vt0 * dt, s1 = h1[k] + vt1 * dt, s2 = h2[k] + vt2 * dt;
+      s0 = d == 0 ? 0.0 : s0;
+      s1 = d == 1 ? 0.0 : s1;
+      s2 = d == 2 ? 0.0 : s2;
+      const double fs0 = -kt * s0, fs1 = -kt * s1, fs2 = -kt * s2;
+      const double fs_sq = fs0 * fs0 + fs1 * fs1 + fs2 * fs2;
+      const double limit = mu * std::fabs(fn);
+      const bool slide = fs_sq > limit * limit;
+      const double ratio = slide ? limit / std::sqrt(fs_sq) : 1.0;
+      const double ft0 = slide ? fs0 * ratio : fs0 - ct * vt0;
+      const double ft1 = slide ? fs1 * ratio : fs1 - ct * vt1;
+      const double ft2 = slide ? fs2 * ratio : fs2 - ct * vt2;
+      const double inv_kt = -1.0 / kt;
+      h0[k] = slide ? ft0 * inv_kt : s0;
+      h1[k] = slide ? ft1 * inv_kt : s1;
+      h2[k] = slide ? ft2 * inv_kt : s2;
+      const double area_lens = pi * (2.0 * ri * delta - delta * delta);
+      const double area_paper = pi * (ri * delta - 0.25 * delta * delta);
+      const double area = std::max(0.0, lens ? area_lens : area_paper);
+      const double fnt = fn - K * area * pr[k];
+      F[0][k] += fnt * e0 + ft0;
+      F[1][k] += fnt * e1 + ft1;
+      F[2][k] += fnt * e2 + ft2;
+      const double tq0 = e1 * ft2 - e2 * ft1, tq1 = e2 * ft0 - e0 * ft2, tq2 = e0 * ft1 - e1 * ft0;
+      double wr0 = wi0, wr1 = wi1, wr2 = wi2;
+      const double wn = wr0 * e0 + wr1 * e1 + wr2 * e2;
+      wr0 -= wn * e0;
+      wr1 -= wn * e1;
+      wr2 -= wn * e2;
+      const double wmag = std::sqrt(wr0 * wr0 + wr1 * wr1 + wr2 * wr2);
+      const double rs_ = wmag > 0.0 ? -mur * kn * delta * ri / wmag : 0.0;
+      F[3][k] += -dist * tq0 + rs_ * wr0;
+      F[4][k] += -dist * tq1 + rs_ * wr1;
+      F[5][k] += -dist * tq2 + rs_ * wr2;
+    }
+  }
+  contacts = count;
+  max_ov = ov;
+  return true;
+}
+#else
+bool System::wall_forces_fast(int, std::uint32_t, std::uint32_t, std::size_t&, double&) {
+  return false;
+}
+#endif
+
+}  // namespace fracopt::dem

@@ -143,6 +143,9 @@ class System {
   void compute_forces();
   void pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double* const* foreign,
                         std::size_t& contacts, double& max_ov);
+  /// Vectorised walls for block [i0, i1) (cdt / no rolling, AVX-512); false: use the scalar loop.
+  bool wall_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, std::size_t& contacts,
+                        double& max_ov);
   void integrate();
   void remove_outside();
   void inject();
@@ -178,6 +181,7 @@ class System {
   std::vector<std::uint32_t> cell_pos_;
   struct PairScratch {
     Column<std::uint32_t> touch;
+    Column<std::uint32_t> wall[6];  ///< per face: block particles touching it
     Column<double> f0, f1, f2, ti0, ti1, ti2, tj0, tj1, tj2;
   };
   std::vector<PairScratch> scratch_;
