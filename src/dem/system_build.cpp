@@ -161,20 +161,41 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       const int iz = static_cast<int>(c0 % nz), iy = static_cast<int>((c0 / nz) % ny),
                 ix = static_cast<int>(c0 / (static_cast<std::size_t>(nz) * ny));
       const std::size_t before = pt.j.size();
-      for (int a = -1; a <= 1; ++a)
-        for (int b = -1; b <= 1; ++b)
-          for (int d = -1; d <= 1; ++d) {
-            const int jx = ix + a, jy = iy + b, jz = iz + d;
-            if (jx < 0 || jx >= nx || jy < 0 || jy >= ny || jz < 0 || jz >= nz) continue;
-            const std::size_t c1 = (static_cast<std::size_t>(jx) * ny + jy) * nz + jz;
-            for (std::uint32_t q = cell_start_[c1]; q < cell_start_[c1 + 1]; ++q) {
-              const std::uint32_t j = member[q];
-              if (j <= i) continue;
-              const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-              const double cut = rad[i] + rad[j] + skin_;
-              if (dx * dx + dy * dy + dz * dz < cut * cut) pt.j.push_back(j);
-            }
+      if (sort_now) {
+        // Sorted by cell (x, y, z slowest to fastest), so every j > i lies in i's cell or a
+        // later one: the forward half stencil, each (x, y) column's three z cells one
+        // contiguous index range.
+        const int zlo = std::max(iz - 1, 0), zhi = std::min(iz + 1, nz - 1);
+        constexpr int kCols[5][2] = {{0, 0}, {0, 1}, {1, -1}, {1, 0}, {1, 1}};
+        for (const auto& ab : kCols) {
+          const int jx = ix + ab[0], jy = iy + ab[1];
+          if (jx >= nx || jy < 0 || jy >= ny) continue;
+          const std::size_t col = (static_cast<std::size_t>(jx) * ny + jy) * nz;
+          std::uint32_t q0 = cell_start_[col + zlo];
+          const std::uint32_t q1 = cell_start_[col + zhi + 1];
+          if (ab[0] == 0 && ab[1] == 0) q0 = i + 1;
+          const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+          for (std::uint32_t j = q0; j < q1; ++j) {
+            const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+            const double cut = ri + rad[j] + skin_;
+            if (dx * dx + dy * dy + dz * dz < cut * cut) pt.j.push_back(j);
           }
+        }
+      } else
+        for (int a = -1; a <= 1; ++a)
+          for (int b = -1; b <= 1; ++b)
+            for (int d = -1; d <= 1; ++d) {
+              const int jx = ix + a, jy = iy + b, jz = iz + d;
+              if (jx < 0 || jx >= nx || jy < 0 || jy >= ny || jz < 0 || jz >= nz) continue;
+              const std::size_t c1 = (static_cast<std::size_t>(jx) * ny + jy) * nz + jz;
+              for (std::uint32_t q = cell_start_[c1]; q < cell_start_[c1 + 1]; ++q) {
+                const std::uint32_t j = member[q];
+                if (j <= i) continue;
+                const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+                const double cut = rad[i] + rad[j] + skin_;
+                if (dx * dx + dy * dy + dz * dz < cut * cut) pt.j.push_back(j);
+              }
+            }
       for (std::size_t e = before; e < pt.j.size(); ++e) {
         const std::uint32_t j = pt.j[e];
         double hv[6] = {0, 0, 0, 0, 0, 0};

@@ -57,7 +57,8 @@ struct Params {
   double skin = 0.0;             ///< Verlet skin [m]; 0: 0.25 × max_radius (docs/dem.md)
   double max_radius = 2e-4;      ///< largest radius the scene will hold (sets the cell size) [m]
   int threads = 1;               ///< OpenMP threads (results deterministic for a fixed count)
-  int sort_every = 20;           ///< re-sort particles by cell every this many list rebuilds
+  int sort_every = 1;  ///< re-sort by cell every this many list rebuilds (1: every one, which
+                       ///< lets the build use the forward half stencil; docs/dem.md)
   int softening_update_steps = 100;  ///< steps between refreshes of each particle's P/P_max
 };
 
