@@ -160,17 +160,16 @@ void System::integrate() {
     }
   } else {
     // Dry: the same update with k = 0, u = 0, f_ext = 0 (implicit_drag_velocity's k → 0 limit).
-#pragma omp parallel for num_threads(p_.threads) schedule(static) reduction(| : moved)
+#pragma omp parallel for simd num_threads(p_.threads) schedule(static) reduction(| : moved)
     for (std::size_t i = 0; i < n; ++i) {
       age[i] += dt;
       const double mi = m[i];
       const double awake = sleep[i] ? 0.0 : 1.0;
-      const double v1x =
-          awake * ph::implicit_drag_velocity(vx[i], 0.0, fx[i] + mi * gx, 0.0, mi, dt);
-      const double v1y =
-          awake * ph::implicit_drag_velocity(vy[i], 0.0, fy[i] + mi * gy, 0.0, mi, dt);
-      const double v1z =
-          awake * ph::implicit_drag_velocity(vz[i], 0.0, fz[i] + mi * gz, 0.0, mi, dt);
+      // implicit_drag_velocity's k = 0 branch written out: the call keeps its expm1 branch
+      // (0·dt/m is not folded), which stopped this loop from vectorising.
+      const double v1x = awake * (vx[i] + (fx[i] + mi * gx) * dt / mi);
+      const double v1y = awake * (vy[i] + (fy[i] + mi * gy) * dt / mi);
+      const double v1z = awake * (vz[i] + (fz[i] + mi * gz) * dt / mi);
       vx[i] = v1x;
       vy[i] = v1y;
       vz[i] = v1z;
