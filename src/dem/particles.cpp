@@ -1,5 +1,6 @@
 #include "fracopt/dem/particles.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <numbers>
 
@@ -92,6 +93,20 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
     scratch_.resize((m * sizeof(T) + 7) / 8);
     T* tmp = reinterpret_cast<T*>(scratch_.data());
     const T* src = c.data();
+    // Columns that are all zero bits (coupling arrays in dry scenes, epsd2 history under cdt,
+    // an idle face's history) stay so: skip the gather (about 30 of the 70 columns).
+    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(src);
+    const std::size_t nbytes = c.size() * sizeof(T);
+    bool zero = true;
+    for (std::size_t b = 0; zero && b < nbytes; b += 64) {
+      unsigned char acc = 0;
+      for (std::size_t q = b; q < std::min(b + 64, nbytes); ++q) acc |= bytes[q];
+      zero = acc == 0;
+    }
+    if (zero) {
+      c.resize(m);
+      return;
+    }
     for (std::size_t k = 0; k < m; ++k) tmp[k] = src[order[k]];
     c.resize(m);
     std::memcpy(c.data(), tmp, m * sizeof(T));
