@@ -332,40 +332,48 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
     }
   }
 
+  // Visits every face of every component, Dirichlet ones included, with its neighbouring cells
+  // (−1 outside the grid), unknown row (−1 for a fixed face), face ε, area and ε-weighted flux.
+  const auto for_each_face_flux = [&](auto&& visit) {
+    for (int a = 0; a < m.components; ++a) {
+      const FaceSet& fs = m.faces[a];
+      for (int f = 0; f < static_cast<int>(fs.value.size()); ++f) {
+        std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
+                               f / (fs.shape[0] * fs.shape[1])};
+        const int along = ijk[a];
+        const int r = fs.row[f];
+        std::array<int, 3> cm = ijk;
+        cm[a] -= 1;
+        const int c_minus = along >= 1 ? g.index(cm[0], cm[1], cm[2]) : -1;
+        const int c_plus = along < g.count(a) ? g.index(ijk[0], ijk[1], ijk[2]) : -1;
+        double area = 1.0;
+        for (int b = 0; b < 3; ++b) {
+          if (b != a) area *= h[b];
+        }
+        const double ef = r >= 0 ? fs.eps[r] : eps_[c_minus >= 0 ? c_minus : c_plus];
+        const double flux = ef * area * fs.value[f];
+        visit(fs, c_minus, c_plus, r, ef, area, flux);
+      }
+    }
+  };
+
   // Pressure correction: Σ_f (ε A)²/a_P (δp_P − δp_nb) = −∇·(ε u*) − V ∂ε/∂t.
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
   for (int c = 0; c < n; ++c) rhs[c] = -vol_c * (eps_[c] - eps_old_[c]) / dt;
   m.triplets.clear();
-  for (int a = 0; a < m.components; ++a) {
-    const FaceSet& fs = m.faces[a];
-    // Fluxes through every face, Dirichlet ones included.
-    for (int f = 0; f < static_cast<int>(fs.value.size()); ++f) {
-      std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
-                             f / (fs.shape[0] * fs.shape[1])};
-      const int along = ijk[a];
-      const int r = fs.row[f];
-      std::array<int, 3> cm = ijk;
-      cm[a] -= 1;
-      const int c_minus = along >= 1 ? g.index(cm[0], cm[1], cm[2]) : -1;
-      const int c_plus = along < g.count(a) ? g.index(ijk[0], ijk[1], ijk[2]) : -1;
-      double area = 1.0;
-      for (int b = 0; b < 3; ++b) {
-        if (b != a) area *= h[b];
-      }
-      const double ef = r >= 0 ? fs.eps[r] : eps_[c_minus >= 0 ? c_minus : c_plus];
-      const double flux = ef * area * fs.value[f];
-      if (c_minus >= 0) rhs[c_minus] -= flux;
-      if (c_plus >= 0) rhs[c_plus] += flux;
-      if (r < 0) continue;
-      const double coef = (ef * area) * (ef * area) / fs.diag[r];
-      m.triplets.emplace_back(c_minus, c_minus, coef);
-      if (c_plus >= 0) {
-        m.triplets.emplace_back(c_plus, c_plus, coef);
-        m.triplets.emplace_back(c_minus, c_plus, -coef);
-        m.triplets.emplace_back(c_plus, c_minus, -coef);
-      }
-    }
-  }
+  for_each_face_flux(
+      [&](const FaceSet& fs, int c_minus, int c_plus, int r, double ef, double area, double flux) {
+        if (c_minus >= 0) rhs[c_minus] -= flux;
+        if (c_plus >= 0) rhs[c_plus] += flux;
+        if (r < 0) return;
+        const double coef = (ef * area) * (ef * area) / fs.diag[r];
+        m.triplets.emplace_back(c_minus, c_minus, coef);
+        if (c_plus >= 0) {
+          m.triplets.emplace_back(c_plus, c_plus, coef);
+          m.triplets.emplace_back(c_minus, c_plus, -coef);
+          m.triplets.emplace_back(c_plus, c_minus, -coef);
+        }
+      });
   m.pressure_matrix.resize(n, n);
   m.pressure_matrix.setFromTriplets(m.triplets.begin(), m.triplets.end());
   if (!m.pattern_ready) {
@@ -387,27 +395,11 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
   // Residual divergence, for the report.
   std::vector<double> div(n, 0.0);
   for (int c = 0; c < n; ++c) div[c] = vol_c * (eps_[c] - eps_old_[c]) / dt;
-  for (int a = 0; a < m.components; ++a) {
-    const FaceSet& fs = m.faces[a];
-    for (int f = 0; f < static_cast<int>(fs.value.size()); ++f) {
-      std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
-                             f / (fs.shape[0] * fs.shape[1])};
-      const int along = ijk[a];
-      const int r = fs.row[f];
-      std::array<int, 3> cm = ijk;
-      cm[a] -= 1;
-      const int c_minus = along >= 1 ? g.index(cm[0], cm[1], cm[2]) : -1;
-      const int c_plus = along < g.count(a) ? g.index(ijk[0], ijk[1], ijk[2]) : -1;
-      double area = 1.0;
-      for (int b = 0; b < 3; ++b) {
-        if (b != a) area *= h[b];
-      }
-      const double ef = r >= 0 ? fs.eps[r] : eps_[c_minus >= 0 ? c_minus : c_plus];
-      const double flux = ef * area * fs.value[f];
-      if (c_minus >= 0) div[c_minus] += flux;
-      if (c_plus >= 0) div[c_plus] -= flux;
-    }
-  }
+  for_each_face_flux(
+      [&](const FaceSet&, int c_minus, int c_plus, int, double, double, double flux) {
+        if (c_minus >= 0) div[c_minus] += flux;
+        if (c_plus >= 0) div[c_plus] -= flux;
+      });
   for (double d : div) report.max_divergence = std::max(report.max_divergence, std::abs(d));
   eps_old_ = eps_;
   update_cell_fields();
