@@ -13,7 +13,8 @@ Coupling::Coupling(const Fluid& fluid, const CouplingParams& params)
       params_(params),
       depth_averaged_(fluid.params().model == FluidModel::depth_averaged),
       gap_(fluid.params().width),
-      z_mid_(fluid.params().z_min + 0.5 * fluid.params().width) {
+      z_mid_(fluid.params().z_min + 0.5 * fluid.params().width),
+      brinkman_length_(fluid.params().width / std::sqrt(12.0)) {
   if (!(params.void_fraction_floor > 0.0 && params.void_fraction_floor < 1.0)) {
     throw InputError("cfd: void fraction floor must lie in (0, 1)");
   }
@@ -23,6 +24,33 @@ double Coupling::profile_factor(double z) const {
   if (!depth_averaged_) return 1.0;
   const double s = 2.0 * (z - z_mid_) / gap_;
   return std::max(0.0, 1.5 * (1.0 - s * s));
+}
+
+namespace {
+
+/// g(d) / g(h) for a wall at distance d below the half cell h; 1 beyond it.
+double near_wall_ratio(double d, double h, double brinkman_length) {
+  if (d >= h) return 1.0;
+  d = std::max(d, 0.0);
+  if (brinkman_length <= 0.0) return d / h;
+  return std::expm1(-d / brinkman_length) / std::expm1(-h / brinkman_length);
+}
+
+}  // namespace
+
+double Coupling::wall_factor(double y, double z) const {
+  const double lambda = depth_averaged_ ? brinkman_length_ : 0.0;
+  const double hy = 0.5 * grid_.spacing[1];
+  const double y0 = grid_.origin[1];
+  const double y1 = y0 + grid_.ny * grid_.spacing[1];
+  double f = near_wall_ratio(std::min(y - y0, y1 - y), hy, lambda);
+  if (!depth_averaged_) {
+    const double hz = 0.5 * grid_.spacing[2];
+    const double z0 = grid_.origin[2];
+    const double z1 = z0 + grid_.nz * grid_.spacing[2];
+    f *= near_wall_ratio(std::min(z - z0, z1 - z), hz, 0.0);
+  }
+  return f;
 }
 
 VoidFractionStats Coupling::void_fraction(const ParticleArrays& p, std::vector<double>& eps) const {
@@ -63,9 +91,9 @@ void Coupling::particle_terms(const Fluid& fluid, const ParticleArrays& p,
   }
   for (std::size_t i = 0; i < np; ++i) {
     const FluidSample s = fluid.sample(p.x[i], p.y[i], p.z[i]);
-    const double phi = profile_factor(p.z[i]);
+    const double phi = shape_factor(p.y[i], p.z[i]);
     const std::array<double, 3> u{phi * s.velocity[0], phi * s.velocity[1],
-                                  depth_averaged_ ? 0.0 : s.velocity[2]};
+                                  depth_averaged_ ? 0.0 : phi * s.velocity[2]};
     const std::array<double, 3> v{p.vx[i], p.vy[i], p.vz[i]};
     const double r = p.radius[i];
     const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;

@@ -55,7 +55,7 @@ struct ParticleTerms {
   std::vector<double> k;                              ///< drag coefficient k_i [kg/s]
   std::array<std::vector<double>, 3> fluid_velocity;  ///< u at the particle [m/s]
   std::array<std::vector<double>, 3> pressure_force;  ///< −V_p ∇p, buoyancy included [N]
-  std::vector<double> shape;                          ///< φ_i, the z-profile factor (1 in 3-D) [-]
+  std::vector<double> shape;                          ///< φ_i, shape_factor at the particle [-]
   std::vector<double> void_fraction;                  ///< ε_l at the particle [-]
 };
 
@@ -98,11 +98,25 @@ class Coupling {
   /// @brief The z-profile factor φ(z) = 1.5 (1 − (2ζ/w)²) of the depth-averaged model (1 in 3-D).
   double profile_factor(double z) const;
 
+  /// @brief The near-wall factor for a particle closer to a no-slip wall than the first cell
+  /// centre, where the trilinear stencil would hand it the cell-centre velocity. The floor and
+  /// the top (both models) and, in 3-D, the fracture faces: ψ = g(d) / g(h) with d the distance
+  /// to the wall and h the half cell. The depth-averaged model's gap-mean velocity rises from a
+  /// wall through a Brinkman layer of thickness λ = w/√12, so g(d) = 1 − exp(−d/λ); the 3-D
+  /// grid resolves the profile linearly, g(d) = d. ψ = 1 from the first cell centre on
+  /// (docs/cfd.md, "Near-wall sampling").
+  double wall_factor(double y, double z) const;
+
+  /// @brief profile_factor × wall_factor: the factor φ_i that scales the sampled fluid velocity
+  /// for particle drag and the fluid's implicit coefficient alike.
+  double shape_factor(double y, double z) const { return profile_factor(z) * wall_factor(y, z); }
+
  private:
   Grid grid_;
   CouplingParams params_;
   bool depth_averaged_;
   double gap_, z_mid_;
+  double brinkman_length_;
 };
 
 }  // namespace fracopt::cfd
