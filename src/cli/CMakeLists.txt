@@ -6,6 +6,7 @@ add_executable(fracopt
   cmd_sweep.cpp
   cmd_report.cpp
   cmd_bench.cpp
+  bench_fidelity.cpp
   results_extras.cpp)
 target_link_libraries(fracopt PRIVATE fracopt_options cxxopts::cxxopts)
 # Link every module that exists; the CLI is the top of the dependency order.

@@ -7,6 +7,7 @@
 #include "fracopt/dem/bench.hpp"
 #include "fracopt/design/errors.hpp"
 
+#include "bench_fidelity.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -39,12 +40,17 @@ int cmd_bench(int argc, char** argv) {
   cxxopts::Options opts(argv[0], "Benchmark an engine and print one JSON line.");
   // clang-format off
   opts.add_options()
-    ("engine", "dem | cfd", cxxopts::value<std::string>())
+    ("engine", "dem | fidelity", cxxopts::value<std::string>())
     ("scenario", "upper | dense", cxxopts::value<std::string>()->default_value("upper"))
     ("particles", "number of particles", cxxopts::value<int>()->default_value("20000"))
     ("threads", "OpenMP threads", cxxopts::value<int>()->default_value("1"))
     ("seed", "fill seed", cxxopts::value<int>()->default_value("1"))
     ("dt", "time step [s]", cxxopts::value<double>()->default_value("3e-6"))
+    ("design", "fidelity: the calibration scene (design file)", cxxopts::value<std::string>())
+    ("out", "fidelity: folder for fidelity.csv and fidelity.png",
+     cxxopts::value<std::string>()->default_value("reports/fidelity"))
+    ("only", "fidelity: run only these variants (and reference), comma-separated",
+     cxxopts::value<std::vector<std::string>>())
     ("h,help", "show this help");
   // clang-format on
   opts.parse_positional({"engine"});
@@ -54,10 +60,20 @@ int cmd_bench(int argc, char** argv) {
     std::cout << opts.help() << '\n';
     return kOk;
   }
-  if (!args.count("engine")) throw InputError("fracopt bench: an engine is required (dem | cfd)");
+  if (!args.count("engine"))
+    throw InputError("fracopt bench: an engine is required (dem | fidelity)");
   const std::string engine = args["engine"].as<std::string>();
-  if (engine == "cfd") throw NotImplemented("the cfd bench has no benchmark function yet");
-  if (engine != "dem") throw InputError("fracopt bench: engine must be dem or cfd, got " + engine);
+  if (engine == "fidelity") {
+    if (!args.count("design")) throw InputError("fracopt bench fidelity: --design is required");
+    const int t = args["threads"].as<int>();
+    if (t < 0) throw InputError("fracopt bench: --threads must be >= 0, got " + std::to_string(t));
+    const std::vector<std::string> only = args.count("only")
+                                              ? args["only"].as<std::vector<std::string>>()
+                                              : std::vector<std::string>{};
+    return bench_fidelity(args["design"].as<std::string>(), args["out"].as<std::string>(), t, only);
+  }
+  if (engine != "dem")
+    throw InputError("fracopt bench: engine must be dem or fidelity, got " + engine);
   const std::string sc = args["scenario"].as<std::string>();
   if (sc != "upper" && sc != "dense")
     throw InputError("fracopt bench: --scenario must be upper or dense, got " + sc);

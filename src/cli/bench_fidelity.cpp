@@ -1,0 +1,134 @@
+// `fracopt bench fidelity`: the speed-vs-accuracy study of DESIGN.md §3 on one calibration
+// scene. Every variant runs the same design and seed; the CSV is rewritten after each run so a
+// study killed part-way keeps what it measured.
+#include "bench_fidelity.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "fracopt/design/errors.hpp"
+#include "fracopt/design/load.hpp"
+#include "fracopt/io/atomic_file.hpp"
+#include "fracopt/report/fidelity_chart.hpp"
+#include "fracopt/sim/fidelity_study.hpp"
+#include "fracopt/sim/scene.hpp"
+#include "fracopt/sim/simulation.hpp"
+
+namespace fracopt::cli {
+
+namespace {
+
+struct Measured {
+  sim::FidelityVariant variant;
+  bool ok = false;
+  std::string failure;
+  double c = 0.0, placed = 0.0, exited_fraction = 0.0, wall_s = 0.0, dem_dt_s = 0.0;
+  std::size_t clusters = 0, largest = 0;
+  std::uint64_t injected = 0, settled = 0;
+};
+
+std::string csv_line(const Measured& m, const Measured* ref) {
+  const auto d = [&](double a, double b) {
+    return ref && ref->ok && m.ok ? std::fabs(a - b) : NAN;
+  };
+  const double dc = d(m.c, ref ? ref->c : 0.0);
+  const double dp = d(m.placed, ref ? ref->placed : 0.0);
+  const double de = d(m.exited_fraction, ref ? ref->exited_fraction : 0.0);
+  const double speedup = ref && m.wall_s > 0 ? ref->wall_s / m.wall_s : NAN;
+  const auto& f = m.variant.fidelity;
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "%s,%s,%s,%g,%.4g,%g,%g,%.4g,%s,%.6f,%.6f,%.6f,%llu,%llu,%zu,%zu,%.6g,%.6g,%.6g,"
+                "%.2f,%.3g",
+                m.variant.name.c_str(), m.ok ? "ok" : "failed",
+                std::string(design::to_string(f.preset)).c_str(), f.stiffness_scale, m.dem_dt_s,
+                f.rayleigh_fraction, f.steps_per_contact, f.cfd_dt_s,
+                std::string(design::to_string(f.fluid_model)).c_str(), m.c, m.placed,
+                m.exited_fraction, static_cast<unsigned long long>(m.injected),
+                static_cast<unsigned long long>(m.settled), m.clusters, m.largest, dc, dp, de,
+                m.wall_s, speedup);
+  return buf;
+}
+
+constexpr const char* kHeader =
+    "variant,status,preset,stiffness_scale,dem_dt_s,rayleigh_fraction,steps_per_contact,cfd_dt_s,"
+    "fluid_model,pore_volume_ratio,placed_fraction,exited_fraction,injected,settled,clusters,"
+    "largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference";
+
+}  // namespace
+
+int bench_fidelity(const std::string& design_path, const std::string& out_dir, int threads,
+                   const std::vector<std::string>& only) {
+  const design::Design d = design::load_design_file(design_path);
+  std::vector<sim::FidelityVariant> variants = sim::fidelity_variants(d);
+  if (!only.empty()) {
+    std::vector<sim::FidelityVariant> kept;
+    for (const auto& v : variants) {
+      if (v.name == "reference" || std::find(only.begin(), only.end(), v.name) != only.end())
+        kept.push_back(v);
+    }
+    for (const auto& name : only) {
+      const bool known = std::any_of(variants.begin(), variants.end(),
+                                     [&](const auto& v) { return v.name == name; });
+      if (!known) throw InputError("fracopt bench fidelity: --only: no variant named " + name);
+    }
+    variants = kept;
+  }
+  const std::filesystem::path dir(out_dir);
+  std::filesystem::create_directories(dir);
+  std::vector<Measured> done;
+  std::printf("%-30s %8s %9s %9s %9s %8s %9s\n", "variant", "C", "|dC|", "|dexit|", "|dplace|",
+              "wall_s", "speed-up");
+  for (const auto& v : variants) {
+    const sim::Scene scene = sim::make_scene(d, v.fidelity, d.numerics.seed, threads);
+    const auto t0 = std::chrono::steady_clock::now();
+    const sim::RunResult r = sim::run_simulation(scene, nullptr);
+    Measured m;
+    m.variant = v;
+    m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    m.ok = r.ok;
+    m.failure = r.failure;
+    m.c = r.bank.pore_volume_ratio;
+    m.placed = r.placed_fraction;
+    m.injected = r.injected;
+    m.settled = r.settled;
+    m.exited_fraction = r.injected ? static_cast<double>(r.exited) / r.injected : 0.0;
+    m.clusters = r.clusters.count;
+    m.largest = r.clusters.largest;
+    m.dem_dt_s = r.dem_dt_s;
+    done.push_back(m);
+    const Measured& ref = done.front();
+    const double speed = m.wall_s > 0 ? ref.wall_s / m.wall_s : 0.0;
+    std::printf("%-30s %8.4f %9.4f %9.4f %9.4f %8.1f %8.2fx%s\n", v.name.c_str(), m.c,
+                std::fabs(m.c - ref.c), std::fabs(m.exited_fraction - ref.exited_fraction),
+                std::fabs(m.placed - ref.placed), m.wall_s, speed,
+                m.ok ? "" : ("  FAILED: " + m.failure).c_str());
+    std::fflush(stdout);
+    std::ostringstream csv;
+    csv << kHeader << '\n';
+    for (const auto& x : done) csv << csv_line(x, &ref) << '\n';
+    io::write_text_atomically(dir / "fidelity.csv", csv.str());
+  }
+  std::vector<report::FidelityPoint> points;
+  for (const auto& m : done) {
+    if (!m.ok) continue;
+    const Measured& ref = done.front();
+    points.push_back({m.variant.name, m.wall_s, std::fabs(m.c - ref.c),
+                      std::fabs(m.exited_fraction - ref.exited_fraction),
+                      std::fabs(m.placed - ref.placed)});
+  }
+  const report::ChartImage img = report::Gnuplot().draw(report::fidelity_chart(points, d.name));
+  if (img.error) {
+    std::cerr << "fracopt bench fidelity: chart not drawn: " << *img.error << '\n';
+  } else {
+    io::write_text_atomically(dir / "fidelity.png", img.content);
+  }
+  return 0;
+}
+
+}  // namespace fracopt::cli
