@@ -1,6 +1,7 @@
 #include "fracopt/dem/timestep.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numbers>
 
 #include "fracopt/physics/hertz_mindlin.hpp"
@@ -20,7 +21,19 @@ TimeStepLimits choose_time_step(const Params& p, double r_min, double v_max,
   const double t_pp = ph::hertz_contact_time(e_pp, 0.5 * r_min, 0.5 * m, v_max);
   const double t_pw = ph::hertz_contact_time(e_pw, r_min, m, v_max);
   const double t_c = std::min(t_pp, t_pw);
-  TimeStepLimits out{t_r, t_c, std::min(rayleigh_fraction * t_r, t_c / steps_per_contact), false};
+  double t_adh = std::numeric_limits<double>::infinity();
+  if (p.adhesion.enabled && p.adhesion.k > 0.0) {
+    const bool lens = p.adhesion.area == ph::AdhesionArea::kSjkrLens;
+    const double pi = std::numbers::pi;
+    t_adh = ph::adhesive_contact_time(p.adhesion.k, lens ? pi * r_min : pi * 0.5 * r_min, 0.5 * m);
+    if (p.adhesion.wall) {
+      t_adh = std::min(
+          t_adh, ph::adhesive_contact_time(p.adhesion.k, lens ? 2.0 * pi * r_min : pi * r_min, m));
+    }
+  }
+  const double t_limit = std::min(t_c, t_adh);
+  TimeStepLimits out{t_r, t_c, t_adh,
+                     std::min(rayleigh_fraction * t_r, t_limit / steps_per_contact), false};
   if (p.dt > 0) {
     out.chosen_s = p.dt;
     out.fixed = true;

@@ -118,9 +118,15 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   if (f.dem_dt_s > 0.0) {
     p.dt = f.dem_dt_s;
   } else {
-    p.dt =
-        dem::choose_time_step(p, r_min, p.dt_impact_speed, f.rayleigh_fraction, f.steps_per_contact)
-            .chosen_s;
+    const dem::TimeStepLimits lim = dem::choose_time_step(p, r_min, p.dt_impact_speed,
+                                                          f.rayleigh_fraction, f.steps_per_contact);
+    p.dt = lim.chosen_s;
+    if (lim.adhesion_s < lim.hertz_s &&
+        lim.adhesion_s / f.steps_per_contact < f.rayleigh_fraction * lim.rayleigh_s) {
+      s.notes.push_back("dem step set by the coating: adhesive contact time " +
+                        fmt(lim.adhesion_s) + " s is shorter than the impact's " +
+                        fmt(lim.hertz_s) + " s");
+    }
   }
 
   // --- injection and initial fill ------------------------------------------------------------

@@ -1,8 +1,11 @@
 // Coating adhesion in the integrated system: equilibrium overlap, coating off, clusters under
 // gravity.
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+#include "fracopt/dem/timestep.hpp"
 
 #include "test_scenes.hpp"
 
@@ -103,4 +106,58 @@ std::size_t hanging_chain(int n, double pull_off_over_weight) {
 TEST(Adhesion, ClusterHoldsAgainstGravityOnlyWhenPullOffExceedsWeight) {
   EXPECT_EQ(hanging_chain(5, 3.0), 6u);  // the whole chain stays stuck to the anchor
   EXPECT_LT(hanging_chain(5, 0.5), 6u);  // the top contact gives way
+}
+
+// A strong coating makes the resting contact stiff: the pair oscillates about δ_eq with the net
+// stiffness S − Kc = 0.5 K c (S = 1.5 K c, the Hertz stiffness there), whatever E* is. The
+// measured period pins physics::adhesive_contact_time (π √(m*/S)), and choose_time_step must then
+// take the step from it, not from the impact.
+TEST(Adhesion, StrongCoatingOscillatesAtItsStiffnessAndSetsTheStep) {
+  const double k = 6.37e6;  // F_vis,max = 1e-4 N at δ_n,max = 0.05 µm, paper area
+  const double c = M_PI * kR / 2;
+  const double m_star = particle_mass() / 2;
+  const double t_adh = ph::adhesive_contact_time(k, c, m_star);
+  const double dt = t_adh / 200;
+  fd::Params p = free_space(dt);
+  p.pp.restitution = 1.0;  // undamped, to time the oscillation
+  p.adhesion.enabled = true;
+  p.adhesion.k = k;
+  p.adhesion.softening = false;
+  // δ_eq by bisection on the full force law, then start 5 % above it.
+  double lo = 1e-12, hi = 1e-5;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = std::sqrt(lo * hi);
+    const double net = ph::hertz_elastic_force(e_star_pp(), kR / 2, mid) -
+                       ph::paper_adhesion_force(k, kR / 2, mid, 1.0);
+    (net < 0 ? lo : hi) = mid;
+  }
+  const double d_eq = lo;
+  const double d0 = 1.05 * d_eq;
+  fd::System s(p);
+  s.add_particle(at(0.005 - kR + 0.5 * d0, 0.005, 0.005));
+  s.add_particle(at(0.005 + kR - 0.5 * d0, 0.005, 0.005));
+  // Time the first two upward crossings of δ_eq (one full period).
+  std::vector<double> crossings;
+  double prev = d0 - d_eq;
+  for (int step = 1; step < 4000 && crossings.size() < 3; ++step) {
+    s.step();
+    const auto& pa = s.particles();
+    const double now = (2 * kR - std::fabs(pa.x[1] - pa.x[0])) - d_eq;
+    if (prev < 0 && now >= 0) crossings.push_back(step * dt);
+    prev = now;
+  }
+  ASSERT_EQ(crossings.size(), 3u);
+  const double period = crossings[2] - crossings[1];
+  const double predicted = 2 * M_PI * std::sqrt(m_star / (0.5 * k * c));
+  EXPECT_NEAR(period / predicted, 1.0, 0.03);
+  EXPECT_NEAR(t_adh, predicted / (2 * std::sqrt(3.0)), 1e-12 * predicted);
+
+  fd::Params q;
+  q.adhesion = p.adhesion;
+  const auto lim = fd::choose_time_step(q, kR, 0.4, 0.93, 6);
+  EXPECT_LT(lim.adhesion_s, lim.hertz_s);
+  EXPECT_NEAR(lim.chosen_s, std::min(0.93 * lim.rayleigh_s, lim.adhesion_s / 6), 1e-18);
+  EXPECT_NEAR(lim.adhesion_s, t_adh, 1e-15);
+  q.adhesion.enabled = false;
+  EXPECT_TRUE(std::isinf(fd::choose_time_step(q, kR, 0.4).adhesion_s));
 }

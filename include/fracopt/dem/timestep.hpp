@@ -10,12 +10,16 @@ namespace fracopt::dem {
 struct TimeStepLimits {
   double rayleigh_s;  ///< T_R of the smallest particle [s]
   double hertz_s;     ///< elastic Hertz contact time at the fastest expected impact [s]
-  double chosen_s;    ///< min(rayleigh_fraction·T_R, hertz_s / steps_per_contact) or the fixed dt
-  bool fixed;         ///< true when params.dt > 0 was used as given
+  /// physics::adhesive_contact_time at the full softening (P = P_max), the shorter of pair and
+  /// wall (wall only with wall adhesion); +inf without adhesion [s]
+  double adhesion_s;
+  /// min(rayleigh_fraction·T_R, min(hertz_s, adhesion_s) / steps_per_contact) or the fixed dt
+  double chosen_s;
+  bool fixed;  ///< true when params.dt > 0 was used as given
 };
 
-/// @brief Rayleigh and Hertz limits for particles of radius r_min [m] hitting at v_max [m/s]
-/// (the faster of particle–particle and particle–wall is used).
+/// @brief Rayleigh, Hertz and adhesion limits for particles of radius r_min [m] hitting at v_max
+/// [m/s] (the faster of particle–particle and particle–wall is used).
 /// @param rayleigh_fraction   fraction of T_R allowed (default 0.3; the paper's 3e-6 s is 0.93)
 /// @param steps_per_contact   steps resolving the fastest contact (default 10)
 TimeStepLimits choose_time_step(const Params& p, double r_min, double v_max,

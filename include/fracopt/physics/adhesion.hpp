@@ -11,6 +11,7 @@
 /// The paper's area uses R* = R/2 for equal spheres where sjkr uses R, so K_paper ≈ 2 k_sjkr
 /// (exact to O(δ/R)); `AdhesionArea::kSjkrLens` reproduces sjkr exactly for comparisons.
 
+#include <cmath>
 #include <numbers>
 
 namespace fracopt::physics {
@@ -49,6 +50,20 @@ inline double adhesion_k_from_max(double f_vis_max, double r_star_max, double ov
 /// @brief Paper adhesion magnitude K π (R* δ − δ²/4) P/P_max [N] (attractive).
 inline double paper_adhesion_force(double k, double r_star, double overlap, double p_ratio) {
   return k * paper_adhesion_area(r_star, overlap) * p_ratio;
+}
+
+/// @brief The stiff time scale of an adhesive contact resting at its equilibrium overlap [s].
+///
+/// For small δ the coating force is K c δ (c = dA/dδ at δ → 0: π R* for the paper's area, π R
+/// for the sjkr pair lens of equal spheres, 2π R for the sjkr wall). Hertz balances it at
+/// δ_eq = (3 K c / (4 E* √R*))², where the Hertz stiffness is S = 2 E* √(R* δ_eq) = 1.5 K c
+/// whatever E* is. The half period π √(m*/S) of that spring is what the explicit step must
+/// resolve once F_vis,max is large enough that it is shorter than the impact's Hertz contact
+/// time (pull-off ∝ K³/E*², so the coating sets the step beyond F_vis,max ≈ 1e-4 N for the
+/// paper's 0.4 mm grains; docs/calibration.md).
+/// @param k K [Pa]; @param area_coefficient c [m]; @param m_star effective mass [kg]
+inline double adhesive_contact_time(double k, double area_coefficient, double m_star) {
+  return std::numbers::pi * std::sqrt(m_star / (1.5 * k * area_coefficient));
 }
 
 }  // namespace fracopt::physics
