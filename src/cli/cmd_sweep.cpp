@@ -1,30 +1,140 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include <cxxopts.hpp>
 
 #include "fracopt/design/errors.hpp"
+#include "fracopt/design/load.hpp"
+#include "fracopt/optimize/evaluation_pool.hpp"
+#include "fracopt/optimize/simulation_objective.hpp"
+#include "fracopt/optimize/sweep.hpp"
+#include "fracopt/report/sweep_report.hpp"
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "stop_signal.hpp"
 
 namespace fracopt::cli {
 
+namespace {
+
+std::string describe(const std::vector<std::string>& names, const std::vector<double>& x) {
+  std::ostringstream s;
+  s.precision(4);
+  for (std::size_t k = 0; k < names.size() && k < x.size(); ++k)
+    s << (k ? "  " : "") << names[k] << "=" << x[k];
+  return s.str();
+}
+
+}  // namespace
+
 int cmd_sweep(int argc, char** argv) {
-  cxxopts::Options opts(argv[0], "Run a parametric study.");
+  cxxopts::Options opts(argv[0],
+                        "Run a parametric study: every point of the design's sweep block (or of "
+                        "--vary) with every seed.\nEach evaluation is journalled to OUT.journal as "
+                        "it finishes; --resume re-uses them and repeats none.");
   // clang-format off
   opts.add_options()
     ("design", "design file (JSON)", cxxopts::value<std::string>())
-    ("vary", "NAME=LO:HI:N, repeatable", cxxopts::value<std::vector<std::string>>())
-    ("out", "results file (HDF5)", cxxopts::value<std::string>())
-    ("quiet", "no progress line")
+    ("vary", "NAME=LO:HI:N, N values from LO to HI; repeatable (full factorial); replaces the "
+             "design's sweep/vary", cxxopts::value<std::vector<std::string>>())
+    ("out", "results file (HDF5); default DIR/sweep.h5 with --report, else NAME.sweep.h5", cxxopts::value<std::string>())
+    ("fidelity", "screening | standard | reference (default: the design's numerics.fidelity)", cxxopts::value<std::string>())
+    ("seeds", "replica seeds, e.g. 1,2 (default: the design's sweep/seeds, else 1,2)", cxxopts::value<std::string>())
+    ("threads", "OpenMP threads per evaluation, 0 = all cores", cxxopts::value<int>()->default_value("0"))
+    ("resume", "continue a killed sweep from its journal")
+    ("report", "write sweep.csv, points.csv and charts into this folder", cxxopts::value<std::string>())
+    ("quiet", "no progress lines")
     ("h,help", "show this help");
   // clang-format on
+  opts.parse_positional({"design"});
+  opts.positional_help("DESIGN.json");
   const auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << '\n';
     return kOk;
   }
-  throw NotImplemented("the sweep engine arrives with its issue");
+  if (!args.count("design")) throw InputError("fracopt sweep: a design file is required");
+  const design::Design d = design::load_design_file(args["design"].as<std::string>());
+
+  optimize::SweepOverrides over;
+  if (args.count("vary")) {
+    std::vector<std::string> problems;
+    for (const auto& v : args["vary"].as<std::vector<std::string>>()) {
+      try {
+        over.vary.push_back(optimize::parse_vary(v));
+      } catch (const InputError& e) {
+        problems.insert(problems.end(), e.messages().begin(), e.messages().end());
+      }
+    }
+    if (!problems.empty()) throw InputError(problems);
+  }
+  if (args.count("seeds")) over.seeds = optimize::parse_seeds(args["seeds"].as<std::string>());
+  if (args.count("fidelity")) over.fidelity = args["fidelity"].as<std::string>();
+  const optimize::SweepPlan plan = optimize::make_sweep_plan(d, over);
+  const int threads = args["threads"].as<int>();
+  if (threads < 0) throw InputError("--threads: must be >= 0, got " + std::to_string(threads));
+
+  const std::string report_dir = args.count("report") ? args["report"].as<std::string>() : "";
+  const std::string out = args.count("out")     ? args["out"].as<std::string>()
+                          : !report_dir.empty() ? report_dir + "/sweep.h5"
+                                                : d.name + ".sweep.h5";
+  if (!report_dir.empty()) std::filesystem::create_directories(report_dir);
+  const auto parent = std::filesystem::absolute(out).parent_path();
+  if (!std::filesystem::is_directory(parent))
+    throw InputError("--out " + out + ": folder " + parent.string() + " does not exist");
+  const bool resume = args.count("resume") > 0;
+  const std::string journal = optimize::journal_path_for(out);
+  if (resume && !std::filesystem::exists(journal))
+    throw InputError("--resume: no journal " + journal + " to resume from");
+
+  const auto names = plan.variable_names();
+  const auto simulate = optimize::make_simulation_evaluator(d, names, threads);
+  install_stop_handler();
+  optimize::SerialPool pool([&](const optimize::EvaluationRequest& req) {
+    if (stop_requested()) throw optimize::StopRun("stopped by signal; resume with --resume");
+    return simulate(req);
+  });
+  const bool quiet = args.count("quiet") > 0;
+  if (!quiet) {
+    std::fprintf(stderr, "fracopt sweep: %zu points x %zu seeds at %s\n", plan.points().size(),
+                 plan.seeds.size(), plan.fidelity.c_str());
+  }
+  const auto outcome =
+      optimize::run_sweep(plan, pool, {journal, resume}, [&](const optimize::SweepProgress& p) {
+        if (quiet || !p.last) return;
+        const auto& r = *p.last;
+        std::fprintf(stderr, "[sweep %3d/%d] %s  seed %llu  →  C = %.4f  (%.1f s%s)\n", p.done,
+                     p.total, describe(names, r.x).c_str(), static_cast<unsigned long long>(r.seed),
+                     r.pore_volume_ratio, r.wall_time_s,
+                     p.from_journal ? ", from the journal"
+                     : r.ok         ? ""
+                                    : ", FAILED");
+      });
+  if (!outcome.completed) {
+    std::cerr << "fracopt sweep: " << outcome.termination << "; the journal " << journal
+              << " keeps every finished evaluation: rerun with --resume\n";
+    return kOtherError;
+  }
+  optimize::write_sweep_results(out, d, plan, outcome);
+  std::cout << "sweep: " << outcome.points.size()
+            << " points, evaluations: " << outcome.evaluations_new << " new, "
+            << outcome.evaluations_from_journal << " from the journal, "
+            << outcome.evaluations_failed << " failed\n";
+  for (const auto& p : outcome.points) {
+    std::printf("  %s  C = %.4f ± %.4f  (n = %d/%d)\n", describe(names, p.x).c_str(), p.mean,
+                std::isfinite(p.std_dev) ? p.std_dev : 0.0, p.n_ok, p.n);
+  }
+  std::cout << "results: " << out << '\n';
+  if (!report_dir.empty()) {
+    const auto rep = report::write_sweep_report(out, report_dir);
+    for (const auto& w : rep.warnings) std::cerr << "fracopt sweep: report: " << w << '\n';
+    std::cout << "report: " << report_dir << " (" << rep.written.size() << " files)\n";
+  }
+  return kOk;
 }
 
 }  // namespace fracopt::cli

@@ -1,6 +1,7 @@
 fracopt_module(optimize
   SOURCES
     algorithm.cpp
+    evaluation_pool.cpp
     evaluation_session.cpp
     gaussian_process.cpp
     latin_hypercube.cpp
@@ -9,6 +10,8 @@ fracopt_module(optimize
     options.cpp
     run_summary.cpp
     surrogate_search.cpp
+    sweep_plan.cpp
+    sweep_run.cpp
     test_functions.cpp
     variable.cpp
     simulation_objective.cpp

@@ -9,9 +9,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include <nlopt.hpp>
-
 #include "fracopt/design/errors.hpp"
+#include "fracopt/optimize/evaluation_pool.hpp"
 
 namespace fracopt::optimize::detail {
 namespace {
@@ -130,34 +129,9 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
     rec->x = x;
     rec->fidelity = fidelity;
     rec->seed = seed;
-    EvaluationResult res;
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      res = evaluate_(EvaluationRequest{x, fidelity, seed});
-    } catch (const StopRun&) {
-      throw;
-    } catch (const nlopt::forced_stop&) {
-      throw StopRun("the evaluator forced a stop");
-    } catch (const InputError&) {
-      throw;
-    } catch (const std::exception& e) {
-      res.status = EvaluationResult::Status::failed;
-      res.diagnostic = std::string("evaluator threw: ") + e.what();
-    } catch (...) {
-      res.status = EvaluationResult::Status::failed;
-      res.diagnostic = "evaluator threw a non-standard exception";
-    }
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    rec->wall_time_s = res.wall_time_s > 0 ? res.wall_time_s : elapsed;
+    const EvaluationResult res = evaluate_guarded(evaluate_, EvaluationRequest{x, fidelity, seed});
+    rec->wall_time_s = res.wall_time_s;
     rec->ok = res.status == EvaluationResult::Status::ok;
-    if (rec->ok && (!std::isfinite(res.pore_volume_ratio) || !std::isfinite(res.placed_fraction))) {
-      rec->ok = false;
-      res.diagnostic = "non-finite result: pore_volume_ratio " +
-                       std::to_string(res.pore_volume_ratio) + ", placed_fraction " +
-                       std::to_string(res.placed_fraction) +
-                       (res.diagnostic.empty() ? "" : "; " + res.diagnostic);
-    }
     rec->pore_volume_ratio = res.pore_volume_ratio;
     rec->placed_fraction = res.placed_fraction;
     rec->diagnostic = res.diagnostic;

@@ -1,4 +1,5 @@
 # The stage-design report: results file -> report.md, report.html, charts (gnuplot subprocess).
 fracopt_module(report
   SOURCES document.cpp gnuplot.cpp charts.cpp sections.cpp report_input.cpp report.cpp
+          sweep_charts.cpp sweep_report.cpp
   DEPS fracopt_field fracopt_io fracopt_design)

@@ -1,0 +1,122 @@
+#pragma once
+/// @file
+/// @brief Parametric studies (`fracopt sweep`, DESIGN.md §6): a full-factorial plan over design
+/// variables with replica seeds, run through an EvaluationPool with the optimizer's journal, and
+/// the per-point statistics of C. Decisions: docs/sweep.md.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "fracopt/design/design.hpp"
+#include "fracopt/io/evaluation_record.hpp"
+#include "fracopt/optimize/evaluation.hpp"
+#include "fracopt/optimize/evaluation_pool.hpp"
+#include "fracopt/optimize/optimizer.hpp"
+
+namespace fracopt::optimize {
+
+/// @brief One varied design variable and its values in file units (m/s, mPa·s, volume
+/// fraction, s), in the order they are run.
+struct SweepAxis {
+  std::string name;  ///< velocity_m_s, viscosity_mPa_s, concentration or gap_s
+  std::vector<double> values;
+};
+
+/// @brief Parse `NAME=LO:HI:N`: N ≥ 1 values spaced linearly from LO to HI inclusive (N = 1
+/// needs LO = HI). The name is not checked here (make_sweep_plan does).
+/// @throws fracopt::InputError naming the argument and what is wrong with it.
+SweepAxis parse_vary(std::string_view spec);
+
+/// @brief Parse a seed list `1,2,5` (non-negative integers, distinct).
+/// @throws fracopt::InputError on an empty list, a non-integer or a repeated seed.
+std::vector<std::uint64_t> parse_seeds(std::string_view spec);
+
+/// @brief What the command line replaces in the design's `sweep` block.
+struct SweepOverrides {
+  std::vector<SweepAxis> vary;          ///< non-empty: replaces /sweep/vary entirely
+  std::vector<std::uint64_t> seeds;     ///< non-empty: replaces /sweep/seeds
+  std::optional<std::string> fidelity;  ///< replaces /numerics/fidelity
+};
+
+/// @brief A sweep: axes (full factorial, the last axis varying fastest), seeds, fidelity.
+struct SweepPlan {
+  std::vector<SweepAxis> axes;
+  std::vector<std::uint64_t> seeds;
+  std::string fidelity;  ///< preset label, e.g. "standard"
+
+  std::vector<std::string> variable_names() const;
+  /// @brief Every point of the factorial, each one value per axis in axis order.
+  std::vector<std::vector<double>> points() const;
+  /// @brief One request per (point, seed), point-major, seeds in the given order: the plan
+  /// order that indexes /evaluations.
+  std::vector<EvaluationRequest> requests() const;
+};
+
+/// @brief The plan of `design`'s sweep block with `overrides` applied. Every value is checked
+/// by setting it on a copy of the design (the key's range rule, a gap on a continuous schedule).
+/// @throws fracopt::InputError listing every problem: no sweep block and no --vary, an unknown
+/// or repeated variable, a value outside its key's range, an unknown fidelity preset.
+SweepPlan make_sweep_plan(const design::Design& design, const SweepOverrides& overrides = {});
+
+/// @brief Statistics of C over the replicas of one point (the successful ones).
+struct PointStats {
+  std::vector<double> x;              ///< the point, file units, axis order
+  int n = 0;                          ///< evaluations of the point
+  int n_ok = 0;                       ///< of which succeeded
+  double mean = 0.0;                  ///< mean C over n_ok (NaN when n_ok = 0)
+  double std_dev = 0.0;               ///< sample standard deviation, n_ok − 1 (NaN when n_ok < 2)
+  double min = 0.0, max = 0.0;        ///< NaN when n_ok = 0
+  double placed_fraction_mean = 0.0;  ///< over n_ok (NaN when n_ok = 0)
+  double wall_time_mean_s = 0.0;      ///< over all n, s
+};
+
+/// @brief Per-point statistics of `records`, which are in plan order (requests()).
+/// @throws std::invalid_argument when the count does not match the plan.
+std::vector<PointStats> aggregate(const SweepPlan& plan,
+                                  const std::vector<io::EvaluationRecord>& records);
+
+/// @brief The `/sweep` attribute "json": plan and per-point statistics (NaN written as null).
+nlohmann::json sweep_json(const SweepPlan& plan, const std::vector<PointStats>& points);
+
+/// @brief Progress after each evaluation of a sweep (new or from the journal).
+struct SweepProgress {
+  int done = 0;   ///< evaluations finished so far, journal included
+  int total = 0;  ///< evaluations in the plan
+  bool from_journal = false;
+  const io::EvaluationRecord* last = nullptr;
+};
+
+/// @brief A finished (or stopped) sweep.
+struct SweepOutcome {
+  bool completed = false;
+  std::string termination;                    ///< why it stopped early; empty when completed
+  std::vector<io::EvaluationRecord> records;  ///< plan order; only when completed
+  std::vector<PointStats> points;             ///< only when completed
+  int evaluations_new = 0, evaluations_from_journal = 0, evaluations_failed = 0;
+  int journal_records_unused = 0;  ///< journal lines no point of this plan asked for
+  double wall_time_s = 0.0;
+};
+
+/// @brief Run every (point, seed) of `plan` through `pool` in one batch. Each finished evaluation
+/// is appended to `files.journal_path` (fsync'd) before the next is reported; with
+/// `files.resume` every journaled (x, fidelity, seed) is re-used and not run again. A failed
+/// evaluation is a record with ok = false and its diagnostic (C and placed fraction NaN); the
+/// sweep goes on. A StopRun returns completed = false with the journal intact.
+/// @throws fracopt::InputError for a journal of another run; std::runtime_error on journal I/O.
+SweepOutcome run_sweep(const SweepPlan& plan, EvaluationPool& pool, const RunFiles& files,
+                       const std::function<void(const SweepProgress&)>& progress = {});
+
+/// @brief Write the sweep results file (DESIGN.md §6): root attribute "schema"
+/// (`fracopt.results/1`), `/design` (attribute "json": the design as given, "schema"),
+/// `/evaluations` (plan order, phase "sweep") and `/sweep` (attribute "json": sweep_json), to
+/// `<path>.partial` renamed onto `path` once closed.
+void write_sweep_results(const std::string& path, const design::Design& design,
+                         const SweepPlan& plan, const SweepOutcome& outcome);
+
+}  // namespace fracopt::optimize

@@ -1,0 +1,248 @@
+// GCC 12 -O3 reports a false -Warray-bounds inside libstdc++'s red-black tree for nlohmann::json
+// objects (GCC PR 107138); it must be silenced before the first include to reach that header.
+#pragma GCC diagnostic ignored "-Warray-bounds"
+
+// Running a sweep: the journal (shared with the optimizer) decides what is left to run, the pool
+// runs it in one batch, the records come back in plan order with their statistics.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+#include <H5Cpp.h>
+
+#include "fracopt/design/errors.hpp"
+#include "fracopt/io/atomic_file.hpp"
+#include "fracopt/io/evaluation_table.hpp"
+#include "fracopt/io/hdf5_util.hpp"
+#include "fracopt/io/journal_file.hpp"
+#include "fracopt/io/results_writer.hpp"
+#include "fracopt/optimize/sweep.hpp"
+#include "fracopt/optimize/variable.hpp"
+
+namespace fracopt::optimize {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kPhase = "sweep";
+
+using Key = std::tuple<std::vector<double>, std::string, std::uint64_t>;
+
+nlohmann::json journal_header(const SweepPlan& plan) {
+  nlohmann::json vars = nlohmann::json::array();
+  for (const auto& n : plan.variable_names()) vars.push_back({{"name", n}});
+  return {
+      {"kind", "sweep"}, {"variables", vars}, {"fidelity", plan.fidelity}, {"seeds", plan.seeds}};
+}
+
+// Journaled records of this plan's variables, by (x, fidelity, seed).
+std::map<Key, io::EvaluationRecord> read_sweep_journal(const std::string& path,
+                                                       const SweepPlan& plan) {
+  io::JournalContents j = io::read_journal(path);
+  if (j.header.value("kind", "") != "sweep")
+    throw InputError(path + ": not a sweep journal (an optimize run's?); use another --out");
+  std::vector<std::string> names;
+  for (const auto& v : j.header.value("variables", nlohmann::json::array()))
+    names.push_back(v.value("name", ""));
+  if (names != plan.variable_names())
+    throw InputError(path + ": the journal's variables (" + nlohmann::json(names).dump() +
+                     ") are not this sweep's (" + nlohmann::json(plan.variable_names()).dump() +
+                     ")");
+  std::map<Key, io::EvaluationRecord> out;
+  for (auto& r : j.records) {
+    Key k{r.x, r.fidelity, r.seed};
+    out.insert_or_assign(std::move(k), std::move(r));
+  }
+  return out;
+}
+
+io::EvaluationRecord make_record(std::uint64_t index, const EvaluationRequest& req,
+                                 const EvaluationResult& res) {
+  io::EvaluationRecord r;
+  r.index = index;
+  r.phase = kPhase;
+  r.x = req.x;
+  r.fidelity = req.fidelity;
+  r.seed = req.seed;
+  r.ok = res.status == EvaluationResult::Status::ok;
+  r.pore_volume_ratio = r.ok ? res.pore_volume_ratio : kNaN;
+  r.placed_fraction = r.ok ? res.placed_fraction : kNaN;
+  // A sweep has no penalty: the objective is what was measured, NaN where nothing was.
+  r.objective = r.pore_volume_ratio;
+  r.wall_time_s = res.wall_time_s;
+  r.diagnostic = res.diagnostic;
+  r.summary_json = res.summary_json;
+  return r;
+}
+
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+std::vector<PointStats> aggregate(const SweepPlan& plan,
+                                  const std::vector<io::EvaluationRecord>& records) {
+  const auto points = plan.points();
+  const std::size_t per = plan.seeds.size();
+  if (records.size() != points.size() * per)
+    throw std::invalid_argument("aggregate: " + std::to_string(records.size()) +
+                                " records for a plan of " + std::to_string(points.size() * per));
+  std::vector<PointStats> out;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    PointStats s;
+    s.x = points[p];
+    s.n = static_cast<int>(per);
+    double sum = 0, placed = 0, wall = 0;
+    s.min = std::numeric_limits<double>::infinity();
+    s.max = -s.min;
+    for (std::size_t k = 0; k < per; ++k) {
+      const auto& r = records[p * per + k];
+      wall += r.wall_time_s;
+      if (!r.ok) continue;
+      ++s.n_ok;
+      sum += r.pore_volume_ratio;
+      placed += r.placed_fraction;
+      s.min = std::min(s.min, r.pore_volume_ratio);
+      s.max = std::max(s.max, r.pore_volume_ratio);
+    }
+    s.wall_time_mean_s = wall / static_cast<double>(per);
+    if (s.n_ok == 0) {
+      s.mean = s.std_dev = s.min = s.max = s.placed_fraction_mean = kNaN;
+    } else {
+      s.mean = sum / s.n_ok;
+      s.placed_fraction_mean = placed / s.n_ok;
+      double ss = 0;
+      for (std::size_t k = 0; k < per; ++k) {
+        const auto& r = records[p * per + k];
+        if (r.ok) ss += (r.pore_volume_ratio - s.mean) * (r.pore_volume_ratio - s.mean);
+      }
+      s.std_dev = s.n_ok > 1 ? std::sqrt(ss / (s.n_ok - 1)) : kNaN;
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+nlohmann::json sweep_json(const SweepPlan& plan, const std::vector<PointStats>& points) {
+  nlohmann::json axes = nlohmann::json::array();
+  for (const auto& a : plan.axes)
+    axes.push_back({{"name", a.name}, {"unit", variable_unit(a.name)}, {"values", a.values}});
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& p : points) {
+    nlohmann::json vars = nlohmann::json::object();
+    for (std::size_t k = 0; k < plan.axes.size(); ++k) vars[plan.axes[k].name] = p.x[k];
+    pts.push_back({{"variables", vars},
+                   {"n", p.n},
+                   {"n_ok", p.n_ok},
+                   {"mean_pore_volume_ratio", number_or_null(p.mean)},
+                   {"std_pore_volume_ratio", number_or_null(p.std_dev)},
+                   {"min_pore_volume_ratio", number_or_null(p.min)},
+                   {"max_pore_volume_ratio", number_or_null(p.max)},
+                   {"mean_placed_fraction", number_or_null(p.placed_fraction_mean)},
+                   {"mean_wall_time_s", number_or_null(p.wall_time_mean_s)}});
+  }
+  return {{"schema", "fracopt.sweep/1"},
+          {"fidelity", plan.fidelity},
+          {"seeds", plan.seeds},
+          {"axes", axes},
+          {"std_definition", "sample standard deviation (n_ok - 1) over successful replicas"},
+          {"points", pts}};
+}
+
+SweepOutcome run_sweep(const SweepPlan& plan, EvaluationPool& pool, const RunFiles& files,
+                       const std::function<void(const SweepProgress&)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepOutcome out;
+  const auto requests = plan.requests();
+  std::vector<std::optional<io::EvaluationRecord>> slots(requests.size());
+
+  std::map<Key, io::EvaluationRecord> journaled;
+  std::optional<io::JournalWriter> journal;
+  if (!files.journal_path.empty()) {
+    const bool exists = std::filesystem::exists(files.journal_path);
+    if (files.resume && exists) {
+      journaled = read_sweep_journal(files.journal_path, plan);
+      journal = io::JournalWriter::append_to(files.journal_path);
+    } else {
+      // A fresh run never silently destroys a journal a forgotten --resume could have used.
+      if (exists) std::filesystem::rename(files.journal_path, files.journal_path + ".old");
+      journal = io::JournalWriter::create(files.journal_path, journal_header(plan));
+    }
+  }
+
+  int done = 0;
+  const int total = static_cast<int>(requests.size());
+  std::vector<EvaluationRequest> todo;
+  std::vector<std::size_t> todo_index;
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const auto& q = requests[i];
+    auto it = journaled.find(Key{q.x, q.fidelity, q.seed});
+    if (it == journaled.end()) {
+      todo.push_back(q);
+      todo_index.push_back(i);
+      continue;
+    }
+    io::EvaluationRecord r = std::move(it->second);
+    journaled.erase(it);
+    r.index = i;  // the plan position, whatever order the journal holds it in
+    slots[i] = std::move(r);
+    ++out.evaluations_from_journal;
+    ++done;
+    if (progress) progress({done, total, true, &*slots[i]});
+  }
+  out.journal_records_unused = static_cast<int>(journaled.size());
+
+  try {
+    pool.evaluate(todo, [&](std::size_t k, const EvaluationResult& res) {
+      const std::size_t i = todo_index[k];
+      slots[i] = make_record(i, requests[i], res);
+      if (journal) journal->append(*slots[i]);
+      ++out.evaluations_new;
+      ++done;
+      if (progress) progress({done, total, false, &*slots[i]});
+    });
+  } catch (const StopRun& e) {
+    out.completed = false;
+    out.termination = std::string("stopped: ") + e.what();
+  }
+  if (out.termination.empty()) {
+    for (auto& s : slots) {
+      if (!s) throw std::logic_error("run_sweep: the pool left an evaluation unreported");
+      if (!s->ok) ++out.evaluations_failed;
+      out.records.push_back(std::move(*s));
+    }
+    out.points = aggregate(plan, out.records);
+    out.completed = true;
+  }
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+void write_sweep_results(const std::string& path, const design::Design& d, const SweepPlan& plan,
+                         const SweepOutcome& outcome) {
+  io::EvaluationTable table;
+  for (const auto& n : plan.variable_names()) {
+    table.variable_names.push_back(n);
+    table.variable_units.push_back(variable_unit(n));
+  }
+  table.records = outcome.records;
+  const std::string tmp = io::partial_path(path).string();
+  {
+    H5::H5File file(tmp, H5F_ACC_TRUNC);
+    io::h5::write_string_attribute(file, "schema", std::string(io::kResultsSchema));
+    H5::Group g = file.createGroup("/design");
+    io::h5::write_string_attribute(g, "json", d.source_json);
+    io::h5::write_string_attribute(g, "schema", std::string(design::kSchema));
+    io::write_evaluation_table(file, table);
+    H5::Group s = file.createGroup("/sweep");
+    io::h5::write_string_attribute(s, "json", sweep_json(plan, outcome.points).dump());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace fracopt::optimize

@@ -1,0 +1,19 @@
+#pragma once
+// The sweep's chart: mean C against one varied variable, ± one sample standard deviation.
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "fracopt/report/gnuplot.hpp"
+
+namespace fracopt::report::charts {
+
+/// Mean pore volume ratio against `variable` (a name of the `/sweep` JSON's axes) with error
+/// bars (± sample std; none where n_ok < 2) and "n=k" above each point; one line per
+/// combination of the other axes' values. nullopt when no point of `variable` has a mean, or
+/// the name is not a design variable the report knows.
+std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::string& variable);
+
+}  // namespace fracopt::report::charts

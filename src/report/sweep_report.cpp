@@ -1,0 +1,135 @@
+// GCC 12 reports -Warray-bounds inside std::map when nlohmann::json objects are built at -O2
+// and above (a known false positive of that compiler); it says nothing about this file.
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#include "fracopt/report/sweep_report.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include <H5Cpp.h>
+
+#include "fracopt/design/errors.hpp"
+#include "fracopt/io/atomic_file.hpp"
+#include "fracopt/io/hdf5_util.hpp"
+
+#include "sweep_charts.hpp"
+
+namespace fracopt::report {
+namespace {
+
+// Shortest text that reads back as the same double; empty for NaN.
+std::string num(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string num(const nlohmann::json& v) {
+  return v.is_number() ? num(v.get<double>()) : std::string();
+}
+
+std::string quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+struct SweepFile {
+  io::EvaluationTable table;
+  nlohmann::json sweep;
+};
+
+SweepFile read_sweep_file(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  if (!std::filesystem::exists(path)) throw InputError(name + ": no such results file");
+  SweepFile f;
+  try {
+    H5::Exception::dontPrint();
+    H5::H5File file(name, H5F_ACC_RDONLY);
+    if (!file.nameExists("/sweep"))
+      throw InputError(name + ": /sweep: missing (not a fracopt sweep results file)");
+    const H5::Group g = file.openGroup("/sweep");
+    f.sweep = nlohmann::json::parse(io::h5::read_string_attribute(g, "json"));
+    f.table = io::read_evaluation_table(file);
+  } catch (const H5::Exception& e) {
+    throw InputError(name + ": cannot read the sweep results (" + e.getDetailMsg() + ")");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(name + ": /sweep attribute \"json\": not valid JSON (" + e.what() + ")");
+  }
+  return f;
+}
+
+}  // namespace
+
+std::string sweep_csv(const io::EvaluationTable& t) {
+  std::ostringstream s;
+  s << "index";
+  for (const auto& n : t.variable_names) s << ',' << n;
+  s << ",fidelity,seed,status,pore_volume_ratio,placed_fraction,wall_time_s,diagnostic\n";
+  for (const auto& r : t.records) {
+    s << r.index;
+    for (double v : r.x) s << ',' << num(v);
+    s << ',' << quoted(r.fidelity) << ',' << r.seed << ',' << (r.ok ? "ok" : "failed") << ','
+      << num(r.pore_volume_ratio) << ',' << num(r.placed_fraction) << ',' << num(r.wall_time_s)
+      << ',' << quoted(r.diagnostic) << '\n';
+  }
+  return s.str();
+}
+
+std::string points_csv(const nlohmann::json& sweep) {
+  static constexpr const char* kStats[] = {"mean_pore_volume_ratio", "std_pore_volume_ratio",
+                                           "min_pore_volume_ratio",  "max_pore_volume_ratio",
+                                           "mean_placed_fraction",   "mean_wall_time_s"};
+  std::vector<std::string> names;
+  for (const auto& a : sweep.at("axes")) names.push_back(a.at("name").get<std::string>());
+  std::ostringstream s;
+  for (const auto& n : names) s << n << ',';
+  s << "n,n_ok";
+  for (const char* k : kStats) s << ',' << k;
+  s << '\n';
+  for (const auto& p : sweep.at("points")) {
+    for (const auto& n : names) s << num(p.at("variables").at(n)) << ',';
+    s << p.at("n").get<int>() << ',' << p.at("n_ok").get<int>();
+    for (const char* k : kStats) s << ',' << num(p.at(k));
+    s << '\n';
+  }
+  return s.str();
+}
+
+SweepReportFiles write_sweep_report(const std::filesystem::path& results_path,
+                                    const std::filesystem::path& dir) {
+  const SweepFile f = read_sweep_file(results_path);
+  SweepReportFiles out;
+  std::filesystem::create_directories(dir);
+  io::write_text_atomically(dir / "sweep.csv", sweep_csv(f.table));
+  out.written.push_back(dir / "sweep.csv");
+  io::write_text_atomically(dir / "points.csv", points_csv(f.sweep));
+  out.written.push_back(dir / "points.csv");
+  const Gnuplot gnuplot;
+  for (const auto& axis : f.sweep.at("axes")) {
+    const std::string name = axis.at("name").get<std::string>();
+    const auto spec = charts::sweep_chart(f.sweep, name);
+    if (!spec) {
+      out.warnings.push_back("no chart for " + name + ": no successful evaluation to plot");
+      continue;
+    }
+    for (bool png : {false, true}) {
+      ChartSpec c = *spec;
+      c.png = png;
+      const ChartImage img = gnuplot.draw(c);
+      if (img.error) {
+        out.warnings.push_back("chart " + name + (png ? ".png" : ".svg") + ": " + *img.error);
+        continue;
+      }
+      const auto file = dir / (name + (png ? ".png" : ".svg"));
+      io::write_text_atomically(file, img.content);
+      out.written.push_back(file);
+    }
+  }
+  return out;
+}
+
+}  // namespace fracopt::report

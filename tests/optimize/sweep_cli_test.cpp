@@ -1,0 +1,188 @@
+// End-to-end check of `fracopt sweep` on the real (coupled) objective at CI size: 2 points x 2
+// seeds, the results file, the report's CSVs against /evaluations, --resume after a partial
+// journal repeating nothing, and bad input (exit 2, nothing written).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <H5Cpp.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "fracopt/io/evaluation_table.hpp"
+#include "fracopt/io/hdf5_util.hpp"
+#include "fracopt/io/journal_file.hpp"
+
+#include "../common/run_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& command, std::string* out = nullptr) {
+  return fracopt::testing::run_command(command + " 2>&1", out);
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// The summary less its wall time: everything a rerun of the same evaluation must reproduce.
+nlohmann::json without_wall_time(const std::string& summary) {
+  nlohmann::json j = nlohmann::json::parse(summary);
+  j.erase("wall_time_s");
+  return j;
+}
+
+struct SweepFile {
+  fracopt::io::EvaluationTable table;
+  nlohmann::json sweep;
+  std::string schema;
+};
+
+SweepFile read_file(const fs::path& p) {
+  H5::H5File f(p.string(), H5F_ACC_RDONLY);
+  SweepFile out;
+  out.schema = fracopt::io::h5::read_string_attribute(f, "schema");
+  out.table = fracopt::io::read_evaluation_table(f);
+  out.sweep =
+      nlohmann::json::parse(fracopt::io::h5::read_string_attribute(f.openGroup("/sweep"), "json"));
+  return out;
+}
+
+class SweepCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fracopt-sweep-cli-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+  const std::string exe_ = FRACOPT_EXE;
+  const std::string design_ = std::string(FRACOPT_SOURCE_DIR) + "/tests/optimize/tiny-sweep.json";
+};
+
+TEST_F(SweepCli, RunsWritesTheReportAndResumesWithoutRepeating) {
+  const fs::path rep = dir_ / "rep";
+  std::string text;
+  ASSERT_EQ(
+      run(exe_ + " sweep " + design_ + " --quiet --threads 1 --report " + rep.string(), &text), 0)
+      << text;
+  const fs::path results = rep / "sweep.h5";
+  ASSERT_TRUE(fs::exists(results)) << text;
+  const SweepFile f = read_file(results);
+  EXPECT_EQ(f.schema, "fracopt.results/1");
+  const auto& recs = f.table.records;
+  ASSERT_EQ(recs.size(), 4u);
+  const std::vector<double> v{0.03, 0.03, 0.06, 0.06};
+  const std::vector<std::uint64_t> seeds{1, 2, 1, 2};
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(recs[i].index, i);
+    EXPECT_EQ(recs[i].x, std::vector<double>{v[i]});
+    EXPECT_EQ(recs[i].seed, seeds[i]);
+    EXPECT_TRUE(recs[i].ok) << recs[i].diagnostic;
+    EXPECT_GE(recs[i].pore_volume_ratio, 0.0);
+  }
+  // The seeds are replicas: different seeds inject differently (at this CI size no bank forms
+  // within 0.1 s, so C is 0 and the particle counts are what tells the seeds apart).
+  const auto particles = [&](std::size_t i) {
+    return nlohmann::json::parse(recs[i].summary_json).at("particles");
+  };
+  EXPECT_NE(particles(0), particles(1));
+  EXPECT_EQ(nlohmann::json::parse(recs[0].summary_json).at("pore_volume_ratio").get<double>(),
+            recs[0].pore_volume_ratio);
+
+  // sweep.csv holds /evaluations row for row; points.csv the mean and sample std of each pair.
+  const auto rows = read_csv(rep / "sweep.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0][1], "velocity_m_s");
+  EXPECT_EQ(rows[0][5], "pore_volume_ratio");
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(std::stod(rows[i + 1][1]), recs[i].x[0]);
+    EXPECT_EQ(std::stoull(rows[i + 1][3]), recs[i].seed);
+    EXPECT_EQ(std::stod(rows[i + 1][5]), recs[i].pore_volume_ratio);
+  }
+  const auto points = read_csv(rep / "points.csv");
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[0][3], "mean_pore_volume_ratio");
+  for (std::size_t p = 0; p < 2; ++p) {
+    const double a = recs[2 * p].pore_volume_ratio, b = recs[2 * p + 1].pore_volume_ratio;
+    EXPECT_EQ(std::stoi(points[p + 1][1]), 2);
+    EXPECT_EQ(std::stoi(points[p + 1][2]), 2);
+    EXPECT_NEAR(std::stod(points[p + 1][3]), 0.5 * (a + b), 1e-15);
+    EXPECT_NEAR(std::stod(points[p + 1][4]), std::abs(a - b) / std::sqrt(2.0), 1e-15);
+    EXPECT_DOUBLE_EQ(f.sweep["points"][p]["mean_pore_volume_ratio"].get<double>(), 0.5 * (a + b));
+  }
+  EXPECT_TRUE(fs::exists(rep / "velocity_m_s.svg")) << text;
+  EXPECT_TRUE(fs::exists(rep / "velocity_m_s.png")) << text;
+
+  // A killed sweep: the journal keeps its first two evaluations, the results file is gone.
+  const std::string journal = results.string() + ".journal";
+  {
+    std::ifstream in(journal);
+    std::string header, r0, r1;
+    std::getline(in, header);
+    std::getline(in, r0);
+    std::getline(in, r1);
+    in.close();
+    std::ofstream out(journal, std::ios::trunc);
+    out << header << '\n' << r0 << '\n' << r1 << '\n';
+  }
+  fs::remove(results);
+  ASSERT_EQ(
+      run(exe_ + " sweep " + design_ + " --quiet --threads 1 --resume --out " + results.string(),
+          &text),
+      0)
+      << text;
+  EXPECT_NE(text.find("2 new, 2 from the journal"), std::string::npos) << text;
+  EXPECT_EQ(fracopt::io::read_journal(journal).records.size(), 4u);
+  const SweepFile g = read_file(results);
+  ASSERT_EQ(g.table.records.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(g.table.records[i].pore_volume_ratio, recs[i].pore_volume_ratio) << i;
+    EXPECT_EQ(without_wall_time(g.table.records[i].summary_json),
+              without_wall_time(recs[i].summary_json))
+        << i;
+  }
+}
+
+TEST_F(SweepCli, BadInputIsExitTwoWithNothingWritten) {
+  const std::string out = (dir_ / "x.h5").string();
+  const std::string no_block =
+      std::string(FRACOPT_SOURCE_DIR) + "/tests/optimize/tiny-optimize.json";
+  struct Case {
+    std::string args, text;
+  };
+  const std::vector<Case> cases{
+      {design_ + " --vary speed=0.1:0.2:2", "unknown design variable"},
+      {design_ + " --vary viscosity_mPa_s=-5:20:2", "viscosity_mPa_s: must be"},
+      {design_ + " --vary velocity_m_s=0.1:0.2", "NAME=LO:HI:N"},
+      {design_ + " --seeds 1,x", "--seeds"},
+      {design_ + " --fidelity fastest", "--fidelity fastest"},
+      {no_block, "/sweep: required"},
+      {design_ + " --resume", "no journal"},
+  };
+  for (const auto& c : cases) {
+    std::string text;
+    EXPECT_EQ(run(exe_ + " sweep " + c.args + " --out " + out, &text), 2) << c.args << "\n" << text;
+    EXPECT_NE(text.find(c.text), std::string::npos) << c.args << "\n" << text;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(out + ".journal"));
+  }
+}
+
+}  // namespace
