@@ -22,6 +22,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(cxxopts REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
+if(FRACOPT_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 include(cmake/FracoptModule.cmake)
 

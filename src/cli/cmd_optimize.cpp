@@ -11,6 +11,7 @@
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/optimize/evaluation.hpp"
 #include "fracopt/optimize/optimizer.hpp"
+#include "fracopt/optimize/parallel.hpp"
 #include "fracopt/optimize/simulation_objective.hpp"
 
 #include "commands.hpp"
@@ -47,6 +48,7 @@ int cmd_optimize(int argc, char** argv) {
     ("max-evals", "screening budget (overrides the design)", cxxopts::value<int>())
     ("threads", "OpenMP threads per evaluation, 0 = all cores", cxxopts::value<int>()->default_value("0"))
     ("report", "write the stage-design report into this folder", cxxopts::value<std::string>())
+    ("eval-timeout", "seconds after which a running evaluation is recorded as failed and not waited for (0 = none; docs/mpi.md)", cxxopts::value<double>()->default_value("0"))
     ("quiet", "no progress lines")
     ("h,help", "show this help");
   // clang-format on
@@ -81,17 +83,30 @@ int cmd_optimize(int argc, char** argv) {
   }
 
   optimize::Optimizer optimizer(vars, options);  // validates: InputError lists every problem
+  const double timeout = args["eval-timeout"].as<double>();
+  if (!(timeout >= 0))
+    throw InputError("--eval-timeout: must be >= 0 s, got " + std::to_string(timeout));
   std::vector<std::string> names;
   for (const auto& v : vars) names.push_back(v.name);
   const auto simulate = optimize::make_simulation_evaluator(d, names, threads);
+  // Under mpirun every rank has checked the same input; rank 0 runs the optimizer, the others
+  // evaluate what it sends them.
+  optimize::parallel::World world;
+  if (world.rank() != 0) {
+    optimize::parallel::serve(world, simulate);
+    return world.finish(kOk);
+  }
   install_stop_handler();
-  const optimize::Evaluator evaluate = [&](const optimize::EvaluationRequest& req) {
+  const optimize::Evaluator evaluate = [simulate](const optimize::EvaluationRequest& req) {
     if (stop_requested()) throw optimize::StopRun("stopped by signal; resume with --resume");
     return simulate(req);
   };
+  const auto pool = world.size() > 1 || timeout > 0
+                        ? optimize::parallel::make_pool(world, evaluate, timeout)
+                        : std::make_unique<optimize::SerialPool>(evaluate);
   const bool quiet = args.count("quiet") > 0;
   for (const auto& n : notes) std::cerr << "fracopt optimize: " << n << '\n';
-  const auto summary = optimizer.run(evaluate, {journal, resume}, [&](const optimize::Progress& p) {
+  const auto summary = optimizer.run(*pool, {journal, resume}, [&](const optimize::Progress& p) {
     if (quiet || !p.last) return;
     std::fprintf(stderr, "[%s %3d/%d] %s  →  C = %.4f  (%s, seed %llu, %.1f s%s)  best %.4f\n",
                  p.phase.c_str(), p.evaluations, p.budget, describe_point(vars, p.last->x).c_str(),
@@ -103,7 +118,7 @@ int cmd_optimize(int argc, char** argv) {
     std::cerr << "fracopt optimize: stopped before the end (" << summary.termination
               << "); the journal " << journal << " keeps every finished evaluation: rerun with "
               << "--resume\n";
-    return kOtherError;
+    return world.finish(kOtherError);
   }
   optimize::write_results(out, summary,
                           [&](H5::H5File& file) { write_design_and_stage(file, d, summary); });
@@ -111,7 +126,7 @@ int cmd_optimize(int argc, char** argv) {
   if (!report_dir.empty()) {
     write_report_if_available(out, report_dir);
   }
-  return kOk;
+  return world.finish(kOk);
 }
 
 }  // namespace fracopt::cli

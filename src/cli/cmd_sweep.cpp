@@ -9,6 +9,7 @@
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/load.hpp"
 #include "fracopt/optimize/evaluation_pool.hpp"
+#include "fracopt/optimize/parallel.hpp"
 #include "fracopt/optimize/simulation_objective.hpp"
 #include "fracopt/optimize/sweep.hpp"
 #include "fracopt/report/sweep_report.hpp"
@@ -46,6 +47,7 @@ int cmd_sweep(int argc, char** argv) {
     ("seeds", "replica seeds, e.g. 1,2 (default: the design's sweep/seeds, else 1,2)", cxxopts::value<std::string>())
     ("threads", "OpenMP threads per evaluation, 0 = all cores", cxxopts::value<int>()->default_value("0"))
     ("resume", "continue a killed sweep from its journal")
+    ("eval-timeout", "seconds after which a running evaluation is recorded as failed and not waited for (0 = none; docs/mpi.md)", cxxopts::value<double>()->default_value("0"))
     ("report", "write sweep.csv, points.csv and charts into this folder", cxxopts::value<std::string>())
     ("quiet", "no progress lines")
     ("h,help", "show this help");
@@ -91,20 +93,34 @@ int cmd_sweep(int argc, char** argv) {
   if (resume && !std::filesystem::exists(journal))
     throw InputError("--resume: no journal " + journal + " to resume from");
 
+  const double timeout = args["eval-timeout"].as<double>();
+  if (!(timeout >= 0))
+    throw InputError("--eval-timeout: must be >= 0 s, got " + std::to_string(timeout));
+
+  // Under mpirun every rank has parsed and checked the same input; from here rank 0 runs the
+  // sweep and the others evaluate what it sends them.
+  optimize::parallel::World world;
   const auto names = plan.variable_names();
   const auto simulate = optimize::make_simulation_evaluator(d, names, threads);
+  if (world.rank() != 0) {
+    optimize::parallel::serve(world, simulate);
+    return world.finish(kOk);
+  }
   install_stop_handler();
-  optimize::SerialPool pool([&](const optimize::EvaluationRequest& req) {
+  const optimize::Evaluator evaluate = [simulate](const optimize::EvaluationRequest& req) {
     if (stop_requested()) throw optimize::StopRun("stopped by signal; resume with --resume");
     return simulate(req);
-  });
+  };
+  const auto pool = world.size() > 1 || timeout > 0
+                        ? optimize::parallel::make_pool(world, evaluate, timeout)
+                        : std::make_unique<optimize::SerialPool>(evaluate);
   const bool quiet = args.count("quiet") > 0;
   if (!quiet) {
-    std::fprintf(stderr, "fracopt sweep: %zu points x %zu seeds at %s\n", plan.points().size(),
-                 plan.seeds.size(), plan.fidelity.c_str());
+    std::fprintf(stderr, "fracopt sweep: %zu points x %zu seeds at %s, %d at a time\n",
+                 plan.points().size(), plan.seeds.size(), plan.fidelity.c_str(), pool->slots());
   }
   const auto outcome =
-      optimize::run_sweep(plan, pool, {journal, resume}, [&](const optimize::SweepProgress& p) {
+      optimize::run_sweep(plan, *pool, {journal, resume}, [&](const optimize::SweepProgress& p) {
         if (quiet || !p.last) return;
         const auto& r = *p.last;
         std::fprintf(stderr, "[sweep %3d/%d] %s  seed %llu  →  C = %.4f  (%.1f s%s)\n", p.done,
@@ -117,7 +133,7 @@ int cmd_sweep(int argc, char** argv) {
   if (!outcome.completed) {
     std::cerr << "fracopt sweep: " << outcome.termination << "; the journal " << journal
               << " keeps every finished evaluation: rerun with --resume\n";
-    return kOtherError;
+    return world.finish(kOtherError);
   }
   optimize::write_sweep_results(out, d, plan, outcome);
   std::cout << "sweep: " << outcome.points.size()
@@ -134,7 +150,7 @@ int cmd_sweep(int argc, char** argv) {
     for (const auto& w : rep.warnings) std::cerr << "fracopt sweep: report: " << w << '\n';
     std::cout << "report: " << report_dir << " (" << rep.written.size() << " files)\n";
   }
-  return kOk;
+  return world.finish(kOk);
 }
 
 }  // namespace fracopt::cli

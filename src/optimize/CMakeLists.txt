@@ -1,3 +1,8 @@
+# docs/mpi.md: evaluations spread over MPI ranks; the default build links the one-rank stand-in.
+set(parallel_source parallel_serial.cpp)
+if(FRACOPT_MPI)
+  set(parallel_source parallel_mpi.cpp)
+endif()
 fracopt_module(optimize
   SOURCES
     algorithm.cpp
@@ -15,4 +20,10 @@ fracopt_module(optimize
     test_functions.cpp
     variable.cpp
     simulation_objective.cpp
-  DEPS fracopt_io fracopt_field fracopt_sim NLopt::nlopt Eigen3::Eigen nlohmann_json::nlohmann_json)
+    slot_pool.cpp
+    ${parallel_source}
+  DEPS fracopt_io fracopt_field fracopt_sim NLopt::nlopt Eigen3::Eigen nlohmann_json::nlohmann_json
+       Threads::Threads)
+if(FRACOPT_MPI)
+  target_link_libraries(fracopt_optimize PUBLIC MPI::MPI_CXX)
+endif()

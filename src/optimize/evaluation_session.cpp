@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <set>
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/optimize/evaluation_pool.hpp"
@@ -122,6 +123,13 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
     rec = std::make_unique<io::EvaluationRecord>(std::move(it->second));
     journal_cache_.erase(it);
     ++replayed_;
+  } else if (auto pf = prefetched_.find(key); pf != prefetched_.end()) {
+    rec = std::make_unique<io::EvaluationRecord>(std::move(pf->second));
+    prefetched_.erase(pf);
+    rec->phase = phase;
+    // Scored now, as the serial run scores it; the journal holds the score at completion.
+    rec->objective = rec->ok ? rec->pore_volume_ratio : penalty();
+    ++new_;
   } else {
     rec = std::make_unique<io::EvaluationRecord>();
     rec->index = next_index_++;
@@ -155,6 +163,60 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
     progress_(p);
   }
   return *ptr;
+}
+
+void EvaluationSession::prefetch(const std::vector<EvaluationRequest>& requests,
+                                 const std::string& phase) {
+  if (!pool_ || pool_->slots() < 2) return;
+  std::vector<EvaluationRequest> todo;
+  std::set<Key> seen;
+  for (const auto& q : requests) {
+    Key key{q.x, q.fidelity, q.seed};
+    if (used_.count(key) || journal_cache_.count(key) || prefetched_.count(key)) continue;
+    if (seen.insert(key).second) todo.push_back(q);
+  }
+  if (todo.empty()) return;
+  pool_->evaluate(todo, [&](std::size_t i, const EvaluationResult& res) {
+    io::EvaluationRecord rec;
+    rec.index = next_index_++;
+    rec.phase = phase;
+    rec.x = todo[i].x;
+    rec.fidelity = todo[i].fidelity;
+    rec.seed = todo[i].seed;
+    rec.wall_time_s = res.wall_time_s;
+    rec.ok = res.status == EvaluationResult::Status::ok;
+    rec.pore_volume_ratio = res.pore_volume_ratio;
+    rec.placed_fraction = res.placed_fraction;
+    rec.diagnostic = res.diagnostic;
+    rec.summary_json = res.summary_json;
+    rec.objective = rec.ok ? res.pore_volume_ratio : penalty();
+    if (journal_) journal_->append(rec);
+    prefetched_.emplace(Key{rec.x, rec.fidelity, rec.seed}, std::move(rec));
+  });
+}
+
+void EvaluationSession::prefetch_screen(const std::vector<std::vector<double>>& us) {
+  if (!pool_ || pool_->slots() < 2) return;
+  const std::string& fid = options_.ladder.front();
+  std::vector<EvaluationRequest> batch;
+  std::set<Key> counted;
+  int used = screen_used_;
+  // The budget rule of screen(), applied ahead: a point whose new evaluations would pass the
+  // budget ends the batch, as it ends the serial search.
+  for (const auto& u : us) {
+    const std::vector<double> x = to_model(u);
+    const auto s = seeds(x, options_.screen_replicas, 0);
+    int need = 0;
+    for (auto seed : s)
+      if (!used_.count(Key{x, fid, seed}) && !counted.count(Key{x, fid, seed})) ++need;
+    if (used + need > options_.max_evaluations) break;
+    used += need;
+    for (auto seed : s) {
+      counted.insert(Key{x, fid, seed});
+      batch.push_back({x, fid, seed});
+    }
+  }
+  prefetch(batch, "screen");
 }
 
 PointValue EvaluationSession::summarise(std::vector<const io::EvaluationRecord*> recs) const {

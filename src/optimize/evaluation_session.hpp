@@ -14,6 +14,7 @@
 
 #include "fracopt/io/journal_file.hpp"
 #include "fracopt/optimize/evaluation.hpp"
+#include "fracopt/optimize/evaluation_pool.hpp"
 #include "fracopt/optimize/optimizer.hpp"
 
 namespace fracopt::optimize::detail {
@@ -49,6 +50,15 @@ class EvaluationSession {
   /// Evaluate model-unit x at `fidelity` with the given seeds (no budget).
   PointValue confirm(const std::vector<double>& x, const std::string& fidelity,
                      const std::vector<std::uint64_t>& seeds);
+
+  /// Evaluate through `pool` the batches the search announces (prefetch); nullptr or a
+  /// one-slot pool: no batching, every evaluation when the search asks for it.
+  void use_pool(EvaluationPool* pool) { pool_ = pool; }
+  /// Run the requests not yet known in one batch, journalling each as it finishes; the search
+  /// then asks for them in its own order and gets them as if evaluated then (docs/mpi.md).
+  void prefetch(const std::vector<EvaluationRequest>& requests, const std::string& phase);
+  /// The screening evaluations of these normalised points that fit the budget, as one batch.
+  void prefetch_screen(const std::vector<std::vector<double>>& us);
 
   int screen_evaluations() const { return screen_used_; }
   bool constrained() const { return options_.min_placed_fraction > 0; }
@@ -86,7 +96,9 @@ class EvaluationSession {
   const OptimizerOptions& options_;
   const Evaluator& evaluate_;
   const std::function<void(const Progress&)>& progress_;
-  std::map<Key, io::EvaluationRecord> journal_cache_;          // from the journal, not yet used
+  std::map<Key, io::EvaluationRecord> journal_cache_;  // from the journal, not yet used
+  std::map<Key, io::EvaluationRecord> prefetched_;     // batched ahead, not yet used
+  EvaluationPool* pool_ = nullptr;
   std::map<Key, std::unique_ptr<io::EvaluationRecord>> used_;  // this run's evaluations
   std::vector<const io::EvaluationRecord*> order_;
   std::optional<io::JournalWriter> journal_;

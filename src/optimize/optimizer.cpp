@@ -99,6 +99,20 @@ Optimizer::Optimizer(std::vector<Variable> variables, OptimizerOptions options)
 
 RunSummary Optimizer::run(const Evaluator& evaluate, const RunFiles& files,
                           const std::function<void(const Progress&)>& progress) const {
+  return run_with(evaluate, nullptr, files, progress);
+}
+
+RunSummary Optimizer::run(EvaluationPool& pool, const RunFiles& files,
+                          const std::function<void(const Progress&)>& progress) const {
+  const Evaluator one = [&pool](const EvaluationRequest& req) {
+    return pool.evaluate({req}, {}).front();
+  };
+  return run_with(one, &pool, files, progress);
+}
+
+RunSummary Optimizer::run_with(const Evaluator& evaluate, EvaluationPool* pool,
+                               const RunFiles& files,
+                               const std::function<void(const Progress&)>& progress) const {
   const auto t0 = std::chrono::steady_clock::now();
   const Algorithm algorithm = resolve_algorithm(options_);
   RunSummary sum;
@@ -106,6 +120,7 @@ RunSummary Optimizer::run(const Evaluator& evaluate, const RunFiles& files,
   sum.variables = variables_;
   sum.failure_policy = failure_policy(options_);
   detail::EvaluationSession s(variables_, options_, evaluate, files, progress);
+  s.use_pool(pool);
   try {
     const detail::SearchOutcome out = algorithm == Algorithm::surrogate
                                           ? detail::run_surrogate_search(s, options_)
@@ -125,6 +140,12 @@ RunSummary Optimizer::run(const Evaluator& evaluate, const RunFiles& files,
     const auto& ladder = options_.ladder;
     const std::size_t first = ladder.size() > 1 ? 1 : 0;
     for (std::size_t level = first; level < ladder.size() && !cands.empty(); ++level) {
+      // The level's replicas are independent: one batch where evaluations run in parallel.
+      std::vector<EvaluationRequest> batch;
+      for (const auto& [x, v] : cands)
+        for (auto seed : s.seeds(x, options_.confirm_replicas, 0))
+          batch.push_back({x, ladder[level], seed});
+      s.prefetch(batch, "confirm");
       std::vector<ConfirmedPoint> pts;
       for (const auto& [x, v] : cands) pts.push_back(confirm_one(s, options_, x, ladder[level], v));
       rank(&pts);

@@ -157,7 +157,9 @@ SearchOutcome run_surrogate_search(EvaluationSession& s, const OptimizerOptions&
   out.nlopt_result = "n/a (surrogate; NLopt maximises the acquisition)";
   out.termination = "evaluation budget reached (" + std::to_string(o.max_evaluations) + ")";
   bool budget = false;
-  for (const auto& u : latin_hypercube(n0, d, o.seed)) {
+  const auto design = latin_hypercube(n0, d, o.seed);
+  s.prefetch_screen(design);  // the initial design is one batch where evaluations run in parallel
+  for (const auto& u : design) {
     try {
       s.screen(u);
     } catch (const BudgetReached&) {

@@ -10,3 +10,10 @@ endforeach()
 fracopt_test(sweep_cli_test SOURCES sweep_cli_test.cpp DEPS fracopt_io fracopt_report)
 target_compile_definitions(sweep_cli_test PRIVATE FRACOPT_EXE="$<TARGET_FILE:fracopt>")
 add_dependencies(sweep_cli_test fracopt)
+if(FRACOPT_MPI)
+  # docs/mpi.md: mpirun against the serial run; only the MPI build has these.
+  fracopt_test(sweep_mpi_test SOURCES sweep_mpi_test.cpp DEPS fracopt_io LABELS mpi)
+  target_compile_definitions(sweep_mpi_test PRIVATE FRACOPT_EXE="$<TARGET_FILE:fracopt>"
+                             FRACOPT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(sweep_mpi_test fracopt)
+endif()

@@ -1,6 +1,7 @@
 // End-to-end check of `fracopt sweep` on the real (coupled) objective at CI size: 2 points x 2
 // seeds, the results file, the report's CSVs against /evaluations, --resume after a partial
 // journal repeating nothing, and bad input (exit 2, nothing written).
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -160,6 +161,30 @@ TEST_F(SweepCli, RunsWritesTheReportAndResumesWithoutRepeating) {
   }
 }
 
+// An evaluation past --eval-timeout is recorded failed and the sweep goes on; the last one is
+// still running when the file is written, and the process ends without waiting for it.
+TEST_F(SweepCli, EvaluationsPastTheTimeoutAreRecordedFailed) {
+  const fs::path out = dir_ / "t.h5";
+  std::string text;
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run(exe_ + " sweep " + design_ + " --quiet --threads 1 --eval-timeout 0.02 --out " +
+                    out.string(),
+                &text),
+            0)
+      << text;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const SweepFile f = read_file(out);
+  ASSERT_EQ(f.table.records.size(), 4u);
+  for (const auto& r : f.table.records) {
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.diagnostic.find("timed out"), std::string::npos) << r.diagnostic;
+    EXPECT_EQ(r.wall_time_s, 0.02);
+  }
+  EXPECT_EQ(f.sweep["points"][0]["n_ok"].get<int>(), 0);
+  EXPECT_TRUE(f.sweep["points"][0]["mean_pore_volume_ratio"].is_null());
+  EXPECT_LT(wall, 30.0);
+}
+
 TEST_F(SweepCli, BadInputIsExitTwoWithNothingWritten) {
   const std::string out = (dir_ / "x.h5").string();
   const std::string no_block =
@@ -175,6 +200,7 @@ TEST_F(SweepCli, BadInputIsExitTwoWithNothingWritten) {
       {design_ + " --fidelity fastest", "--fidelity fastest"},
       {no_block, "/sweep: required"},
       {design_ + " --resume", "no journal"},
+      {design_ + " --eval-timeout -1", "--eval-timeout"},
   };
   for (const auto& c : cases) {
     std::string text;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fracopt/optimize/evaluation.hpp"
+#include "fracopt/optimize/evaluation_pool.hpp"
 #include "fracopt/optimize/options.hpp"
 #include "fracopt/optimize/run_summary.hpp"
 #include "fracopt/optimize/variable.hpp"
@@ -51,10 +52,19 @@ class Optimizer {
   RunSummary run(const Evaluator& evaluate, const RunFiles& files = {},
                  const std::function<void(const Progress&)>& progress = {}) const;
 
+  /// @brief The same run with evaluations through `pool`. Where the algorithm allows (the
+  /// surrogate's initial Latin hypercube, each ladder level's confirmation replicas) the next
+  /// evaluations go to the pool as one batch; the search path and every result are those of
+  /// the serial run (docs/mpi.md).
+  RunSummary run(EvaluationPool& pool, const RunFiles& files = {},
+                 const std::function<void(const Progress&)>& progress = {}) const;
+
   const std::vector<Variable>& variables() const { return variables_; }
   const OptimizerOptions& options() const { return options_; }
 
  private:
+  RunSummary run_with(const Evaluator& evaluate, EvaluationPool* pool, const RunFiles& files,
+                      const std::function<void(const Progress&)>& progress) const;
   std::vector<Variable> variables_;
   OptimizerOptions options_;
 };
