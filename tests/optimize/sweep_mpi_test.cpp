@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <sys/types.h>
 #include <thread>
@@ -90,7 +91,9 @@ pid_t rank_pid(pid_t mpirun_pid, int rank) {
     stat >> pid >> comm >> state >> ppid;
     if (ppid != mpirun_pid) continue;
     const pid_t p = static_cast<pid_t>(std::stol(name));
-    if (("\0" + environ_of(p)).find(want) != std::string::npos) return p;
+    std::string env(1, '\0');  // so that the first variable matches "\0NAME=" too
+    env += environ_of(p);
+    if (env.find(want) != std::string::npos) return p;
   }
   return 0;
 }
@@ -140,11 +143,11 @@ TEST_F(MpiRun, KilledRankEndsTheJobAndResumeFinishesIt) {
   const std::string args = " sweep " + sweep_ +
                            " --vary velocity_m_s=0.03:0.06:8 --threads 1 --quiet --out " +
                            out.string();
+  // In the background, its pid printed (appends: GCC 12 warns falsely on "(" + std::string).
+  std::string background = "(";
+  background += mpirun(3) + exe_ + args + " >" + (dir_ / "log").string() + " 2>&1 & echo $!)";
   std::string pid_text;
-  ASSERT_EQ(fracopt::testing::run_command(
-                "(" + mpirun(3) + exe_ + args + " >" + (dir_ / "log").string() + " 2>&1 & echo $!)",
-                &pid_text),
-            0);
+  ASSERT_EQ(fracopt::testing::run_command(background, &pid_text), 0);
   const pid_t mpirun_pid = static_cast<pid_t>(std::stol(pid_text));
   // Header plus two finished evaluations, then rank 1 dies.
   const auto t0 = std::chrono::steady_clock::now();
@@ -165,10 +168,9 @@ TEST_F(MpiRun, KilledRankEndsTheJobAndResumeFinishesIt) {
 
   std::string text;
   ASSERT_EQ(run(exe_ + args + " --resume", &text), 0) << text;
-  EXPECT_NE(text.find(std::to_string(16 - before) + " new, " + std::to_string(before) +
-                      " from the journal"),
-            std::string::npos)
-      << text;
+  std::ostringstream expect;  // (a stream: GCC 12 warns falsely on the chained string +)
+  expect << 16 - before << " new, " << before << " from the journal";
+  EXPECT_NE(text.find(expect.str()), std::string::npos) << text;
   const auto j = fracopt::io::read_journal(journal.string());
   EXPECT_EQ(j.records.size(), 16u);
   std::set<std::tuple<std::vector<double>, std::uint64_t>> keys;
