@@ -12,6 +12,8 @@ trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
 design=$root/bench/mpi/small-sweep.json
 declare -A wall
+# Other work on the machine takes cores from the ranks: the load before the runs says how much.
+load_before=$(uptime | sed 's/.*load/load/')
 for np in 1 2; do
   t0=$(date +%s.%N)
   mpirun -np "$np" --oversubscribe --bind-to none "$exe" sweep "$design" --threads 1 --quiet \
@@ -25,7 +27,7 @@ for np in 1 2; do
   cut -d, -f1-7 "$work/rep$np/sweep.csv" >"$work/c$np.csv"
 done
 same=$(cmp -s "$work/c1.csv" "$work/c2.csv" && echo yes || echo NO)
-printf 'cores %s, %s\n' "$(nproc)" "$(uptime | sed 's/.*load/load/')"
+printf "cores %s; before: %s; after: %s\n" "$(nproc --all)" "$load_before" "$(uptime | sed 's/.*load/load/')"
 printf '%-4s %-12s %-10s\n' np wall_s speed_up
 printf '%-4s %-12.2f %-10.2f\n' 1 "${wall[1]}" 1
 printf '%-4s %-12.2f %-10.2f\n' 2 "${wall[2]}" "$(echo "${wall[1]} / ${wall[2]}" | bc -l)"
