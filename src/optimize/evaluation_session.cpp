@@ -122,6 +122,9 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
   if (auto it = journal_cache_.find(key); it != journal_cache_.end()) {
     rec = std::make_unique<io::EvaluationRecord>(std::move(it->second));
     journal_cache_.erase(it);
+    // A failure is scored where the run reaches it (the serial run's score); a batched run
+    // journals the score known when the evaluation finished (docs/mpi.md).
+    if (!rec->ok) rec->objective = penalty();
     ++replayed_;
   } else if (auto pf = prefetched_.find(key); pf != prefetched_.end()) {
     rec = std::make_unique<io::EvaluationRecord>(std::move(pf->second));
