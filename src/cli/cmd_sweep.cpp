@@ -49,6 +49,7 @@ int cmd_sweep(int argc, char** argv) {
     ("resume", "continue a killed sweep from its journal")
     ("eval-timeout", "seconds after which a running evaluation is recorded as failed and not waited for (0 = none; docs/mpi.md)", cxxopts::value<double>()->default_value("0"))
     ("report", "write sweep.csv, points.csv and charts into this folder", cxxopts::value<std::string>())
+    ("plan", "print the points and seeds the sweep would run, and exit (nothing is run or written)")
     ("quiet", "no progress lines")
     ("h,help", "show this help");
   // clang-format on
@@ -77,6 +78,14 @@ int cmd_sweep(int argc, char** argv) {
   if (args.count("seeds")) over.seeds = optimize::parse_seeds(args["seeds"].as<std::string>());
   if (args.count("fidelity")) over.fidelity = args["fidelity"].as<std::string>();
   const optimize::SweepPlan plan = optimize::make_sweep_plan(d, over);
+  if (args.count("plan")) {
+    const auto points = plan.points();
+    std::cout << "sweep plan: " << points.size() << " points x " << plan.seeds.size()
+              << " seeds = " << points.size() * plan.seeds.size() << " evaluations at "
+              << plan.fidelity << "\n";
+    for (const auto& x : points) std::cout << "  " << describe(plan.variable_names(), x) << '\n';
+    return kOk;
+  }
   const int threads = args["threads"].as<int>();
   if (threads < 0) throw InputError("--threads: must be >= 0, got " + std::to_string(threads));
 

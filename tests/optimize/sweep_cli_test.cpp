@@ -185,6 +185,25 @@ TEST_F(SweepCli, EvaluationsPastTheTimeoutAreRecordedFailed) {
   EXPECT_LT(wall, 30.0);
 }
 
+// The shipped parametric studies form valid plans (--plan checks them without running).
+TEST_F(SweepCli, PaperStudiesPlan) {
+  for (const char* study : {"velocity", "viscosity", "pulse-gap"}) {
+    const std::string design =
+        std::string(FRACOPT_SOURCE_DIR) + "/designs/paper-" + study + "-study.json";
+    std::string text;
+    EXPECT_EQ(run(exe_ + " sweep " + design + " --plan", &text), 0) << study << "\n" << text;
+    EXPECT_NE(text.find("seeds ="), std::string::npos) << text;
+  }
+  std::string text;
+  ASSERT_EQ(
+      run(exe_ + " sweep " + design_ + " --plan --vary concentration=0.05:0.1:3 --seeds 4", &text),
+      0)
+      << text;
+  EXPECT_NE(text.find("3 points x 1 seeds = 3 evaluations at screening"), std::string::npos)
+      << text;
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
 TEST_F(SweepCli, BadInputIsExitTwoWithNothingWritten) {
   const std::string out = (dir_ / "x.h5").string();
   const std::string no_block =
