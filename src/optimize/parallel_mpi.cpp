@@ -176,7 +176,7 @@ int World::finish(int exit_code) {
     }
     MPI_Finalize();
   }
-  if (detail::running_abandoned_threads() > 0) {
+  if (detail::running_evaluation_threads() > 0) {
     std::fflush(nullptr);
     std::_Exit(exit_code);
   }
@@ -191,6 +191,9 @@ void serve(const World& world, const Evaluator& evaluate) {
   while (true) {
     bool progressed = false;
     if (auto r = slot.poll()) {
+      // The previous result has been received (rank 0 sent this task after it), but its request
+      // may not be completed here yet; its buffer is about to be reused.
+      if (sending != MPI_REQUEST_NULL) MPI_Wait(&sending, MPI_STATUS_IGNORE);
       outgoing = result_message(*r);
       MPI_Isend(outgoing.data(), static_cast<int>(outgoing.size()), MPI_CHAR, 0, kResult,
                 MPI_COMM_WORLD, &sending);

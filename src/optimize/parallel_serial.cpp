@@ -24,7 +24,7 @@ World::~World() = default;
 
 int World::finish(int exit_code) {
   finished_ = true;
-  if (detail::running_abandoned_threads() > 0) {
+  if (detail::running_evaluation_threads() > 0) {
     std::fflush(nullptr);
     std::_Exit(exit_code);
   }

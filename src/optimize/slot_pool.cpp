@@ -7,7 +7,8 @@
 namespace fracopt::optimize::detail {
 namespace {
 
-std::atomic<int> g_abandoned{0};
+// Evaluation threads still running in this process (finish() cannot join one it gave up on).
+std::atomic<int> g_running{0};
 
 // Rank 0 and the workers poll rather than block, so an idle process leaves its core to the
 // evaluations; 2 ms is nothing beside an evaluation and wakes a waiting rank quickly.
@@ -15,8 +16,8 @@ constexpr auto kIdleSleep = std::chrono::milliseconds(2);
 
 }  // namespace
 
-int running_abandoned_threads() {
-  return g_abandoned.load();
+int running_evaluation_threads() {
+  return g_running.load();
 }
 
 ThreadSlot::~ThreadSlot() {
@@ -26,14 +27,13 @@ ThreadSlot::~ThreadSlot() {
     thread_.join();
     return;
   }
-  shared_->abandoned = true;
-  ++g_abandoned;
-  thread_.detach();
+  thread_.detach();  // an abandoned evaluation: it owns what it uses and ends on its own
 }
 
 void ThreadSlot::start(std::uint64_t task, const EvaluationRequest& request) {
   shared_ = std::make_shared<Shared>();
   busy_ = true;
+  ++g_running;
   // The thread owns copies of everything it touches: an abandoned one outlives this slot.
   thread_ = std::thread([shared = shared_, evaluate = evaluate_, task, request] {
     SlotResult r;
@@ -43,9 +43,11 @@ void ThreadSlot::start(std::uint64_t task, const EvaluationRequest& request) {
     } catch (...) {
       r.error = std::current_exception();
     }
-    std::lock_guard<std::mutex> lock(shared->mutex);
-    shared->done = std::move(r);
-    if (shared->abandoned) --g_abandoned;
+    {
+      std::lock_guard<std::mutex> lock(shared->mutex);
+      shared->done = std::move(r);
+    }
+    --g_running;
   });
 }
 

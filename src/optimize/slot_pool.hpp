@@ -40,7 +40,7 @@ class Slot {
 };
 
 /// Evaluates on a std::thread of this process. A thread still running when the slot is
-/// destroyed is detached and counted in running_abandoned_threads().
+/// destroyed is detached (it owns copies of what it uses).
 class ThreadSlot final : public Slot {
  public:
   explicit ThreadSlot(Evaluator evaluate) : evaluate_(std::move(evaluate)) {}
@@ -52,15 +52,14 @@ class ThreadSlot final : public Slot {
   struct Shared {
     std::mutex mutex;
     std::optional<SlotResult> done;
-    bool abandoned = false;
   };
   Evaluator evaluate_;
   std::shared_ptr<Shared> shared_;
   std::thread thread_;
 };
 
-/// Threads of abandoned evaluations still running in this process.
-int running_abandoned_threads();
+/// Evaluation threads of this process still running (after a run: evaluations given up on).
+int running_evaluation_threads();
 
 /// Source of results that arrive for several slots at once (the MPI receive loop); called once
 /// per turn of the queue before the slots are polled.
