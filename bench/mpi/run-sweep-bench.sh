@@ -27,8 +27,14 @@ for np in 1 2; do
   cut -d, -f1-7 "$work/rep$np/sweep.csv" >"$work/c$np.csv"
 done
 same=$(cmp -s "$work/c1.csv" "$work/c2.csv" && echo yes || echo NO)
+# Evaluations in flight on average: the sum of the evaluations' own wall times over the run's
+# wall time. It shows whether the ranks ran at once even when other work takes the cores.
+declare -A busy
+for np in 1 2; do
+  busy[$np]=$(awk -F, -v w="${wall[$np]}" 'NR > 1 { s += $8 } END { printf "%.2f", s / w }' "$work/rep$np/sweep.csv")
+done
 printf "cores %s; before: %s; after: %s\n" "$(nproc --all)" "$load_before" "$(uptime | sed 's/.*load/load/')"
-printf '%-4s %-12s %-10s\n' np wall_s speed_up
-printf '%-4s %-12.2f %-10.2f\n' 1 "${wall[1]}" 1
-printf '%-4s %-12.2f %-10.2f\n' 2 "${wall[2]}" "$(echo "${wall[1]} / ${wall[2]}" | bc -l)"
+printf '%-4s %-10s %-10s %-12s\n' np wall_s speed_up in_flight
+printf '%-4s %-10.2f %-10.2f %-12s\n' 1 "${wall[1]}" 1 "${busy[1]}"
+printf '%-4s %-10.2f %-10.2f %-12s\n' 2 "${wall[2]}" "$(echo "${wall[1]} / ${wall[2]}" | bc -l)" "${busy[2]}"
 echo "per-evaluation results identical at np 1 and np 2: $same"
