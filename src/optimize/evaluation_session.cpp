@@ -8,10 +8,10 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-
-#include <nlopt.hpp>
+#include <set>
 
 #include "fracopt/design/errors.hpp"
+#include "fracopt/optimize/evaluation_pool.hpp"
 
 namespace fracopt::optimize::detail {
 namespace {
@@ -122,7 +122,17 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
   if (auto it = journal_cache_.find(key); it != journal_cache_.end()) {
     rec = std::make_unique<io::EvaluationRecord>(std::move(it->second));
     journal_cache_.erase(it);
+    // A failure is scored where the run reaches it (the serial run's score); a batched run
+    // journals the score known when the evaluation finished (docs/mpi.md).
+    if (!rec->ok) rec->objective = penalty();
     ++replayed_;
+  } else if (auto pf = prefetched_.find(key); pf != prefetched_.end()) {
+    rec = std::make_unique<io::EvaluationRecord>(std::move(pf->second));
+    prefetched_.erase(pf);
+    rec->phase = phase;
+    // Scored now, as the serial run scores it; the journal holds the score at completion.
+    rec->objective = rec->ok ? rec->pore_volume_ratio : penalty();
+    ++new_;
   } else {
     rec = std::make_unique<io::EvaluationRecord>();
     rec->index = next_index_++;
@@ -130,34 +140,9 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
     rec->x = x;
     rec->fidelity = fidelity;
     rec->seed = seed;
-    EvaluationResult res;
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      res = evaluate_(EvaluationRequest{x, fidelity, seed});
-    } catch (const StopRun&) {
-      throw;
-    } catch (const nlopt::forced_stop&) {
-      throw StopRun("the evaluator forced a stop");
-    } catch (const InputError&) {
-      throw;
-    } catch (const std::exception& e) {
-      res.status = EvaluationResult::Status::failed;
-      res.diagnostic = std::string("evaluator threw: ") + e.what();
-    } catch (...) {
-      res.status = EvaluationResult::Status::failed;
-      res.diagnostic = "evaluator threw a non-standard exception";
-    }
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    rec->wall_time_s = res.wall_time_s > 0 ? res.wall_time_s : elapsed;
+    const EvaluationResult res = evaluate_guarded(evaluate_, EvaluationRequest{x, fidelity, seed});
+    rec->wall_time_s = res.wall_time_s;
     rec->ok = res.status == EvaluationResult::Status::ok;
-    if (rec->ok && (!std::isfinite(res.pore_volume_ratio) || !std::isfinite(res.placed_fraction))) {
-      rec->ok = false;
-      res.diagnostic = "non-finite result: pore_volume_ratio " +
-                       std::to_string(res.pore_volume_ratio) + ", placed_fraction " +
-                       std::to_string(res.placed_fraction) +
-                       (res.diagnostic.empty() ? "" : "; " + res.diagnostic);
-    }
     rec->pore_volume_ratio = res.pore_volume_ratio;
     rec->placed_fraction = res.placed_fraction;
     rec->diagnostic = res.diagnostic;
@@ -181,6 +166,60 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
     progress_(p);
   }
   return *ptr;
+}
+
+void EvaluationSession::prefetch(const std::vector<EvaluationRequest>& requests,
+                                 const std::string& phase) {
+  if (!pool_ || pool_->slots() < 2) return;
+  std::vector<EvaluationRequest> todo;
+  std::set<Key> seen;
+  for (const auto& q : requests) {
+    Key key{q.x, q.fidelity, q.seed};
+    if (used_.count(key) || journal_cache_.count(key) || prefetched_.count(key)) continue;
+    if (seen.insert(key).second) todo.push_back(q);
+  }
+  if (todo.empty()) return;
+  pool_->evaluate(todo, [&](std::size_t i, const EvaluationResult& res) {
+    io::EvaluationRecord rec;
+    rec.index = next_index_++;
+    rec.phase = phase;
+    rec.x = todo[i].x;
+    rec.fidelity = todo[i].fidelity;
+    rec.seed = todo[i].seed;
+    rec.wall_time_s = res.wall_time_s;
+    rec.ok = res.status == EvaluationResult::Status::ok;
+    rec.pore_volume_ratio = res.pore_volume_ratio;
+    rec.placed_fraction = res.placed_fraction;
+    rec.diagnostic = res.diagnostic;
+    rec.summary_json = res.summary_json;
+    rec.objective = rec.ok ? res.pore_volume_ratio : penalty();
+    if (journal_) journal_->append(rec);
+    prefetched_.emplace(Key{rec.x, rec.fidelity, rec.seed}, std::move(rec));
+  });
+}
+
+void EvaluationSession::prefetch_screen(const std::vector<std::vector<double>>& us) {
+  if (!pool_ || pool_->slots() < 2) return;
+  const std::string& fid = options_.ladder.front();
+  std::vector<EvaluationRequest> batch;
+  std::set<Key> counted;
+  int used = screen_used_;
+  // The budget rule of screen(), applied ahead: a point whose new evaluations would pass the
+  // budget ends the batch, as it ends the serial search.
+  for (const auto& u : us) {
+    const std::vector<double> x = to_model(u);
+    const auto s = seeds(x, options_.screen_replicas, 0);
+    int need = 0;
+    for (auto seed : s)
+      if (!used_.count(Key{x, fid, seed}) && !counted.count(Key{x, fid, seed})) ++need;
+    if (used + need > options_.max_evaluations) break;
+    used += need;
+    for (auto seed : s) {
+      counted.insert(Key{x, fid, seed});
+      batch.push_back({x, fid, seed});
+    }
+  }
+  prefetch(batch, "screen");
 }
 
 PointValue EvaluationSession::summarise(std::vector<const io::EvaluationRecord*> recs) const {
