@@ -50,7 +50,7 @@ ChartSpec fidelity_chart(const std::vector<FidelityPoint>& points, const std::st
     << "set title 'speed against accuracy, scene " << safe_label(scene) << "'\n"
     << "set xlabel 'wall time (s, 2-core host)'\n"
     << "set ylabel 'error against reference (1e-4 = none)'\n"
-    << "set yrange [5e-5:" << num(worst * 3.0) << "]\n"
+    << "set yrange [5e-5:" << num(worst * 8.0) << "]\n"
     << "set arrow from graph 0, first 0.02 to graph 1, first 0.02 nohead dt 2 lc rgb '#d62728'\n"
     << "plot 'fidelity.dat' using 1:2 with points pt 7 ps 1.4 lc rgb '#1f77b4' title '|ΔC|', "
     << "'' using 1:3 with points pt 5 ps 1.0 lc rgb '#2ca02c' title '|Δ exited fraction|', "

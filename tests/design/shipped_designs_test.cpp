@@ -23,7 +23,7 @@ TEST(ShippedDesigns, AllValidate) {
     EXPECT_NO_THROW(load_design_file(e.path()));
     ++n;
   }
-  EXPECT_EQ(n, 6);
+  EXPECT_EQ(n, 7);
 }
 
 TEST(ShippedDesigns, BaseCaseIsThePapersTable1) {
@@ -54,6 +54,28 @@ TEST(ShippedDesigns, StudiesSweepThePapersValues) {
   const Design g = load("paper-pulse-gap-study.json");
   ASSERT_TRUE(g.sweep && g.sweep->vary.gap_s);
   EXPECT_EQ(g.injection.schedule.mode, ScheduleMode::kPulsed);
+}
+
+// The calibration scene is the base case scaled by 1/4 in length, height, time and softening
+// clock, everything else the base case's.
+TEST(ShippedDesigns, CalibrationSceneIsTheBaseCaseAtQuarterScale) {
+  const Design b = load("paper-base-case.json");
+  const Design q = load("calibration-quarter.json");
+  EXPECT_DOUBLE_EQ(q.slot.length_m, b.slot.length_m / 4);
+  EXPECT_DOUBLE_EQ(q.slot.height_m, b.slot.height_m / 4);
+  EXPECT_DOUBLE_EQ(q.slot.width_m, b.slot.width_m);
+  EXPECT_DOUBLE_EQ(q.injection.inlet.y_max_m, q.slot.height_m);
+  EXPECT_DOUBLE_EQ(q.injection.schedule.duration_s, b.injection.schedule.duration_s / 4);
+  EXPECT_DOUBLE_EQ(q.injection.schedule.pulse_s, b.injection.schedule.pulse_s / 4);
+  EXPECT_DOUBLE_EQ(q.injection.schedule.gap_s, b.injection.schedule.gap_s / 4);
+  EXPECT_DOUBLE_EQ(q.proppant.coating.softening.time_scale,
+                   b.proppant.coating.softening.time_scale * 4);
+  EXPECT_DOUBLE_EQ(q.injection.velocity_m_s, b.injection.velocity_m_s);
+  EXPECT_DOUBLE_EQ(q.injection.concentration, b.injection.concentration);
+  EXPECT_DOUBLE_EQ(q.fluid.viscosity_Pa_s, b.fluid.viscosity_Pa_s);
+  EXPECT_DOUBLE_EQ(q.proppant.diameter_m, b.proppant.diameter_m);
+  EXPECT_DOUBLE_EQ(q.proppant.coating.max_adhesion_force_N,
+                   b.proppant.coating.max_adhesion_force_N);
 }
 
 TEST(ShippedDesigns, ConventionalSandDiffersOnlyInTheCoating) {
