@@ -3,12 +3,13 @@
 /// @brief The `/evaluations` compound table and the `/optimum` attribute of an optimize results
 /// file (DESIGN.md §6).
 ///
-/// `/evaluations` has one row per evaluation, in completion order, with the fields
-///   index (uint64), phase (string: "screen" | "confirm"), one float64 field per design variable
-///   named as the variable (e.g. `velocity_m_s`), fidelity (string), seed (uint64),
-///   status (string: "ok" | "failed"), pore_volume_ratio, placed_fraction, objective,
-///   wall_time_s (float64; NaN where a failed evaluation measured nothing), diagnostic (string),
-///   summary_json (string).
+/// `/evaluations` has one row per evaluation, in completion order (a sweep file: plan order, and
+/// index is the plan position), with the fields
+///   index (uint64), phase (string: "screen" | "confirm" | "sweep"), one float64 field per design
+///   variable named as the variable (e.g. `velocity_m_s`), fidelity (string), seed (uint64), status
+///   (string: "ok" | "failed"), pore_volume_ratio, placed_fraction, objective, wall_time_s
+///   (float64; NaN where a failed evaluation measured nothing), diagnostic (string), summary_json
+///   (string).
 /// Strings are variable-length UTF-8. The dataset's attribute `units` is a JSON object from
 /// field name to unit ("1" for dimensionless, "" for labels), `variables` a JSON array of the
 /// variable field names in order.
