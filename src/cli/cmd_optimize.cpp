@@ -120,8 +120,30 @@ int cmd_optimize(int argc, char** argv) {
               << "--resume\n";
     return world.finish(kOtherError);
   }
-  optimize::write_results(out, summary,
-                          [&](H5::H5File& file) { write_design_and_stage(file, d, summary); });
+  // The optimum's replica again, with its series and snapshots, for the report's sandbank and
+  // C(t): one more evaluation at the confirming fidelity, deterministic, so it reproduces the
+  // journalled one (checked).
+  const std::filesystem::path optimum_run = out + ".optimum-run.h5";
+  bool have_optimum_run = false;
+  if (const auto* rec = optimum_record(summary)) {
+    if (!quiet)
+      std::cerr << "fracopt optimize: re-running the optimum for its series and snapshots\n";
+    const auto again = optimize::evaluate_with_results_file(
+        d, names, {rec->x, rec->fidelity, rec->seed}, threads, optimum_run);
+    have_optimum_run = std::filesystem::exists(optimum_run);
+    if (again.pore_volume_ratio != rec->pore_volume_ratio) {
+      std::cerr << "fracopt optimize: warning: the optimum's re-run gave C = "
+                << again.pore_volume_ratio << ", the journal " << rec->pore_volume_ratio << '\n';
+    }
+  }
+  optimize::write_results(out, summary, [&](H5::H5File& file) {
+    write_design_and_stage(file, d, summary);
+    if (have_optimum_run) copy_simulation_groups(optimum_run, file);
+  });
+  if (have_optimum_run) {
+    std::filesystem::remove(optimum_run);
+    std::filesystem::remove(std::filesystem::path(optimum_run).replace_extension(".xmf"));
+  }
   std::cout << summary.brief_report() << "results: " << out << '\n';
   if (!report_dir.empty()) {
     write_report_if_available(out, report_dir);

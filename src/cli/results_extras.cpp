@@ -16,7 +16,8 @@ void write_json_group(H5::H5File& file, const std::string& name, const std::stri
   io::h5::write_string_attribute(g, "json", json);
 }
 
-// The summary of the confirmed optimum: its first successful replica at the confirming fidelity.
+}  // namespace
+
 const io::EvaluationRecord* optimum_record(const optimize::RunSummary& s) {
   for (const auto& r : s.records) {
     if (r.ok && r.fidelity == s.best_fidelity && r.x == s.best_x && !r.summary_json.empty()) {
@@ -26,7 +27,20 @@ const io::EvaluationRecord* optimum_record(const optimize::RunSummary& s) {
   return nullptr;
 }
 
-}  // namespace
+void copy_simulation_groups(const std::filesystem::path& simulate_file, H5::H5File& file) {
+  // H5::Exception is not a std::exception: turn it into one that names the file.
+  try {
+    const H5::H5File src(simulate_file.string(), H5F_ACC_RDONLY);
+    for (const char* name : {"series", "snapshots", "grid"}) {
+      if (!src.nameExists(name)) continue;
+      if (H5Ocopy(src.getId(), name, file.getId(), name, H5P_DEFAULT, H5P_DEFAULT) < 0) {
+        throw std::runtime_error(simulate_file.string() + ": could not copy /" + name);
+      }
+    }
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(simulate_file.string() + ": " + e.getDetailMsg());
+  }
+}
 
 void write_design_and_stage(H5::H5File& file, const design::Design& d,
                             const optimize::RunSummary& summary) {

@@ -1,12 +1,14 @@
 #include "fracopt/optimize/simulation_objective.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/variables.hpp"
 #include "fracopt/field/similarity.hpp"
 #include "fracopt/io/simulation_output.hpp"
+#include "fracopt/io/summary.hpp"
 #include "fracopt/sim/fidelity.hpp"
 #include "fracopt/sim/scene.hpp"
 #include "fracopt/sim/simulation.hpp"
@@ -67,32 +69,53 @@ OptimizerOptions options_from_design(const design::Design& d) {
   return o;
 }
 
+namespace {
+
+EvaluationResult run_one(const design::Design& design, const std::vector<std::string>& names,
+                         const EvaluationRequest& req, int threads,
+                         const std::filesystem::path* results_path) {
+  EvaluationResult out;
+  design::Design d = design;
+  try {
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      design::set_design_variable(d, names[k], req.x[k]);
+    }
+  } catch (const InputError& e) {
+    out.status = EvaluationResult::Status::failed;
+    out.diagnostic = e.what();
+    return out;
+  }
+  const auto preset = design::from_string<design::FidelityPreset>(req.fidelity);
+  if (!preset) throw InputError("unknown fidelity preset '" + req.fidelity + "'");
+  const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, *preset), req.seed, threads);
+  std::optional<io::ResultsObserver> observer;
+  if (results_path) observer.emplace(*results_path, d);
+  const sim::RunResult r = sim::run_simulation(scene, observer ? &*observer : nullptr);
+  const io::Summary summary = io::make_summary(scene, r);
+  if (observer) observer->finish(summary);
+  out.status = r.ok ? EvaluationResult::Status::ok : EvaluationResult::Status::failed;
+  out.pore_volume_ratio = r.bank.pore_volume_ratio;
+  out.placed_fraction = r.placed_fraction;
+  out.wall_time_s = r.wall_time_s;
+  out.diagnostic = r.failure;
+  out.summary_json = io::to_json(summary).dump();
+  return out;
+}
+
+}  // namespace
+
 Evaluator make_simulation_evaluator(const design::Design& design, std::vector<std::string> names,
                                     int threads) {
   return [design, names = std::move(names), threads](const EvaluationRequest& req) {
-    EvaluationResult out;
-    design::Design d = design;
-    try {
-      for (std::size_t k = 0; k < names.size(); ++k) {
-        design::set_design_variable(d, names[k], req.x[k]);
-      }
-    } catch (const InputError& e) {
-      out.status = EvaluationResult::Status::failed;
-      out.diagnostic = e.what();
-      return out;
-    }
-    const auto preset = design::from_string<design::FidelityPreset>(req.fidelity);
-    if (!preset) throw InputError("unknown fidelity preset '" + req.fidelity + "'");
-    const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, *preset), req.seed, threads);
-    const sim::RunResult r = sim::run_simulation(scene, nullptr);
-    out.status = r.ok ? EvaluationResult::Status::ok : EvaluationResult::Status::failed;
-    out.pore_volume_ratio = r.bank.pore_volume_ratio;
-    out.placed_fraction = r.placed_fraction;
-    out.wall_time_s = r.wall_time_s;
-    out.diagnostic = r.failure;
-    out.summary_json = io::to_json(io::make_summary(scene, r)).dump();
-    return out;
+    return run_one(design, names, req, threads, nullptr);
   };
+}
+
+EvaluationResult evaluate_with_results_file(const design::Design& design,
+                                            const std::vector<std::string>& names,
+                                            const EvaluationRequest& request, int threads,
+                                            const std::filesystem::path& results_path) {
+  return run_one(design, names, request, threads, &results_path);
 }
 
 }  // namespace fracopt::optimize

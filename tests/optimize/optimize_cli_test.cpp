@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -56,6 +57,17 @@ TEST_F(OptimizeCli, RunsResumesWithoutRepeatingAndWritesTheReport) {
   ASSERT_TRUE(file.stage_design.has_value());
   EXPECT_NE(file.stage_design->dump().find("no stage block"), std::string::npos)
       << file.stage_design->dump();
+  // The optimum's replica, re-run, brings its series and snapshots: the report draws the
+  // sandbank and C(t) at the optimum from this one file, and the re-run left nothing behind.
+  EXPECT_TRUE(file.has_series);
+  EXPECT_TRUE(file.has_snapshots);
+  EXPECT_EQ(text.find("re-run gave"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(results.string() + ".optimum-run.h5"));
+  EXPECT_FALSE(fs::exists(results.string() + ".optimum-run.xmf"));
+  std::ifstream md(rep / "report.md");
+  const std::string report((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("Sandbank from the particle snapshot"), std::string::npos);
+  EXPECT_NE(report.find("Pore volume ratio and bank height"), std::string::npos);
 
   // Resuming a finished run re-uses every evaluation and runs none.
   ASSERT_EQ(

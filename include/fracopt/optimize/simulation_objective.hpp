@@ -3,6 +3,7 @@
 /// @brief The real objective: a design's optimization block turned into variables, options and
 /// an Evaluator that runs the coupled simulation (DESIGN.md §4).
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,14 @@ OptimizerOptions options_from_design(const design::Design& design);
 /// variable values (outside a key's range) are failed evaluations too.
 Evaluator make_simulation_evaluator(const design::Design& design,
                                     std::vector<std::string> variable_names, int threads);
+
+/// @brief One evaluation as make_simulation_evaluator runs it, also written as a full simulate
+/// results file (/series, /snapshots, /grid, /summary; DESIGN.md §6) at `results_path` — the
+/// confirmed optimum's replica re-run for the report's sandbank and C(t). Deterministic in the
+/// request and thread count, so it reproduces the journalled evaluation.
+EvaluationResult evaluate_with_results_file(const design::Design& design,
+                                            const std::vector<std::string>& variable_names,
+                                            const EvaluationRequest& request, int threads,
+                                            const std::filesystem::path& results_path);
 
 }  // namespace fracopt::optimize
