@@ -1,12 +1,17 @@
 #include "fracopt/dem/timestep.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numbers>
 
 #include "fracopt/physics/hertz_mindlin.hpp"
 
 namespace fracopt::dem {
+
+namespace {
+constexpr double kAdhesiveCoordination = 6.0;
+}  // namespace
 
 TimeStepLimits choose_time_step(const Params& p, double r_min, double v_max,
                                 double rayleigh_fraction, double steps_per_contact) {
@@ -31,6 +36,12 @@ TimeStepLimits choose_time_step(const Params& p, double r_min, double v_max,
           t_adh, ph::adhesive_contact_time(p.adhesion.k, lens ? 2.0 * pi * r_min : pi * r_min, m));
     }
   }
+  // A grain inside an adhesive cluster rests on several such springs at once: a packing of
+  // coordination z has modes up to √z times the single contact's frequency (Gershgorin bound on
+  // the stiffness matrix), so the resting-contact time is divided by √z for z = 6. Measured: at
+  // screening's 4 steps per contact without the factor, a 2000-grain plug's grains jittered at a
+  // median 0.27 m/s; with the step 2.5 times smaller, 0.046 m/s (docs/calibration.md).
+  t_adh /= std::sqrt(kAdhesiveCoordination);
   const double t_limit = std::min(t_c, t_adh);
   TimeStepLimits out{t_r, t_c, t_adh,
                      std::min(rayleigh_fraction * t_r, t_limit / steps_per_contact), false};

@@ -157,7 +157,7 @@ TEST(Adhesion, StrongCoatingOscillatesAtItsStiffnessAndSetsTheStep) {
   const auto lim = fd::choose_time_step(q, kR, 0.4, 0.93, 6);
   EXPECT_LT(lim.adhesion_s, lim.hertz_s);
   EXPECT_NEAR(lim.chosen_s, std::min(0.93 * lim.rayleigh_s, lim.adhesion_s / 6), 1e-18);
-  EXPECT_NEAR(lim.adhesion_s, t_adh, 1e-15);
+  EXPECT_NEAR(lim.adhesion_s, t_adh / std::sqrt(6.0), 1e-15);
   q.adhesion.enabled = false;
   EXPECT_TRUE(std::isinf(fd::choose_time_step(q, kR, 0.4).adhesion_s));
 }

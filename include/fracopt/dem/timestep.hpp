@@ -11,7 +11,8 @@ struct TimeStepLimits {
   double rayleigh_s;  ///< T_R of the smallest particle [s]
   double hertz_s;     ///< elastic Hertz contact time at the fastest expected impact [s]
   /// physics::adhesive_contact_time at the full softening (P = P_max), the shorter of pair and
-  /// wall (wall only with wall adhesion); +inf without adhesion [s]
+  /// wall (wall only with wall adhesion), divided by √6 for a grain resting on six such contacts
+  /// in a cluster; +inf without adhesion [s]
   double adhesion_s;
   /// min(rayleigh_fraction·T_R, min(hertz_s, adhesion_s) / steps_per_contact) or the fixed dt
   double chosen_s;
