@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cstring>
 #include <numbers>
+#include <type_traits>
+
+#include <omp.h>
 
 namespace fracopt::dem {
 
@@ -86,31 +89,53 @@ void Particles::append(const ParticleInit& p, std::uint64_t new_id, double densi
   z_ref[n] = p.z;
 }
 
-void Particles::permute(const std::vector<std::uint32_t>& order) {
+namespace {
+
+// New index k takes old index order[k]. Columns that are all zero bits (coupling arrays in dry
+// scenes, epsd2 history under cdt, an idle face's history) stay so: skip the gather (about 30 of
+// the 70 columns).
+template <class T>
+void permute_column(Column<T>& c, const std::vector<std::uint32_t>& order,
+                    std::vector<double>& scratch) {
   const std::size_t m = order.size();
+  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(c.data());
+  const std::size_t nbytes = c.size() * sizeof(T);
+  bool zero = true;
+  for (std::size_t b = 0; zero && b < nbytes; b += 64) {
+    unsigned char acc = 0;
+    for (std::size_t q = b; q < std::min(b + 64, nbytes); ++q) acc |= bytes[q];
+    zero = acc == 0;
+  }
+  if (zero) {
+    c.resize(m);
+    return;
+  }
+  scratch.resize((m * sizeof(T) + 7) / 8);
+  T* tmp = reinterpret_cast<T*>(scratch.data());
+  const T* src = c.data();
+  for (std::size_t k = 0; k < m; ++k) tmp[k] = src[order[k]];
+  c.resize(m);
+  std::memcpy(c.data(), tmp, m * sizeof(T));
+}
+
+}  // namespace
+
+void Particles::permute(const std::vector<std::uint32_t>& order, int threads) {
+  // The double columns are independent gathers: threads take whole columns (the result does not
+  // depend on which thread moves which column); the three integer columns go first, serially.
+  std::vector<Column<double>*> cols;
   for_each_column([&](auto& c) {
     using T = std::remove_reference_t<decltype(c[0])>;
-    scratch_.resize((m * sizeof(T) + 7) / 8);
-    T* tmp = reinterpret_cast<T*>(scratch_.data());
-    const T* src = c.data();
-    // Columns that are all zero bits (coupling arrays in dry scenes, epsd2 history under cdt,
-    // an idle face's history) stay so: skip the gather (about 30 of the 70 columns).
-    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(src);
-    const std::size_t nbytes = c.size() * sizeof(T);
-    bool zero = true;
-    for (std::size_t b = 0; zero && b < nbytes; b += 64) {
-      unsigned char acc = 0;
-      for (std::size_t q = b; q < std::min(b + 64, nbytes); ++q) acc |= bytes[q];
-      zero = acc == 0;
-    }
-    if (zero) {
-      c.resize(m);
-      return;
-    }
-    for (std::size_t k = 0; k < m; ++k) tmp[k] = src[order[k]];
-    c.resize(m);
-    std::memcpy(c.data(), tmp, m * sizeof(T));
+    if constexpr (std::is_same_v<T, double>)
+      cols.push_back(&c);
+    else
+      permute_column(c, order, scratch_);
   });
+  const int nt = std::max(1, std::min(threads, static_cast<int>(order.size() / 1024) + 1));
+  if (static_cast<int>(thread_scratch_.size()) < nt) thread_scratch_.resize(nt);
+#pragma omp parallel for num_threads(nt) schedule(dynamic, 1)
+  for (std::size_t q = 0; q < cols.size(); ++q)
+    permute_column(*cols[q], order, thread_scratch_[omp_get_thread_num()]);
 }
 
 void Particles::reset_drag_impulse() {

@@ -27,6 +27,11 @@ System::System(Params params) : p_(params) {
     hroll_[c] = Column<double>(43 + c);
   }
   nb_j_ = Column<std::uint32_t>(46);
+  old_j_ = Column<std::uint32_t>(100);
+  for (int c = 0; c < 3; ++c) {
+    old_hxi_[c] = Column<double>(101 + c);
+    old_hroll_[c] = Column<double>(104 + c);
+  }
   p_ratio_ = Column<double>(47);
   foreign_.resize(p_.threads);
   scratch_.resize(p_.threads);
@@ -79,16 +84,15 @@ void System::step() {
   if (p_.adhesion.enabled && p_.adhesion.softening && p_.softening_update_steps > 0 &&
       steps_ % static_cast<std::uint64_t>(p_.softening_update_steps) == 0)
     refresh_softening();
-  compute_forces();
-  integrate();
+  if (!coupling_ && steps_ % 1000 == 0) check_coupling_arrays_zero();
+  forces_and_integrate();
   time_ += dt_;
   ++steps_;
   remove_outside();
   if (has_injector_) inject();
 }
 
-void System::integrate() {
-  const std::size_t n = pa_.size();
+bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {
   const double dt = dt_;
   const double gx = p_.gravity[0], gy = p_.gravity[1], gz = p_.gravity[2];
   const double half_skin2 = 0.25 * skin_ * skin_;
@@ -125,10 +129,8 @@ void System::integrate() {
   double* jy = pa_.jy.data();
   double* jz = pa_.jz.data();
   int moved = 0;
-  if (!coupling_ && steps_ % 1000 == 0) check_coupling_arrays_zero();
   if (coupling_) {
-#pragma omp parallel for num_threads(p_.threads) schedule(static) reduction(| : moved)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t i = i0; i < i1; ++i) {
       age[i] += dt;
       if (sleep[i]) {
         vx[i] = vy[i] = vz[i] = 0.0;
@@ -160,8 +162,8 @@ void System::integrate() {
     }
   } else {
     // Dry: the same update with k = 0, u = 0, f_ext = 0 (implicit_drag_velocity's k → 0 limit).
-#pragma omp parallel for simd num_threads(p_.threads) schedule(static) reduction(| : moved)
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp simd reduction(| : moved)
+    for (std::uint32_t i = i0; i < i1; ++i) {
       age[i] += dt;
       const double mi = m[i];
       const double awake = sleep[i] ? 0.0 : 1.0;
@@ -184,7 +186,7 @@ void System::integrate() {
       moved |= (dx * dx + dy * dy + dz * dz > half_skin2) ? 1 : 0;
     }
   }
-  if (moved) need_rebuild_ = true;
+  return moved != 0;
 }
 
 void System::check_coupling_arrays_zero() const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <omp.h>
+
 #include "fracopt/dem/system.hpp"
 
 namespace fracopt::dem {
@@ -12,152 +14,146 @@ namespace {
 
 constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
 
-struct OldContact {
-  std::uint32_t a, b;  // new indices; a owns the history (relative to b)
-  double xi[3];
-  double roll[3];
-};
-
 }  // namespace
 
 void System::rebuild(const std::vector<std::uint32_t>* drop) {
   const std::size_t n_old = pa_.size();
-  const std::size_t listed = nb_start_.empty() ? 0 : nb_start_.size() - 1;
   const bool epsd2 = p_.rolling == physics::RollingModel::kEpsd2;
+  // Threads for the build's phases; every phase gives the same result for any count.
+  const int nb = std::max(1, std::min(p_.threads, static_cast<int>(n_old / 256) + 1));
 
-  // 1. Which particles stay, in cell order.
-  std::vector<std::uint8_t> keep(n_old, 1);
-  if (drop)
-    for (std::uint32_t i : *drop)
-      if (i < n_old) keep[i] = 0;
+  // 1. Each particle's cell (kGone for dropped ones).
   const int nx = ncell_[0], ny = ncell_[1], nz = ncell_[2];
   const double inv[3] = {nx / p_.box[0], ny / p_.box[1], nz / p_.box[2]};
   const std::size_t ncells = static_cast<std::size_t>(nx) * ny * nz;
-  auto cell_of = [&](double px, double py, double pz) {
+  {
     auto c = [](double v, double s, int m) {
       const int k = static_cast<int>(std::floor(v * s));
-      return std::clamp(k, 0, m - 1);
+      return static_cast<std::size_t>(std::clamp(k, 0, m - 1));
     };
-    return (static_cast<std::size_t>(c(px, inv[0], nx)) * ny + c(py, inv[1], ny)) * nz +
-           c(pz, inv[2], nz);
-  };
-  std::vector<std::uint32_t> cell(n_old);
-  // The grid has far more cells than particles (x-major, mostly empty above the bed): reuse
-  // its arrays instead of allocating them per rebuild.
-  cell_start_.assign(ncells + 1, 0);
-  std::vector<std::uint32_t>& count = cell_start_;
-  for (std::size_t i = 0; i < n_old; ++i) {
-    if (!keep[i]) continue;
-    cell[i] = static_cast<std::uint32_t>(cell_of(pa_.x[i], pa_.y[i], pa_.z[i]));
-    ++count[cell[i] + 1];
-  }
-  for (std::size_t c = 0; c < ncells; ++c) count[c + 1] += count[c];
-  const std::size_t n = count[ncells];
-  // Re-sort by cell every sort_every rebuilds (and whenever particles are dropped or added);
-  // otherwise keep the order and only compact.
-  const bool sort_now = drop != nullptr || n_old != listed || p_.sort_every <= 1 ||
-                        rebuilds_since_sort_ + 1 >= static_cast<std::size_t>(p_.sort_every);
-  std::vector<std::uint32_t> order(n);
-  std::vector<std::uint32_t> new_index(n_old, kGone);
-  if (sort_now) {
-    cell_pos_.assign(count.begin(), count.end() - 1);
-    for (std::size_t i = 0; i < n_old; ++i) {
-      if (!keep[i]) continue;
-      const std::uint32_t k = cell_pos_[cell[i]]++;
-      order[k] = static_cast<std::uint32_t>(i);
-      new_index[i] = k;
-    }
-    rebuilds_since_sort_ = 0;
-  } else {
-    std::uint32_t k = 0;
-    for (std::size_t i = 0; i < n_old; ++i) {
-      if (!keep[i]) continue;
-      order[k] = static_cast<std::uint32_t>(i);
-      new_index[i] = k++;
-    }
-    ++rebuilds_since_sort_;
+    cell_of_.resize(n_old);
+    const double* px = pa_.x.data();
+    const double* py = pa_.y.data();
+    const double* pz = pa_.z.data();
+#pragma omp parallel for num_threads(nb) schedule(static)
+    for (std::size_t i = 0; i < n_old; ++i)
+      cell_of_[i] = static_cast<std::uint32_t>(
+          (c(px[i], inv[0], nx) * ny + c(py[i], inv[1], ny)) * nz + c(pz[i], inv[2], nz));
+    if (drop)
+      for (std::uint32_t i : *drop)
+        if (i < n_old) cell_of_[i] = kGone;
   }
 
-  // 2. Contact history of the old list, renamed to new indices (owner = smaller index).
-  std::vector<OldContact> old;
-  for (std::size_t i = 0; i < listed; ++i) {
-    for (std::uint32_t k = nb_start_[i]; k < nb_start_[i + 1]; ++k) {
-      const bool has_xi = hxi_[0][k] != 0.0 || hxi_[1][k] != 0.0 || hxi_[2][k] != 0.0;
-      const bool has_r =
-          epsd2 && (hroll_[0][k] != 0.0 || hroll_[1][k] != 0.0 || hroll_[2][k] != 0.0);
-      if (!has_xi && !has_r) continue;
-      const std::uint32_t a = new_index[i], b = new_index[nb_j_[k]];
-      if (a == kGone || b == kGone) continue;
-      const double s = a < b ? 1.0 : -1.0;
-      OldContact oc{std::min(a, b),
-                    std::max(a, b),
-                    {s * hxi_[0][k], s * hxi_[1][k], s * hxi_[2][k]},
-                    {0, 0, 0}};
-      if (epsd2)
-        for (int c = 0; c < 3; ++c) oc.roll[c] = s * hroll_[c][k];
-      old.push_back(oc);
+  // 2. Counting sort by cell. Thread t owns a contiguous range of cells: it counts its cells'
+  // particles, offsets its prefix sum by the lower ranges' totals and places its particles in
+  // increasing old index, so the order is the serial one. The grid has far more cells than
+  // particles (x-major, mostly empty above the bed): its arrays are reused, not reallocated.
+  cell_start_.resize(ncells + 1);
+  cell_pos_.resize(ncells);
+  range_total_.assign(nb, 0);
+  const bool sort_now =
+      drop != nullptr || n_old != (nb_start_.empty() ? 0 : nb_start_.size() - 1) ||
+      p_.sort_every <= 1 || rebuilds_since_sort_ + 1 >= static_cast<std::size_t>(p_.sort_every);
+#pragma omp parallel num_threads(nb)
+  {
+    const int t = omp_get_thread_num();
+    const std::size_t c0 = ncells * t / nb, c1 = ncells * (t + 1) / nb;
+    std::uint32_t* cnt = cell_start_.data();
+    if (t == 0) cnt[0] = 0;
+    std::fill(cnt + c0 + 1, cnt + c1 + 1, 0u);
+    for (std::size_t i = 0; i < n_old; ++i) {
+      const std::uint32_t c = cell_of_[i];
+      if (c >= c0 && c < c1) ++cnt[c + 1];
+    }
+    std::uint32_t acc = 0;
+    for (std::size_t c = c0; c < c1; ++c) {
+      acc += cnt[c + 1];
+      cnt[c + 1] = acc;
+    }
+    range_total_[t] = acc;
+#pragma omp barrier
+    std::uint32_t offset = 0;
+    for (int s = 0; s < t; ++s) offset += range_total_[s];
+    for (std::size_t c = c0; c < c1; ++c) cnt[c + 1] += offset;
+#pragma omp barrier
+    if (sort_now) {
+      std::copy(cnt + c0, cnt + c1, cell_pos_.data() + c0);
+      std::uint32_t* order = nullptr;
+#pragma omp single
+      order_.resize(cnt[ncells]);
+      order = order_.data();
+      for (std::size_t i = 0; i < n_old; ++i) {
+        const std::uint32_t c = cell_of_[i];
+        if (c >= c0 && c < c1) order[cell_pos_[c]++] = static_cast<std::uint32_t>(i);
+      }
     }
   }
-  std::vector<std::uint32_t> old_start(n + 1, 0);
-  for (const auto& oc : old) ++old_start[oc.a + 1];
-  for (std::size_t i = 0; i < n; ++i) old_start[i + 1] += old_start[i];
-  std::vector<std::uint32_t> old_sorted(old.size());
-  {
-    std::vector<std::uint32_t> pos(old_start.begin(), old_start.end() - 1);
-    for (std::uint32_t q = 0; q < old.size(); ++q) old_sorted[pos[old[q].a]++] = q;
+  const std::size_t n = cell_start_[ncells];
+  if (sort_now) {
+    rebuilds_since_sort_ = 0;
+  } else {
+    // Keep the order and only compact.
+    order_.resize(n);
+    std::uint32_t k = 0;
+    for (std::size_t i = 0; i < n_old; ++i)
+      if (cell_of_[i] != kGone) order_[k++] = static_cast<std::uint32_t>(i);
+    ++rebuilds_since_sort_;
   }
 
   // 3. Move the particles.
   {
     bool identity = n == n_old;
-    for (std::size_t k = 0; identity && k < n; ++k) identity = order[k] == k;
+    for (std::size_t k = 0; identity && k < n; ++k) identity = order_[k] == k;
     if (!identity) {
-      pa_.permute(order);
+      pa_.permute(order_, p_.threads);
       std::vector<double> tmp(n);
-      for (std::size_t k = 0; k < n; ++k) tmp[k] = p_ratio_[order[k]];
+      for (std::size_t k = 0; k < n; ++k) tmp[k] = p_ratio_[order_[k]];
       p_ratio_.resize(n);
       for (std::size_t k = 0; k < n; ++k) p_ratio_[k] = tmp[k];
     }
   }
 
-  // 4. The half list: every j > i within R_i + R_j + skin, over the 27 neighbouring cells.
+  // 4. The half list: every j > i within R_i + R_j + skin, over the neighbouring cells. The old
+  // list is kept aside; each new entry looks its history up there by the pair's old indices (the
+  // owner is the smaller old index; the sign flips when the owner changes).
+  std::swap(old_start_, nb_start_);
+  std::swap(old_j_, nb_j_);
+  for (int c = 0; c < 3; ++c) {
+    std::swap(old_hxi_[c], hxi_[c]);
+    std::swap(old_hroll_[c], hroll_[c]);
+  }
+  const std::size_t listed = old_start_.empty() ? 0 : old_start_.size() - 1;
   const double* x = pa_.x.data();
   const double* y = pa_.y.data();
   const double* z = pa_.z.data();
   const double* rad = pa_.radius.data();
+  const std::uint32_t* order = order_.data();
+  const std::uint32_t* cell = cell_of_.data();
   nb_start_.assign(n + 1, 0);
-  nb_j_.clear();
-  nb_i_.clear();
-  for (int c = 0; c < 3; ++c) {
-    hxi_[c].clear();
-    hroll_[c].clear();
-  }
-  // Cell members by index (identity after a sort, else a counting sort of the new indices).
-  std::vector<std::uint32_t> member(n);
-  std::vector<std::uint32_t> new_cell(n);
-  for (std::size_t k = 0; k < n; ++k) new_cell[k] = cell[order[k]];
-  if (sort_now) {
-    for (std::size_t k = 0; k < n; ++k) member[k] = static_cast<std::uint32_t>(k);
-  } else {
-    cell_pos_.assign(count.begin(), count.end() - 1);
+  if (!sort_now) {
+    // Cell members by new index: a counting sort of the new indices.
+    member_.resize(n);
+    cell_pos_.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t k = 0; k < n; ++k)
-      member[cell_pos_[new_cell[k]]++] = static_cast<std::uint32_t>(k);
+      member_[cell_pos_[cell[order[k]]]++] = static_cast<std::uint32_t>(k);
   }
   // Threads build contiguous ranges of i into their own buffers, concatenated in range order:
   // the list is the same for any thread count.
-  const int nb = std::max(1, std::min(p_.threads, static_cast<int>(n / 256) + 1));
-  struct Part {
-    std::vector<std::uint32_t> j;
-    std::vector<double> h[6];
-  };
-  std::vector<Part> parts(nb);
+  if (static_cast<int>(parts_.size()) < nb) parts_.resize(nb);
+  const std::uint32_t* ostart = old_start_.data();
+  const std::uint32_t* oj = old_j_.data();
+  const double* oh[6] = {old_hxi_[0].data(),   old_hxi_[1].data(),   old_hxi_[2].data(),
+                         old_hroll_[0].data(), old_hroll_[1].data(), old_hroll_[2].data()};
+  const int nh = epsd2 ? 6 : 3;
 #pragma omp parallel for num_threads(nb) schedule(static, 1)
   for (int t = 0; t < nb; ++t) {
-    Part& pt = parts[t];
+    BuildPart& pt = parts_[t];
+    pt.j.clear();
+    for (auto& h : pt.h) h.clear();
     const std::uint32_t a0 = static_cast<std::uint32_t>(n * t / nb);
     const std::uint32_t a1 = static_cast<std::uint32_t>(n * (t + 1) / nb);
     for (std::uint32_t i = a0; i < a1; ++i) {
-      const std::uint32_t c0 = new_cell[i];
+      const std::uint32_t c0 = cell[order[i]];
       const int iz = static_cast<int>(c0 % nz), iy = static_cast<int>((c0 / nz) % ny),
                 ix = static_cast<int>(c0 / (static_cast<std::size_t>(nz) * ny));
       const std::size_t before = pt.j.size();
@@ -189,26 +185,31 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
               if (jx < 0 || jx >= nx || jy < 0 || jy >= ny || jz < 0 || jz >= nz) continue;
               const std::size_t c1 = (static_cast<std::size_t>(jx) * ny + jy) * nz + jz;
               for (std::uint32_t q = cell_start_[c1]; q < cell_start_[c1 + 1]; ++q) {
-                const std::uint32_t j = member[q];
+                const std::uint32_t j = member_[q];
                 if (j <= i) continue;
                 const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
                 const double cut = rad[i] + rad[j] + skin_;
                 if (dx * dx + dy * dy + dz * dz < cut * cut) pt.j.push_back(j);
               }
             }
+      const std::uint32_t oi = order[i];
       for (std::size_t e = before; e < pt.j.size(); ++e) {
-        const std::uint32_t j = pt.j[e];
+        const std::uint32_t oj_ = order[pt.j[e]];
+        const std::uint32_t lo = std::min(oi, oj_), hi = std::max(oi, oj_);
         double hv[6] = {0, 0, 0, 0, 0, 0};
-        for (std::uint32_t q = old_start[i]; q < old_start[i + 1]; ++q) {
-          const OldContact& oc = old[old_sorted[q]];
-          if (oc.b != j) continue;
-          for (int c = 0; c < 3; ++c) {
-            hv[c] = oc.xi[c];
-            hv[3 + c] = oc.roll[c];
+        if (hi < listed)
+          for (std::uint32_t q = ostart[lo]; q < ostart[lo + 1]; ++q) {
+            if (oj[q] != hi) continue;
+            bool has = false;
+            for (int c = 0; c < nh; ++c) has |= oh[c][q] != 0.0;
+            // Untouched histories stay +0 (a sign flip of zero would be -0).
+            if (has) {
+              const double s = oi < oj_ ? 1.0 : -1.0;
+              for (int c = 0; c < nh; ++c) hv[c] = s * oh[c][q];
+            }
+            break;
           }
-          break;
-        }
-        for (int c = 0; c < (epsd2 ? 6 : 3); ++c) pt.h[c].push_back(hv[c]);
+        for (int c = 0; c < nh; ++c) pt.h[c].push_back(hv[c]);
       }
       nb_start_[i + 1] = static_cast<std::uint32_t>(pt.j.size() - before);
     }
@@ -219,11 +220,14 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
   nb_i_.resize(total);
   for (int c = 0; c < 3; ++c) {
     hxi_[c].resize(total);
-    if (epsd2) hroll_[c].resize(total);
+    hroll_[c].resize(epsd2 ? total : 0);
   }
+  double* xr = pa_.x_ref.data();
+  double* yr = pa_.y_ref.data();
+  double* zr = pa_.z_ref.data();
 #pragma omp parallel for num_threads(nb) schedule(static, 1)
   for (int t = 0; t < nb; ++t) {
-    const Part& pt = parts[t];
+    const BuildPart& pt = parts_[t];
     const std::uint32_t a0 = static_cast<std::uint32_t>(n * t / nb);
     const std::uint32_t a1 = static_cast<std::uint32_t>(n * (t + 1) / nb);
     const std::size_t off = nb_start_[a0];
@@ -234,14 +238,13 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       std::copy(pt.h[c].begin(), pt.h[c].end(), hxi_[c].data() + off);
       if (epsd2) std::copy(pt.h[3 + c].begin(), pt.h[3 + c].end(), hroll_[c].data() + off);
     }
+    // Reference positions for the skin test.
+    std::copy(x + a0, x + a1, xr + a0);
+    std::copy(y + a0, y + a1, yr + a0);
+    std::copy(z + a0, z + a1, zr + a0);
   }
 
-  // 5. Reference positions, thread blocks (balanced by list entries) and their reach.
-  for (std::size_t i = 0; i < n; ++i) {
-    pa_.x_ref[i] = x[i];
-    pa_.y_ref[i] = y[i];
-    pa_.z_ref[i] = z[i];
-  }
+  // 5. Thread blocks (balanced by list entries) and their reach.
   const int nt = p_.threads;
   block_.assign(nt + 1, 0);
   block_reach_.assign(nt, 0);

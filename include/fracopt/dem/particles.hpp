@@ -54,11 +54,13 @@ class Particles {
  private:
   friend class System;
   void append(const ParticleInit& p, std::uint64_t new_id, double density);
-  /// @brief Reorder: new index k holds old index order[k] (order may drop indices).
-  void permute(const std::vector<std::uint32_t>& order);
+  /// @brief Reorder: new index k holds old index order[k] (order may drop indices); columns are
+  /// spread over up to `threads` OpenMP threads.
+  void permute(const std::vector<std::uint32_t>& order, int threads);
   template <class F>
   void for_each_column(F&& f);
-  std::vector<double> scratch_;  // reused by permute (double-aligned)
+  std::vector<double> scratch_;                      // reused by permute (double-aligned)
+  std::vector<std::vector<double>> thread_scratch_;  // one per permute thread
 };
 
 }  // namespace fracopt::dem

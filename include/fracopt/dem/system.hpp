@@ -140,13 +140,17 @@ class System {
 
  private:
   void rebuild(const std::vector<std::uint32_t>* drop);
-  void compute_forces();
+  /// One parallel region per step: each thread computes its block's contact and wall forces,
+  /// then (after one barrier) adds the boundary buffers of lower blocks in thread order and
+  /// integrates its own block.
+  void forces_and_integrate();
   void pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double* const* foreign,
                         std::size_t& contacts, double& max_ov);
   /// Vectorised walls for block [i0, i1) (cdt / no rolling, AVX-512); false: use the scalar loop.
   bool wall_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, std::size_t& contacts,
                         double& max_ov);
-  void integrate();
+  /// Symplectic Euler for particles [i0, i1); true if one moved more than skin/2 since the build.
+  bool integrate_block(std::uint32_t i0, std::uint32_t i1);
   void remove_outside();
   void inject();
   void refresh_softening();
@@ -179,6 +183,21 @@ class System {
   Column<std::uint32_t> nb_i_;  ///< owner i of each entry (for the compacted pair passes)
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> cell_pos_;
+  // The list of the previous build, kept until the new one has looked its histories up.
+  std::vector<std::uint32_t> old_start_;
+  Column<std::uint32_t> old_j_;
+  Column<double> old_hxi_[3];
+  Column<double> old_hroll_[3];
+  // Rebuild scratch, kept between builds so that it is not reallocated every ~10 steps.
+  std::vector<std::uint32_t> cell_of_;  ///< per old particle: its cell (or none when dropped)
+  std::vector<std::uint32_t> order_;    ///< new index k holds old index order_[k]
+  std::vector<std::uint32_t> member_;
+  std::vector<std::uint32_t> range_total_;
+  struct BuildPart {
+    std::vector<std::uint32_t> j;
+    std::vector<double> h[6];
+  };
+  std::vector<BuildPart> parts_;
   struct PairScratch {
     Column<std::uint32_t> touch;
     Column<std::uint32_t> wall[6];  ///< per face: block particles touching it
