@@ -32,7 +32,7 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
   const std::uint32_t k0 = nb_start_[i0], k1 = nb_start_[i1];
 
   // (A) contact check; history of entries not touching is reset.
-  sc.touch.resize(k1 - k0);
+  sc.touch.resize(k1 - k0 + 8);
   std::uint32_t* tl = sc.touch.data();
   std::uint32_t nt = 0;
   std::uint32_t kc = k0;
@@ -56,7 +56,9 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
       const __m512d d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
       const __mmask8 m = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(rs, rs), _CMP_LT_OQ);
       const __m256i kk = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(kc)), lane);
-      _mm256_mask_compressstoreu_epi32(tl + nt, m, kk);
+      // Compress in a register and store all eight lanes (the buffer has eight spare): the
+      // compressing store to memory is microcoded on Zen 4/5 and cost half the wall pass.
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(tl + nt), _mm256_maskz_compress_epi32(m, kk));
       nt += static_cast<std::uint32_t>(__builtin_popcount(m));
       const __mmask8 off = static_cast<__mmask8>(~m);
       _mm512_mask_storeu_pd(h0 + kc, off, zero);
@@ -223,7 +225,7 @@ bool System::wall_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, std::si
   std::uint32_t nw[6] = {0, 0, 0, 0, 0, 0};
   for (int f = 0; f < 6; ++f) {
     solid[f] = !p_.open[f];
-    sc.wall[f].resize(i1 - i0);
+    sc.wall[f].resize(i1 - i0 + 8);  // eight spare for the full-width compressed stores
   }
   // (W1) which particles touch which face: compare eight at a time, compress the touching
   // indices per face, reset the history of contacts that just ended.
@@ -243,7 +245,8 @@ bool System::wall_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, std::si
       const __m512d dist = (f % 2 == 0) ? pos : _mm512_sub_pd(_mm512_set1_pd(p_.box[d]), pos);
       const __mmask8 m = _mm512_cmp_pd_mask(_mm512_sub_pd(r, dist), zero, _CMP_GT_OQ);
       const __m512i bit = _mm512_set1_epi64(1LL << f);
-      _mm256_mask_compressstoreu_epi32(sc.wall[f].data() + nw[f], m, ii);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(sc.wall[f].data() + nw[f]),
+                          _mm256_maskz_compress_epi32(m, ii));
       nw[f] += static_cast<std::uint32_t>(__builtin_popcount(m));
       now = _mm512_mask_or_epi64(now, m, now, bit);
       const __mmask8 ended = _mm512_test_epi64_mask(was, bit) & static_cast<__mmask8>(~m);
