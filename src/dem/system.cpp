@@ -162,8 +162,9 @@ bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {
     }
   } else {
     // Dry: the same update with k = 0, u = 0, f_ext = 0 (implicit_drag_velocity's k → 0 limit).
+    // A 64-bit index: with a 32-bit one GCC does not vectorise the byte load of `sleep`.
 #pragma omp simd reduction(| : moved)
-    for (std::uint32_t i = i0; i < i1; ++i) {
+    for (std::size_t i = i0; i < i1; ++i) {
       age[i] += dt;
       const double mi = m[i];
       const double awake = sleep[i] ? 0.0 : 1.0;
