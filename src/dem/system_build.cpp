@@ -2,6 +2,7 @@
 // history over by particle identity.
 #include <algorithm>
 #include <cmath>
+#include <immintrin.h>
 #include <limits>
 
 #include <omp.h>
@@ -171,11 +172,44 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
           const std::uint32_t q1 = cell_start_[col + zhi + 1];
           if (ab[0] == 0 && ab[1] == 0) q0 = i + 1;
           const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-          for (std::uint32_t j = q0; j < q1; ++j) {
+          if (q1 <= q0) continue;
+          std::size_t cnt = pt.j.size();
+          pt.j.reserve(cnt + (q1 - q0) + 8);
+          std::uint32_t* out = pt.j.data();
+          std::uint32_t j = q0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+          // The candidates are contiguous: eight at a time, plain loads, the passing indices
+          // compressed in a register and stored full width (room for eight reserved above).
+          const __m512d vxi = _mm512_set1_pd(xi), vyi = _mm512_set1_pd(yi),
+                        vzi = _mm512_set1_pd(zi), vri = _mm512_set1_pd(ri),
+                        vskin = _mm512_set1_pd(skin_);
+          const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+          for (; j < q1; j += 8) {
+            const std::uint32_t left = q1 - j;
+            const __mmask8 live =
+                left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << left) - 1);
+            const __m512d dx = _mm512_sub_pd(vxi, _mm512_maskz_loadu_pd(live, x + j));
+            const __m512d dy = _mm512_sub_pd(vyi, _mm512_maskz_loadu_pd(live, y + j));
+            const __m512d dz = _mm512_sub_pd(vzi, _mm512_maskz_loadu_pd(live, z + j));
+            const __m512d cut =
+                _mm512_add_pd(_mm512_add_pd(vri, _mm512_maskz_loadu_pd(live, rad + j)), vskin);
+            const __m512d d2 =
+                _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+            const __mmask8 m =
+                _mm512_mask_cmp_pd_mask(live, d2, _mm512_mul_pd(cut, cut), _CMP_LT_OQ);
+            const __m256i jj = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(j)), lane);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + cnt),
+                                _mm256_maskz_compress_epi32(m, jj));
+            cnt += static_cast<std::uint32_t>(__builtin_popcount(m));
+          }
+#endif
+          for (; j < q1; ++j) {
             const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
             const double cut = ri + rad[j] + skin_;
-            if (dx * dx + dy * dy + dz * dz < cut * cut) pt.j.push_back(j);
+            out[cnt] = j;
+            cnt += dx * dx + dy * dy + dz * dz < cut * cut ? 1 : 0;
           }
+          pt.j.resize_for_overwrite(cnt);
         }
       } else
         for (int a = -1; a <= 1; ++a)
@@ -231,7 +265,7 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     const std::uint32_t a0 = static_cast<std::uint32_t>(n * t / nb);
     const std::uint32_t a1 = static_cast<std::uint32_t>(n * (t + 1) / nb);
     const std::size_t off = nb_start_[a0];
-    std::copy(pt.j.begin(), pt.j.end(), nb_j_.data() + off);
+    std::copy(pt.j.data(), pt.j.data() + pt.j.size(), nb_j_.data() + off);
     for (std::uint32_t i = a0; i < a1; ++i)
       std::fill(nb_i_.data() + nb_start_[i], nb_i_.data() + nb_start_[i + 1], i);
     for (int c = 0; c < 3; ++c) {

@@ -41,6 +41,12 @@ class Column {
     for (std::size_t i = size_; i < n; ++i) data_[i] = T{};
     size_ = n;
   }
+  /// @brief Resize to n without initialising new values (the caller has written them, e.g. past
+  /// size() after reserve()).
+  void resize_for_overwrite(std::size_t n) {
+    reserve(n);
+    size_ = n;
+  }
   void reserve(std::size_t n) {
     if (n <= capacity_) return;
     std::size_t cap = capacity_ ? capacity_ : 64;

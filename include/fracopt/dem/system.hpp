@@ -194,7 +194,7 @@ class System {
   std::vector<std::uint32_t> member_;
   std::vector<std::uint32_t> range_total_;
   struct BuildPart {
-    std::vector<std::uint32_t> j;
+    Column<std::uint32_t> j;
     std::vector<double> h[6];
   };
   std::vector<BuildPart> parts_;
