@@ -34,6 +34,11 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
   // (A) contact check; history of entries not touching is reset.
   sc.touch.resize(k1 - k0 + 8);
   std::uint32_t* tl = sc.touch.data();
+  // The touching entries' separation, kept for the law pass (saves six of its gathers).
+  for (auto* c : {&sc.dx, &sc.dy, &sc.dz}) c->resize(k1 - k0 + 8);
+  double* __restrict sdx = sc.dx.data();
+  double* __restrict sdy = sc.dy.data();
+  double* __restrict sdz = sc.dz.data();
   std::uint32_t nt = 0;
   std::uint32_t kc = k0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
@@ -59,6 +64,9 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
       // Compress in a register and store all eight lanes (the buffer has eight spare): the
       // compressing store to memory is microcoded on Zen 4/5 and cost half the wall pass.
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(tl + nt), _mm256_maskz_compress_epi32(m, kk));
+      _mm512_storeu_pd(sdx + nt, _mm512_maskz_compress_pd(m, dx));
+      _mm512_storeu_pd(sdy + nt, _mm512_maskz_compress_pd(m, dy));
+      _mm512_storeu_pd(sdz + nt, _mm512_maskz_compress_pd(m, dz));
       nt += static_cast<std::uint32_t>(__builtin_popcount(m));
       const __mmask8 off = static_cast<__mmask8>(~m);
       _mm512_mask_storeu_pd(h0 + kc, off, zero);
@@ -73,6 +81,9 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
     const double rs = rad[i] + rad[j];
     const bool touching = dx * dx + dy * dy + dz * dz < rs * rs;
     tl[nt] = kc;
+    sdx[nt] = dx;
+    sdy[nt] = dy;
+    sdz[nt] = dz;
     nt += touching ? 1u : 0u;
     h0[kc] = touching ? h0[kc] : 0.0;
     h1[kc] = touching ? h1[kc] : 0.0;
@@ -114,7 +125,7 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
   for (std::uint32_t q = 0; q < nt; ++q) {
     const std::uint32_t k = tl[q];
     const std::uint32_t i = nbi[k], j = nbj[k];
-    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+    const double dx = sdx[q], dy = sdy[q], dz = sdz[q];
     const double ri = rad[i], rj = rad[j];
     const double rs = ri + rj;
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);

@@ -201,7 +201,9 @@ class System {
   struct PairScratch {
     Column<std::uint32_t> touch;
     Column<std::uint32_t> wall[6];  ///< per face: block particles touching it
-    Column<double> f0, f1, f2, ti0, ti1, ti2, tj0, tj1, tj2;
+    // Streams of the law pass, each in its own 4 KiB offset class (see column.hpp).
+    Column<double> f0{60}, f1{61}, f2{62}, ti0{63}, ti1{64}, ti2{65}, tj0{66}, tj1{67}, tj2{68};
+    Column<double> dx{69}, dy{70}, dz{71};  ///< separation x_i − x_j of the touching entries
   };
   std::vector<PairScratch> scratch_;
 
