@@ -126,9 +126,12 @@ void Particles::permute(const std::vector<std::uint32_t>& order, int threads) {
   std::vector<Column<double>*> cols;
   for_each_column([&](auto& c) {
     using T = std::remove_reference_t<decltype(c[0])>;
-    if constexpr (std::is_same_v<T, double>)
-      cols.push_back(&c);
-    else
+    if constexpr (std::is_same_v<T, double>) {
+      if (&c == &x_ref || &c == &y_ref || &c == &z_ref)
+        c.resize(order.size());  // rewritten by the System after every reorder
+      else
+        cols.push_back(&c);
+    } else
       permute_column(c, order, scratch_);
   });
   const int nt = std::max(1, std::min(threads, static_cast<int>(order.size() / 1024) + 1));

@@ -55,7 +55,8 @@ class Particles {
   friend class System;
   void append(const ParticleInit& p, std::uint64_t new_id, double density);
   /// @brief Reorder: new index k holds old index order[k] (order may drop indices); columns are
-  /// spread over up to `threads` OpenMP threads.
+  /// spread over up to `threads` OpenMP threads. x_ref, y_ref, z_ref are only resized: the System
+  /// sets them after every reorder.
   void permute(const std::vector<std::uint32_t>& order, int threads);
   template <class F>
   void for_each_column(F&& f);
