@@ -156,6 +156,34 @@ TEST(Determinism, FixedThreadCountGivesIdenticalResults) {
   EXPECT_LT(diff, 2 * kR);
 }
 
+TEST(Determinism, CellSortAndListDoNotDependOnTheThreadCount) {
+  // The rebuild's counting sort (threads own cell ranges), column moves and list build are
+  // threaded; from the same positions they must give the same order and list for any count.
+  auto first_step = [](int threads) {
+    fd::System s(small_slot(threads));
+    // A slightly overlapping lattice (spacing 1.95 R), added in scrambled order so that the
+    // sort moves nearly everything; 2500 particles, enough for several build threads.
+    const int nx = 25, ny = 20, nz = 5, count = nx * ny * nz;
+    for (int q = 0; q < count; ++q) {
+      const int k = static_cast<int>((static_cast<long>(q) * 7919) % count);
+      const double h = 1.95 * kR;
+      s.add_particle(at(kR + h * (k % nx), kR + h * ((k / nx) % ny), kR + h * (k / (nx * ny))));
+    }
+    s.step();
+    const auto& pa = s.particles();
+    std::vector<std::uint64_t> ids(pa.id.data(), pa.id.data() + pa.size());
+    std::vector<std::array<double, 3>> c;
+    for (const auto& ci : s.contacts()) c.push_back({double(ci.i), double(ci.j), ci.overlap});
+    return std::make_pair(ids, c);
+  };
+  const auto a = first_step(1), b = first_step(2), c = first_step(3);
+  EXPECT_GT(a.second.size(), 100u);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_EQ(a.first, c.first);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_EQ(a.second, c.second);
+}
+
 TEST(Injector, ContinuousRateVelocityAndSpan) {
   fd::Params p = small_slot(1);
   p.box = {0.05, 0.01, 0.002};
