@@ -57,8 +57,9 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       p_.sort_every <= 1 || rebuilds_since_sort_ + 1 >= static_cast<std::size_t>(p_.sort_every);
 #pragma omp parallel num_threads(nb)
   {
-    const int t = omp_get_thread_num();
-    const std::size_t c0 = ncells * t / nb, c1 = ncells * (t + 1) / nb;
+    // Ranges by the team actually granted (it may be smaller than asked).
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    const std::size_t c0 = ncells * t / team, c1 = ncells * (t + 1) / team;
     std::uint32_t* cnt = cell_start_.data();
     if (t == 0) cnt[0] = 0;
     std::fill(cnt + c0 + 1, cnt + c1 + 1, 0u);
