@@ -32,8 +32,13 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
   const std::uint32_t k0 = nb_start_[i0], k1 = nb_start_[i1];
 
   // (A) contact check; history of entries not touching is reset.
-  sc.touch.resize(k1 - k0);
+  sc.touch.resize(k1 - k0 + 8);
   std::uint32_t* tl = sc.touch.data();
+  // The touching entries' separation, kept for the law pass (saves six of its gathers).
+  for (auto* c : {&sc.dx, &sc.dy, &sc.dz}) c->resize(k1 - k0 + 8);
+  double* __restrict sdx = sc.dx.data();
+  double* __restrict sdy = sc.dy.data();
+  double* __restrict sdz = sc.dz.data();
   std::uint32_t nt = 0;
   std::uint32_t kc = k0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
@@ -56,7 +61,12 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
       const __m512d d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
       const __mmask8 m = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(rs, rs), _CMP_LT_OQ);
       const __m256i kk = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(kc)), lane);
-      _mm256_mask_compressstoreu_epi32(tl + nt, m, kk);
+      // Compress in a register and store all eight lanes (the buffer has eight spare): the
+      // compressing store to memory is microcoded on Zen 4/5 and cost half the wall pass.
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(tl + nt), _mm256_maskz_compress_epi32(m, kk));
+      _mm512_storeu_pd(sdx + nt, _mm512_maskz_compress_pd(m, dx));
+      _mm512_storeu_pd(sdy + nt, _mm512_maskz_compress_pd(m, dy));
+      _mm512_storeu_pd(sdz + nt, _mm512_maskz_compress_pd(m, dz));
       nt += static_cast<std::uint32_t>(__builtin_popcount(m));
       const __mmask8 off = static_cast<__mmask8>(~m);
       _mm512_mask_storeu_pd(h0 + kc, off, zero);
@@ -71,6 +81,9 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
     const double rs = rad[i] + rad[j];
     const bool touching = dx * dx + dy * dy + dz * dz < rs * rs;
     tl[nt] = kc;
+    sdx[nt] = dx;
+    sdy[nt] = dy;
+    sdz[nt] = dz;
     nt += touching ? 1u : 0u;
     h0[kc] = touching ? h0[kc] : 0.0;
     h1[kc] = touching ? h1[kc] : 0.0;
@@ -112,7 +125,7 @@ void System::pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double*
   for (std::uint32_t q = 0; q < nt; ++q) {
     const std::uint32_t k = tl[q];
     const std::uint32_t i = nbi[k], j = nbj[k];
-    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+    const double dx = sdx[q], dy = sdy[q], dz = sdz[q];
     const double ri = rad[i], rj = rad[j];
     const double rs = ri + rj;
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -223,7 +236,7 @@ bool System::wall_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, std::si
   std::uint32_t nw[6] = {0, 0, 0, 0, 0, 0};
   for (int f = 0; f < 6; ++f) {
     solid[f] = !p_.open[f];
-    sc.wall[f].resize(i1 - i0);
+    sc.wall[f].resize(i1 - i0 + 8);  // eight spare for the full-width compressed stores
   }
   // (W1) which particles touch which face: compare eight at a time, compress the touching
   // indices per face, reset the history of contacts that just ended.
@@ -243,7 +256,8 @@ bool System::wall_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, std::si
       const __m512d dist = (f % 2 == 0) ? pos : _mm512_sub_pd(_mm512_set1_pd(p_.box[d]), pos);
       const __mmask8 m = _mm512_cmp_pd_mask(_mm512_sub_pd(r, dist), zero, _CMP_GT_OQ);
       const __m512i bit = _mm512_set1_epi64(1LL << f);
-      _mm256_mask_compressstoreu_epi32(sc.wall[f].data() + nw[f], m, ii);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(sc.wall[f].data() + nw[f]),
+                          _mm256_maskz_compress_epi32(m, ii));
       nw[f] += static_cast<std::uint32_t>(__builtin_popcount(m));
       now = _mm512_mask_or_epi64(now, m, now, bit);
       const __mmask8 ended = _mm512_test_epi64_mask(was, bit) & static_cast<__mmask8>(~m);
