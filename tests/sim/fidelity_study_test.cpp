@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -51,7 +52,8 @@ TEST(FidelityStudy, ReferenceFirstAndSingleKnobsChangeOneThing) {
 }
 
 TEST(FidelityStudy, BenchWritesOneCsvRowPerVariantMeasuredAgainstReference) {
-  const fs::path dir = fs::temp_directory_path() / "fracopt-bench-fidelity-test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("fracopt-bench-fidelity-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const std::string cmd = std::string(FRACOPT_EXE) + " bench fidelity --design " +
                           FRACOPT_SOURCE_DIR + "/tests/sim/data/tiny-coupled.json --out " +
