@@ -12,18 +12,6 @@ namespace fracopt::report::charts {
 
 namespace {
 
-// Numbers for data files: enough digits, never locale-dependent.
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-constexpr const char* kCommon =
-    "set border lw 1 lc rgb '#555555'\n"
-    "set grid lc rgb '#dddddd' lw 1\n"
-    "set key top left box opaque\n";
-
 // Colour of a cluster: a fixed palette, cycled; unclustered particles grey.
 unsigned cluster_rgb(std::int32_t cluster) {
   static constexpr unsigned kPalette[] = {0x1f77b4, 0xd62728, 0x2ca02c, 0x9467bd, 0xff7f0e,
@@ -47,25 +35,26 @@ std::optional<ChartSpec> bank_profile(const io::Summary& s, const design::Design
   if (b.columns_x_m.empty()) return std::nullopt;
   std::ostringstream data;
   for (std::size_t j = 0; j < b.columns_x_m.size(); ++j)
-    data << num(b.columns_x_m[j] * 1e3) << ' ' << num(b.height_m[j] * 1e3) << '\n';
+    data << gnuplot_number(b.columns_x_m[j] * 1e3) << ' ' << gnuplot_number(b.height_m[j] * 1e3)
+         << '\n';
   ChartSpec c;
   c.name = "bank_profile";
   c.data = {{"bank.dat", data.str()}};
   std::ostringstream g;
-  g << kCommon << "set xlabel 'x along the slot (mm)'\nset ylabel 'bank height H (mm)'\n"
-    << "set xrange [0:" << num(d.slot.length_m * 1e3)
-    << "]\nset yrange [0:" << num(d.slot.height_m * 1e3) << "]\n";
+  g << kChartStyle << "set xlabel 'x along the slot (mm)'\nset ylabel 'bank height H (mm)'\n"
+    << "set xrange [0:" << gnuplot_number(d.slot.length_m * 1e3)
+    << "]\nset yrange [0:" << gnuplot_number(d.slot.height_m * 1e3) << "]\n";
   double col = d.numerics.cell_m[0] * 1e3;
-  g << "set boxwidth " << num(col) << " absolute\nset style fill solid 0.85 noborder\n";
+  g << "set boxwidth " << gnuplot_number(col) << " absolute\nset style fill solid 0.85 noborder\n";
   std::string extra;
   if (b.left_m && b.right_m) {
-    g << "set arrow from " << num(*b.left_m * 1e3) << ",0 to " << num(*b.left_m * 1e3)
-      << ",graph 1 nohead dt 2 lc rgb '#888888'\n"
-      << "set arrow from " << num(*b.right_m * 1e3) << ",0 to " << num(*b.right_m * 1e3)
-      << ",graph 1 nohead dt 2 lc rgb '#888888'\n";
+    g << "set arrow from " << gnuplot_number(*b.left_m * 1e3) << ",0 to "
+      << gnuplot_number(*b.left_m * 1e3) << ",graph 1 nohead dt 2 lc rgb '#888888'\n"
+      << "set arrow from " << gnuplot_number(*b.right_m * 1e3) << ",0 to "
+      << gnuplot_number(*b.right_m * 1e3) << ",graph 1 nohead dt 2 lc rgb '#888888'\n";
   }
   if (b.equilibrium_height_m)
-    extra = ", " + num(*b.equilibrium_height_m * 1e3) +
+    extra = ", " + gnuplot_number(*b.equilibrium_height_m * 1e3) +
             " with lines lw 2 dt 3 lc rgb '#d62728' title 'equilibrium height'";
   g << "plot 'bank.dat' using 1:2 with boxes lc rgb '#c89b5a' title 'H(x), settled particles'"
     << extra << '\n';
@@ -78,8 +67,8 @@ std::optional<ChartSpec> sandbank(const io::Snapshot& s, const design::Design& d
   if (n == 0) return std::nullopt;
   std::ostringstream data;
   for (std::size_t i = 0; i < n; ++i)
-    data << num(s.position[3 * i] * 1e3) << ' ' << num(s.position[3 * i + 1] * 1e3) << ' '
-         << cluster_rgb(s.cluster[i]) << '\n';
+    data << gnuplot_number(s.position[3 * i] * 1e3) << ' '
+         << gnuplot_number(s.position[3 * i + 1] * 1e3) << ' ' << cluster_rgb(s.cluster[i]) << '\n';
   ChartSpec c;
   c.name = "sandbank";
   c.png = true;
@@ -90,8 +79,8 @@ std::optional<ChartSpec> sandbank(const io::Snapshot& s, const design::Design& d
   std::ostringstream g;
   g << "set border lw 1 lc rgb '#555555'\nunset key\n"
     << "set xlabel 'x along the slot (mm)'\nset ylabel 'y (mm)'\n"
-    << "set xrange [0:" << num(d.slot.length_m * 1e3)
-    << "]\nset yrange [0:" << num(d.slot.height_m * 1e3) << "]\nset size ratio -1\n"
+    << "set xrange [0:" << gnuplot_number(d.slot.length_m * 1e3)
+    << "]\nset yrange [0:" << gnuplot_number(d.slot.height_m * 1e3) << "]\nset size ratio -1\n"
     << "set object 1 rectangle from graph 0,0 to graph 1,1 behind fc rgb '#f4f7fa' fs solid\n"
     << "plot 'particles.dat' using 1:2:3 with points pt 7 ps 0.22 lc rgb variable\n";
   c.script = g.str();
@@ -102,12 +91,12 @@ std::optional<ChartSpec> pore_ratio_and_height(const io::Series& s) {
   if (s.time_s.size() < 2) return std::nullopt;
   std::ostringstream data;
   for (std::size_t i = 0; i < s.time_s.size(); ++i)
-    data << num(s.time_s[i]) << ' ' << num(s.pore_volume_ratio[i]) << ' '
-         << num(s.bank_height_m[i] * 1e3) << '\n';
+    data << gnuplot_number(s.time_s[i]) << ' ' << gnuplot_number(s.pore_volume_ratio[i]) << ' '
+         << gnuplot_number(s.bank_height_m[i] * 1e3) << '\n';
   ChartSpec c;
   c.name = "pore_ratio_and_height";
   c.data = {{"series.dat", data.str()}};
-  c.script = std::string(kCommon) +
+  c.script = std::string(kChartStyle) +
              "set xlabel 'model time (s)'\nset ylabel 'pore volume ratio C'\n"
              "set y2label 'bank height (mm)'\nset ytics nomirror\nset y2tics\n"
              "set yrange [0:*]\nset y2range [0:*]\n"
@@ -123,13 +112,13 @@ std::optional<ChartSpec> particle_counts(const io::Series& s) {
   for (std::size_t i = 0; i < s.time_s.size(); ++i) {
     const double in_flight = static_cast<double>(s.injected[i]) -
                              static_cast<double>(s.settled[i]) - static_cast<double>(s.exited[i]);
-    data << num(s.time_s[i]) << ' ' << s.injected[i] << ' ' << s.settled[i] << ' ' << s.exited[i]
-         << ' ' << num(in_flight) << '\n';
+    data << gnuplot_number(s.time_s[i]) << ' ' << s.injected[i] << ' ' << s.settled[i] << ' '
+         << s.exited[i] << ' ' << gnuplot_number(in_flight) << '\n';
   }
   ChartSpec c;
   c.name = "particle_counts";
   c.data = {{"counts.dat", data.str()}};
-  c.script = std::string(kCommon) +
+  c.script = std::string(kChartStyle) +
              "set xlabel 'model time (s)'\nset ylabel 'particles'\nset yrange [0:*]\n"
              "plot 'counts.dat' using 1:2 with lines lw 2 lc rgb '#333333' title 'injected', "
              "'' using 1:3 with lines lw 2 lc rgb '#c8792a' title 'settled', "
@@ -152,14 +141,14 @@ std::optional<ChartSpec> history(const io::EvaluationRows& r) {
       continue;
     }
     if (r.phase[i] == "confirm") {
-      confirm << i + 1 << ' ' << num(c) << '\n';
+      confirm << i + 1 << ' ' << gnuplot_number(c) << '\n';
       any_confirm = true;
     } else {
-      screen << i + 1 << ' ' << num(c) << '\n';
+      screen << i + 1 << ' ' << gnuplot_number(c) << '\n';
       any_screen = true;
     }
     best_so_far = std::max(best_so_far, c);
-    best << i + 1 << ' ' << num(best_so_far) << '\n';
+    best << i + 1 << ' ' << gnuplot_number(best_so_far) << '\n';
     any_best = true;
   }
   ChartSpec c;
@@ -189,7 +178,7 @@ std::optional<ChartSpec> history(const io::EvaluationRows& r) {
     plots.push_back("'best.dat' using 1:2 with steps lw 2 lc rgb '#333333' title 'best so far'");
   }
   std::ostringstream g;
-  g << kCommon << "set key above nobox\n"
+  g << kChartStyle << "set key above nobox\n"
     << "set xlabel 'evaluation (order of completion)'\nset ylabel 'pore volume ratio C'\n"
     << "set xrange [0:" << r.size() + 1 << "]\nset yrange [0:*]\nplot ";
   for (std::size_t i = 0; i < plots.size(); ++i) g << (i ? ", " : "") << plots[i];
@@ -256,7 +245,7 @@ std::optional<ChartSpec> variables(const io::EvaluationRows& r, const nlohmann::
         if (w == v || !std::isfinite(at[w]) || hi[w] <= lo[w]) continue;
         if (std::abs(r.x[i][w] - at[w]) > 0.25 * (hi[w] - lo[w])) is_near = false;
       }
-      (is_near ? near : all) << num(r.x[i][v]) << ' ' << num(cv) << '\n';
+      (is_near ? near : all) << gnuplot_number(r.x[i][v]) << ' ' << gnuplot_number(cv) << '\n';
       (is_near ? any_near : any_all) = true;
     }
     const std::string tag = std::to_string(k);
@@ -270,7 +259,7 @@ std::optional<ChartSpec> variables(const io::EvaluationRows& r, const nlohmann::
       plots.push_back("'near" + tag + ".dat' using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4'");
     }
     if (std::isfinite(at[v]) && std::isfinite(c_opt)) {
-      best << num(at[v]) << ' ' << num(c_opt) << '\n';
+      best << gnuplot_number(at[v]) << ' ' << gnuplot_number(c_opt) << '\n';
       c.data.push_back({"opt" + tag + ".dat", best.str()});
       plots.push_back("'opt" + tag +
                       ".dat' using 1:2 with points pt 3 ps 2.5 lw 2 lc rgb '#d62728'");
@@ -279,7 +268,7 @@ std::optional<ChartSpec> variables(const io::EvaluationRows& r, const nlohmann::
     const double bhi = std::isfinite(bounds_hi[v]) ? bounds_hi[v] : hi[v];
     if (bhi > blo) {
       const double pad = 0.04 * (bhi - blo);
-      g << "set xrange [" << num(blo - pad) << ':' << num(bhi + pad) << "]\n";
+      g << "set xrange [" << gnuplot_number(blo - pad) << ':' << gnuplot_number(bhi + pad) << "]\n";
     } else {
       g << "set xrange [*:*]\n";
     }

@@ -8,12 +8,6 @@ namespace fracopt::report {
 
 namespace {
 
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
 // Only the characters a variant name may hold reach the script; anything else becomes '_'.
 std::string safe_label(const std::string& s) {
   std::string out = s;
@@ -32,10 +26,10 @@ ChartSpec fidelity_chart(const std::vector<FidelityPoint>& points, const std::st
   for (const auto& p : points) {
     // An error of exactly 0 (the reference itself) cannot sit on a log axis: 1e-4 marks it.
     const auto floor = [](double e) { return std::max(e, 1e-4); };
-    data << num(p.wall_time_s) << ' ' << num(floor(p.abs_dC)) << ' ' << num(floor(p.abs_dexited))
-         << ' ' << num(floor(p.abs_dplaced)) << ' '
-         << num(floor(std::max({p.abs_dC, p.abs_dexited, p.abs_dplaced}))) << " \""
-         << safe_label(p.name) << "\"\n";
+    data << gnuplot_number(p.wall_time_s) << ' ' << gnuplot_number(floor(p.abs_dC)) << ' '
+         << gnuplot_number(floor(p.abs_dexited)) << ' ' << gnuplot_number(floor(p.abs_dplaced))
+         << ' ' << gnuplot_number(floor(std::max({p.abs_dC, p.abs_dexited, p.abs_dplaced})))
+         << " \"" << safe_label(p.name) << "\"\n";
     worst = std::max({worst, p.abs_dC, p.abs_dexited, p.abs_dplaced});
   }
   ChartSpec c;
@@ -45,12 +39,11 @@ ChartSpec fidelity_chart(const std::vector<FidelityPoint>& points, const std::st
   c.height_px = 520;
   c.data = {{"fidelity.dat", data.str()}};
   std::ostringstream g;
-  g << "set border lw 1 lc rgb '#555555'\nset grid lc rgb '#dddddd' lw 1\n"
-    << "set key top right box opaque\nset logscale xy\n"
+  g << kChartStyle << "set key top right box opaque\nset logscale xy\n"
     << "set title 'speed against accuracy, scene " << safe_label(scene) << "'\n"
     << "set xlabel 'wall time (s, 2-core host)'\n"
     << "set ylabel 'error against reference (1e-4 = none)'\n"
-    << "set yrange [5e-5:" << num(worst * 8.0) << "]\n"
+    << "set yrange [5e-5:" << gnuplot_number(worst * 8.0) << "]\n"
     << "set arrow from graph 0, first 0.02 to graph 1, first 0.02 nohead dt 2 lc rgb '#d62728'\n"
     << "plot 'fidelity.dat' using 1:2 with points pt 7 ps 1.4 lc rgb '#1f77b4' title '|ΔC|', "
     << "'' using 1:3 with points pt 5 ps 1.0 lc rgb '#2ca02c' title '|Δ exited fraction|', "

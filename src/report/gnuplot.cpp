@@ -1,6 +1,7 @@
 #include "fracopt/report/gnuplot.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
@@ -13,6 +14,12 @@
 extern char** environ;
 
 namespace fracopt::report {
+
+std::string gnuplot_number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
 
 namespace fs = std::filesystem;
 

@@ -14,17 +14,6 @@
 namespace fracopt::report::charts {
 namespace {
 
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-constexpr const char* kCommon =
-    "set border lw 1 lc rgb '#555555'\n"
-    "set grid lc rgb '#dddddd' lw 1\n"
-    "set key top left box opaque\n";
-
 constexpr unsigned kPalette[] = {0x1f77b4, 0xd62728, 0x2ca02c, 0x9467bd,
                                  0xff7f0e, 0x17becf, 0x8c564b, 0xe377c2};
 
@@ -60,7 +49,7 @@ std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::str
     std::string title;
     for (const auto& o : others) {
       key.push_back(p.at("variables").at(o).get<double>());
-      title += (title.empty() ? "" : ", ") + o + " = " + num(key.back());
+      title += (title.empty() ? "" : ", ") + o + " = " + gnuplot_number(key.back());
     }
     auto [it, fresh] = series_of.emplace(key, data.size());
     if (fresh) {
@@ -68,9 +57,9 @@ std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::str
       titles.push_back(title.empty() ? "mean of the seeds" : title);
     }
     const auto& sd = p.at("std_pore_volume_ratio");
-    data[it->second] << num(p.at("variables").at(variable).get<double>()) << ' '
-                     << num(mean.get<double>()) << ' '
-                     << num(sd.is_number() ? sd.get<double>() : 0.0) << ' '
+    data[it->second] << gnuplot_number(p.at("variables").at(variable).get<double>()) << ' '
+                     << gnuplot_number(mean.get<double>()) << ' '
+                     << gnuplot_number(sd.is_number() ? sd.get<double>() : 0.0) << ' '
                      << p.at("n_ok").get<int>() << ' ' << p.at("n").get<int>() << '\n';
     any = true;
   }
@@ -79,7 +68,7 @@ std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::str
   c.name = "sweep_" + short_label(variable);
   c.height_px = 480;
   std::ostringstream g;
-  g << kCommon << "set key above nobox\nset xlabel '" << *label
+  g << kChartStyle << "set key above nobox\nset xlabel '" << *label
     << "'\nset ylabel 'pore volume ratio C (mean, error bar: ± sample std)'\n"
     << "set offsets graph 0.05, graph 0.05, graph 0.1, graph 0.05\nset yrange [0:*]\nplot ";
   for (std::size_t s = 0; s < data.size(); ++s) {

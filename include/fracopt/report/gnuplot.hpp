@@ -12,6 +12,16 @@
 
 namespace fracopt::report {
 
+/// @brief A number for a chart's data file or script: nine significant digits, never
+/// locale-dependent.
+std::string gnuplot_number(double v);
+
+/// @brief The border, grid and key style every report chart starts from.
+inline constexpr const char* kChartStyle =
+    "set border lw 1 lc rgb '#555555'\n"
+    "set grid lc rgb '#dddddd' lw 1\n"
+    "set key top left box opaque\n";
+
 /// @brief One chart to draw.
 struct ChartSpec {
   std::string name;  ///< file stem, [a-z0-9_]+
