@@ -16,8 +16,8 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "rank0_pool.hpp"
 #include "results_extras.hpp"
-#include "stop_signal.hpp"
 
 namespace fracopt::cli {
 
@@ -96,14 +96,7 @@ int cmd_optimize(int argc, char** argv) {
     optimize::parallel::serve(world, simulate);
     return world.finish(kOk);
   }
-  install_stop_handler();
-  const optimize::Evaluator evaluate = [simulate](const optimize::EvaluationRequest& req) {
-    if (stop_requested()) throw optimize::StopRun("stopped by signal; resume with --resume");
-    return simulate(req);
-  };
-  const auto pool = world.size() > 1 || timeout > 0
-                        ? optimize::parallel::make_pool(world, evaluate, timeout)
-                        : std::make_unique<optimize::SerialPool>(evaluate);
+  const auto pool = make_rank0_pool(world, simulate, timeout);
   const bool quiet = args.count("quiet") > 0;
   for (const auto& n : notes) std::cerr << "fracopt optimize: " << n << '\n';
   const auto summary = optimizer.run(*pool, {journal, resume}, [&](const optimize::Progress& p) {

@@ -16,7 +16,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "stop_signal.hpp"
+#include "rank0_pool.hpp"
 
 namespace fracopt::cli {
 
@@ -115,14 +115,7 @@ int cmd_sweep(int argc, char** argv) {
     optimize::parallel::serve(world, simulate);
     return world.finish(kOk);
   }
-  install_stop_handler();
-  const optimize::Evaluator evaluate = [simulate](const optimize::EvaluationRequest& req) {
-    if (stop_requested()) throw optimize::StopRun("stopped by signal; resume with --resume");
-    return simulate(req);
-  };
-  const auto pool = world.size() > 1 || timeout > 0
-                        ? optimize::parallel::make_pool(world, evaluate, timeout)
-                        : std::make_unique<optimize::SerialPool>(evaluate);
+  const auto pool = make_rank0_pool(world, simulate, timeout);
   const bool quiet = args.count("quiet") > 0;
   if (!quiet) {
     std::fprintf(stderr, "fracopt sweep: %zu points x %zu seeds at %s, %d at a time\n",
