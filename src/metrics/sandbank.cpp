@@ -19,6 +19,8 @@ void check(const ParticleView& p, std::span<const std::uint8_t> settled, const C
     throw std::invalid_argument("compute_sandbank: grid needs dx_m > 0, nx > 0, width_m > 0");
   if (!(o.packed_solid_fraction > 0.0 && o.packed_solid_fraction <= 1.0))
     throw std::invalid_argument("compute_sandbank: packed_solid_fraction must be in (0, 1]");
+  if (!(o.min_layers >= 0.0))
+    throw std::invalid_argument("compute_sandbank: min_layers must be >= 0");
   if (!(o.particle_diameter_m >= 0.0))
     throw std::invalid_argument("compute_sandbank: particle_diameter_m must be >= 0");
 }
@@ -66,16 +68,32 @@ Sandbank compute_sandbank(const ParticleView& p, std::span<const std::uint8_t> s
                            : b.settled_count > 0       ? 2.0 * radius_sum / b.settled_count
                                                        : 0.0;
   const double d = b.diameter_threshold_m;
+  // A column is bank only when it holds min_layers packed layers of its footprint: a few
+  // scattered settled grains are not a sandbank, and without this rule five grains gave
+  // C = 0.999 (docs/metrics.md, "minimum bank").
+  b.min_column_volume_m3 = o.min_layers * o.packed_solid_fraction * g.dx_m * g.width_m * d;
+  std::size_t sparse = 0;
   std::vector<double> tall;  // heights of bank columns above d, for the plateau
   for (std::size_t j = 0; j < g.nx; ++j) {
     if (b.settled_count == 0 || !(b.height_m[j] > d)) continue;
+    if (column_volume[j] < b.min_column_volume_m3) {
+      ++sparse;
+      continue;
+    }
     if (b.left_column < 0) b.left_column = static_cast<std::ptrdiff_t>(j);
     b.right_column = static_cast<std::ptrdiff_t>(j);
     tall.push_back(b.height_m[j]);
   }
+  if (sparse > 0) {
+    std::ostringstream msg;
+    msg << sparse << " columns higher than one particle diameter hold less than the minimum bank ("
+        << b.min_column_volume_m3 << " m3 of grains) and are not bank";
+    b.diagnostics.push_back(msg.str());
+  }
   if (b.left_column < 0) {
     b.diagnostics.push_back(
-        "no sandbank: no column is higher than one particle diameter; pore volume ratio set to 0");
+        "no sandbank: no column is higher than one particle diameter and holds one packed layer; "
+        "pore volume ratio set to 0");
     return b;
   }
   b.has_bank = true;

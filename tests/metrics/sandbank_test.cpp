@@ -100,7 +100,8 @@ TEST(Sandbank, EdgesHeightsAndVolumesOnHandBuiltColumns) {
   stack(6, 5, 0.0, false);  // moving particles do not count
   stack(7, 1, r);           // resting on something unsettled: H = 1.5 d
   stack(9, 1);              // H = d, right of the bank
-  const Sandbank b = compute_sandbank(p.view(), p.settled, g, {0.6, d});
+  // Hand-built stacks of a few grains: the envelope alone, without the minimum bank.
+  const Sandbank b = compute_sandbank(p.view(), p.settled, g, {0.6, d, 0.0});
   ASSERT_TRUE(b.has_bank);
   const std::vector<double> h = {0, d, 3 * d, 0, 2 * d, 0, 0, 1.5 * d, 0, d};
   for (std::size_t j = 0; j < h.size(); ++j) EXPECT_NEAR(b.height_m[j], h[j], 1e-18) << j;
@@ -125,7 +126,7 @@ TEST(Sandbank, DefaultDiameterIsTwiceTheMeanSettledRadius) {
   Particles p;
   p.add(1e-3, 0.2e-3, 1e-3, 0.2e-3);
   p.add(4e-3, 0.4e-3, 1e-3, 0.4e-3);
-  const Sandbank b = compute_sandbank(p.view(), p.settled, {0.0, 3e-3, 4, 0.0, 2e-3});
+  const Sandbank b = compute_sandbank(p.view(), p.settled, {0.0, 3e-3, 4, 0.0, 2e-3}, {0.6, 0, 0});
   EXPECT_NEAR(b.diameter_threshold_m, 0.6e-3, 1e-18);
   EXPECT_EQ(b.left_column, 1);  // H = 0.8 mm > 0.6 mm; column 0 has 0.4 mm
 }
@@ -146,6 +147,42 @@ TEST(Sandbank, NoBankReportsZeroWithADiagnostic) {
   EXPECT_FALSE(compute_sandbank(none.view(), none.settled, {0.0, 3e-3, 4, 0.0, 2e-3}).has_bank);
 }
 
+// The minimum bank: a column counts only when its settled grains fill one packed layer of its
+// footprint, φ_pack l w d. Five grains scattered over five columns once gave C = 0.999.
+TEST(Sandbank, ScatteredGrainsAreNoBankAndOnePackedLayerIs) {
+  const double r = 0.2e-3, d = 0.4e-3, dx = 3e-3, w = 2e-3;
+  const ColumnGrid g{0.0, dx, 10, 0.0, w};
+  Particles scattered;
+  for (int j = 2; j < 7; ++j) scattered.add((j + 0.5) * dx, 3 * d, 1e-3, r);  // stuck high up
+  const Sandbank none = compute_sandbank(scattered.view(), scattered.settled, g, {0.6, d});
+  EXPECT_FALSE(none.has_bank);
+  EXPECT_EQ(none.pore_volume_ratio, 0.0);
+  EXPECT_NEAR(none.min_column_volume_m3, 0.6 * dx * w * d, 1e-24);
+  ASSERT_GE(none.diagnostics.size(), 2u);
+  EXPECT_EQ(none.diagnostics[0].rfind("5 columns", 0), 0u) << none.diagnostics[0];
+  // Without the rule the same grains are a "bank" that is almost all pore.
+  const Sandbank old = compute_sandbank(scattered.view(), scattered.settled, g, {0.6, d, 0.0});
+  EXPECT_GT(old.pore_volume_ratio, 0.99);
+
+  // Column 4 gets exactly one layer's grain volume (the count that just reaches φ_pack l w d),
+  // stacked two high: it alone is the bank; one grain fewer and it is not.
+  const int layer = static_cast<int>(std::ceil(0.6 * dx * w * d / sphere(r)));
+  auto column4 = [&](int count) {
+    Particles p = scattered;
+    for (int k = 0; k < count; ++k) p.add(4.5 * dx, r + (k % 2) * d, 1e-3, r);
+    return p;
+  };
+  const Particles full = column4(layer);
+  const Sandbank bank = compute_sandbank(full.view(), full.settled, g, {0.6, d});
+  ASSERT_TRUE(bank.has_bank);
+  EXPECT_EQ(bank.left_column, 4);
+  EXPECT_EQ(bank.right_column, 4);
+  const Particles thin = column4(layer - 2);  // column 4 also holds one scattered grain
+  EXPECT_FALSE(compute_sandbank(thin.view(), thin.settled, g, {0.6, d}).has_bank);
+  EXPECT_THROW(compute_sandbank(full.view(), full.settled, g, {0.6, d, -1.0}),
+               std::invalid_argument);
+}
+
 TEST(Sandbank, DenserThanPackedReportsNegativeUnclamped) {
   const double a = 0.375e-3;
   const Particles p = lattice_block(a, a / 2, 0, 2, 8);
@@ -161,7 +198,7 @@ TEST(Sandbank, OffGridParticlesAreIgnoredAndCounted) {
   p.add(-1e-3, 5e-3, 1e-3, 0.2e-3);
   p.add(13e-3, 5e-3, 1e-3, 0.2e-3);
   const Sandbank b =
-      compute_sandbank(p.view(), p.settled, {0.0, 3e-3, 4, 0.0, 2e-3}, {0.6, 0.4e-3});
+      compute_sandbank(p.view(), p.settled, {0.0, 3e-3, 4, 0.0, 2e-3}, {0.6, 0.4e-3, 0.0});
   EXPECT_EQ(b.settled_count, 3u);
   EXPECT_NEAR(b.max_height_m, 1.2e-3, 1e-18);
   ASSERT_EQ(b.diagnostics.size(), 1u);

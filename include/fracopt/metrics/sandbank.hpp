@@ -3,7 +3,8 @@
 /// @brief The sandbank envelope and its pore volume ratio, paper eqs (15)–(16) with DESIGN.md §2:
 ///
 ///   H_j = max over settled particles in column j of (y + r − floor),
-///   g_L, g_R = first and last column with H_j > d (one particle diameter),
+///   g_L, g_R = first and last column with H_j > d (one particle diameter) holding at least one
+///              packed layer of grains, φ_pack l w d (the minimum bank),
 ///   V_t = Σ_{j=g_L}^{g_R} l H_j w,
 ///   V_p = Σ over settled particles with centre in columns g_L..g_R of (4/3) π r³,
 ///   C = 1 − V_p / (V_t φ_pack).
@@ -37,6 +38,9 @@ struct SandbankOptions {
   /// One particle diameter d, the height a column must exceed to be bank [m]. 0: twice the mean
   /// radius of the settled particles.
   double particle_diameter_m = 0.0;
+  /// Packed layers of its footprint (φ_pack l w d each) a column's settled grains must fill for
+  /// the column to be bank; 0 counts any column higher than d (hand-built verification cases).
+  double min_layers = 1.0;
 };
 
 /// @brief The bank at one instant.
@@ -60,6 +64,8 @@ struct Sandbank {
   /// 0 without a bank.
   double pore_volume_ratio = 0.0;
   double diameter_threshold_m = 0.0;     ///< d actually used [m]
+  /// Settled grain volume a column needs to be bank: min_layers × φ_pack l w d [m³].
+  double min_column_volume_m3 = 0.0;
   std::vector<std::string> diagnostics;  ///< why C is 0 or out of [0, 1), particles off-grid
 };
 
