@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace fracopt::metrics {
 namespace {
@@ -29,6 +31,71 @@ double sphere_volume(double r) {
   return 4.0 / 3.0 * std::numbers::pi * r * r * r;
 }
 
+std::vector<std::uint8_t> settled_copy(std::span<const std::uint8_t> settled) {
+  return {settled.begin(), settled.end()};
+}
+
+// Settled grains linked to the floor by touching settled grains: a breadth-first search over a
+// hash of cells one contact distance wide. Touching: centre distance ≤ r_i + r_j + tol, and on the
+// floor: y − r − floor ≤ tol, with tol a tenth of the diameter d (resting and adhered grains
+// overlap by far less; a grain a tenth of a diameter away is not holding on).
+std::vector<std::uint8_t> floor_linked(const ParticleView& p, std::span<const std::uint8_t> settled,
+                                       double floor_y, double d) {
+  const std::size_t n = p.size();
+  std::vector<std::uint8_t> linked(n, 0);
+  std::vector<std::size_t> ids;
+  double r_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (settled[i]) {
+      ids.push_back(i);
+      r_max = std::max(r_max, p.radius[i]);
+    }
+  if (ids.empty()) return linked;
+  const double tol = 0.1 * d;
+  const double h = 2.0 * r_max + tol;
+  auto cell = [&](std::size_t i, int axis) {
+    const double v = axis == 0 ? p.x[i] : axis == 1 ? p.y[i] : p.z[i];
+    return static_cast<std::int64_t>(std::floor(v / h));
+  };
+  auto key = [](std::int64_t cx, std::int64_t cy, std::int64_t cz) {
+    // 21 bits per axis: cells of a slot are far fewer than 2^20 along any axis.
+    const std::int64_t m = (std::int64_t{1} << 21) - 1;
+    return ((cx & m) << 42) | ((cy & m) << 21) | (cz & m);
+  };
+  std::vector<std::pair<std::int64_t, std::size_t>> table;
+  table.reserve(ids.size());
+  for (const std::size_t i : ids) table.emplace_back(key(cell(i, 0), cell(i, 1), cell(i, 2)), i);
+  std::sort(table.begin(), table.end());
+
+  std::vector<std::size_t> queue;
+  for (const std::size_t i : ids)
+    if (p.y[i] - p.radius[i] - floor_y <= tol) {
+      linked[i] = 1;
+      queue.push_back(i);
+    }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::size_t i = queue[head];
+    const std::int64_t cx = cell(i, 0), cy = cell(i, 1), cz = cell(i, 2);
+    for (std::int64_t ox = -1; ox <= 1; ++ox)
+      for (std::int64_t oy = -1; oy <= 1; ++oy)
+        for (std::int64_t oz = -1; oz <= 1; ++oz) {
+          const std::int64_t k = key(cx + ox, cy + oy, cz + oz);
+          auto it = std::lower_bound(table.begin(), table.end(), std::make_pair(k, std::size_t{0}));
+          for (; it != table.end() && it->first == k; ++it) {
+            const std::size_t j = it->second;
+            if (linked[j]) continue;
+            const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+            const double reach = p.radius[i] + p.radius[j] + tol;
+            if (dx * dx + dy * dy + dz * dz <= reach * reach) {
+              linked[j] = 1;
+              queue.push_back(j);
+            }
+          }
+        }
+  }
+  return linked;
+}
+
 }  // namespace
 
 Sandbank compute_sandbank(const ParticleView& p, std::span<const std::uint8_t> settled,
@@ -42,6 +109,7 @@ Sandbank compute_sandbank(const ParticleView& p, std::span<const std::uint8_t> s
   // A particle belongs to the column holding its centre; its whole volume counts there.
   std::vector<std::ptrdiff_t> column(p.size(), -1);
   std::vector<double> column_volume(g.nx, 0.0);
+  std::vector<std::vector<std::size_t>> members(g.nx);
   double radius_sum = 0.0;
   std::size_t off_grid = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -51,12 +119,8 @@ Sandbank compute_sandbank(const ParticleView& p, std::span<const std::uint8_t> s
       ++off_grid;
       continue;
     }
-    const auto j = static_cast<std::size_t>(s);
-    column[i] = static_cast<std::ptrdiff_t>(j);
-    b.height_m[j] = std::max(b.height_m[j], p.y[i] + p.radius[i] - g.floor_y_m);
-    const double v = sphere_volume(p.radius[i]);
-    column_volume[j] += v;
-    b.settled_volume_m3 += v;
+    members[static_cast<std::size_t>(s)].push_back(i);
+    b.settled_volume_m3 += sphere_volume(p.radius[i]);
     radius_sum += p.radius[i];
     ++b.settled_count;
   }
@@ -68,6 +132,29 @@ Sandbank compute_sandbank(const ParticleView& p, std::span<const std::uint8_t> s
                            : b.settled_count > 0       ? 2.0 * radius_sum / b.settled_count
                                                        : 0.0;
   const double d = b.diameter_threshold_m;
+
+  // The bank rests on the floor: a settled grain belongs to it when a chain of touching settled
+  // grains links it to the floor. Grains held on the fracture faces with no such chain are not
+  // sandbank and would otherwise set H_j (docs/metrics.md, "floor-connected"). Arches over a
+  // channel stay: they are linked sideways.
+  const std::vector<std::uint8_t> linked =
+      o.floor_connected ? floor_linked(p, settled, g.floor_y_m, d) : settled_copy(settled);
+  for (std::size_t j = 0; j < g.nx; ++j) {
+    for (const std::size_t i : members[j]) {
+      if (!linked[i]) {
+        ++b.detached_count;
+        continue;
+      }
+      b.height_m[j] = std::max(b.height_m[j], p.y[i] + p.radius[i] - g.floor_y_m);
+      column[i] = static_cast<std::ptrdiff_t>(j);
+      column_volume[j] += sphere_volume(p.radius[i]);
+    }
+  }
+  if (b.detached_count > 0)
+    b.diagnostics.push_back(
+        std::to_string(b.detached_count) +
+        " settled particles touch no chain of settled grains down to the floor "
+        "(held on the fracture faces, not resting on the bank) and are not bank");
   // A column is bank only when it holds min_layers packed layers of its footprint: a few
   // scattered settled grains are not a sandbank, and without this rule five grains gave
   // C = 0.999 (docs/metrics.md, "minimum bank").

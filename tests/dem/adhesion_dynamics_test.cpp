@@ -112,6 +112,61 @@ TEST(Adhesion, ClusterHoldsAgainstGravityOnlyWhenPullOffExceedsWeight) {
 // stiffness S − Kc = 0.5 K c (S = 1.5 K c, the Hertz stiffness there), whatever E* is. The
 // measured period pins physics::adhesive_contact_time (π √(m*/S)), and choose_time_step must then
 // take the step from it, not from the impact.
+// cdt's torque is μ_r times the elastic Hertz force, and an adhered contact carries the Hertz force
+// that balances the coating at δ_eq, thousands of grain weights. The spin a resting adhered pair
+// keeps is then the torque's one-step kick, α dt with α = μ_r F_H R* / I: at F_vis,max = 1e-4 N,
+// μ_r = 0.1 and the automatic step that is a grain surface speed of millimetres per second, so a
+// packing never falls under the 1 mm/s settle speed (docs/calibration.md). A pair started with a
+// small spin: cdt pumps it up to the kick; epsd2's spring (no dashpot) keeps the small spin.
+TEST(Adhesion, AdheredPairChattersUnderCdtAtTheAdhesiveLoadAndRestsUnderEpsd2) {
+  const double k = 6.37e6;  // F_vis,max = 1e-4 N
+  const double r_star = kR / 2;
+  double lo = 1e-12, hi = 1e-5;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = std::sqrt(lo * hi);
+    const double net = ph::hertz_elastic_force(e_star_pp(), r_star, mid) -
+                       ph::paper_adhesion_force(k, r_star, mid, 1.0);
+    (net < 0 ? lo : hi) = mid;
+  }
+  const double f_hertz = ph::hertz_elastic_force(e_star_pp(), r_star, lo);
+  const double weight = particle_mass() * 9.81;
+  EXPECT_GT(f_hertz / weight, 1000.0);
+
+  fd::Params q;
+  q.adhesion.enabled = true;
+  q.adhesion.k = k;
+  const double dt = fd::choose_time_step(q, kR, 0.4, 0.93, 6).chosen_s;
+  const double inertia = 0.4 * particle_mass() * kR * kR;
+  const double mu_r = 0.1;
+  const double kick = mu_r * f_hertz * r_star / inertia * dt;  // spin change per step [rad/s]
+
+  const double spin0 = 0.05 * kick;
+  auto late_spin = [&](ph::RollingModel model) {
+    fd::Params p = free_space(dt);
+    p.adhesion = q.adhesion;
+    p.adhesion.softening = false;
+    p.rolling = model;
+    p.pp.rolling_friction = mu_r;
+    fd::System s(p);
+    s.add_particle(at(0.005 - kR + 0.5 * lo, 0.005, 0.005));
+    s.add_particle(at(0.005 + kR - 0.5 * lo, 0.005, 0.005));
+    s.particles().wz[0] = spin0;  // rolling on each other, no slip at the contact
+    s.particles().wz[1] = -spin0;
+    double spin = 0.0;
+    for (int step = 0; step < 20000; ++step) {
+      s.step();
+      if (step >= 18000) spin = std::max(spin, std::fabs(s.particles().wz[0]));
+    }
+    return spin;
+  };
+  const double cdt = late_spin(ph::RollingModel::kCdt);
+  const double epsd2 = late_spin(ph::RollingModel::kEpsd2);
+  EXPECT_GT(cdt, 0.3 * kick);
+  EXPECT_LT(cdt, 2.0 * kick);
+  EXPECT_GT(cdt * kR, 1e-3) << "surface speed of the chatter [m/s]";
+  EXPECT_LE(epsd2, 1.01 * spin0);
+}
+
 TEST(Adhesion, StrongCoatingOscillatesAtItsStiffnessAndSetsTheStep) {
   const double k = 6.37e6;  // F_vis,max = 1e-4 N at δ_n,max = 0.05 µm, paper area
   const double c = M_PI * kR / 2;

@@ -100,8 +100,9 @@ TEST(Sandbank, EdgesHeightsAndVolumesOnHandBuiltColumns) {
   stack(6, 5, 0.0, false);  // moving particles do not count
   stack(7, 1, r);           // resting on something unsettled: H = 1.5 d
   stack(9, 1);              // H = d, right of the bank
-  // Hand-built stacks of a few grains: the envelope alone, without the minimum bank.
-  const Sandbank b = compute_sandbank(p.view(), p.settled, g, {0.6, d, 0.0});
+  // Hand-built stacks of a few grains: the envelope alone, without the minimum bank or the floor
+  // link (column 7's grain rests on an unsettled one).
+  const Sandbank b = compute_sandbank(p.view(), p.settled, g, {0.6, d, 0.0, false});
   ASSERT_TRUE(b.has_bank);
   const std::vector<double> h = {0, d, 3 * d, 0, 2 * d, 0, 0, 1.5 * d, 0, d};
   for (std::size_t j = 0; j < h.size(); ++j) EXPECT_NEAR(b.height_m[j], h[j], 1e-18) << j;
@@ -148,12 +149,15 @@ TEST(Sandbank, NoBankReportsZeroWithADiagnostic) {
 }
 
 // The minimum bank: a column counts only when its settled grains fill one packed layer of its
-// footprint, φ_pack l w d. Five grains scattered over five columns once gave C = 0.999.
+// footprint, φ_pack l w d. Five grains settled in a run once gave C = 0.999.
 TEST(Sandbank, ScatteredGrainsAreNoBankAndOnePackedLayerIs) {
   const double r = 0.2e-3, d = 0.4e-3, dx = 3e-3, w = 2e-3;
   const ColumnGrid g{0.0, dx, 10, 0.0, w};
   Particles scattered;
-  for (int j = 2; j < 7; ++j) scattered.add((j + 0.5) * dx, 3 * d, 1e-3, r);  // stuck high up
+  for (int j = 2; j < 7; ++j) {  // two grains on each other: higher than d, far from a layer
+    scattered.add((j + 0.5) * dx, r, 1e-3, r);
+    scattered.add((j + 0.5) * dx, r + d, 1e-3, r);
+  }
   const Sandbank none = compute_sandbank(scattered.view(), scattered.settled, g, {0.6, d});
   EXPECT_FALSE(none.has_bank);
   EXPECT_EQ(none.pore_volume_ratio, 0.0);
@@ -162,7 +166,7 @@ TEST(Sandbank, ScatteredGrainsAreNoBankAndOnePackedLayerIs) {
   EXPECT_EQ(none.diagnostics[0].rfind("5 columns", 0), 0u) << none.diagnostics[0];
   // Without the rule the same grains are a "bank" that is almost all pore.
   const Sandbank old = compute_sandbank(scattered.view(), scattered.settled, g, {0.6, d, 0.0});
-  EXPECT_GT(old.pore_volume_ratio, 0.99);
+  EXPECT_GT(old.pore_volume_ratio, 0.95);
 
   // Column 4 gets exactly one layer's grain volume (the count that just reaches φ_pack l w d),
   // stacked two high: it alone is the bank; one grain fewer and it is not.
@@ -177,10 +181,38 @@ TEST(Sandbank, ScatteredGrainsAreNoBankAndOnePackedLayerIs) {
   ASSERT_TRUE(bank.has_bank);
   EXPECT_EQ(bank.left_column, 4);
   EXPECT_EQ(bank.right_column, 4);
-  const Particles thin = column4(layer - 2);  // column 4 also holds one scattered grain
+  const Particles thin = column4(layer - 3);  // column 4 also holds two scattered grains
   EXPECT_FALSE(compute_sandbank(thin.view(), thin.settled, g, {0.6, d}).has_bank);
   EXPECT_THROW(compute_sandbank(full.view(), full.settled, g, {0.6, d, -1.0}),
                std::invalid_argument);
+}
+
+// Grains held on the fracture faces with no chain of touching settled grains to the floor are not
+// bank: they neither raise H_j nor count in V_p. Without the rule one grain glued near the top of
+// a column made it a tall, empty "bank" column. A grain resting on the bank's top counts.
+TEST(Sandbank, GrainsHeldOnTheFacesAboveAGapAreNotBank) {
+  const double a = 0.375e-3, r = a / 2;
+  Particles p = lattice_block(a, r, 2, 4, 16);
+  const Sandbank clean =
+      compute_sandbank(p.view(), p.settled, grid_for(a), {std::numbers::pi / 6, 0});
+  p.add(28.5 * a, 16.5 * a, 2.5 * a, r);  // on top of a lattice site: linked
+  p.add(4.5 * 8 * a, 40 * a, 1e-3, r);    // far above: held on a face
+  p.add(8.5 * 8 * a, 20 * a, 1e-3, r);    // alone in an empty column
+  const Sandbank b = compute_sandbank(p.view(), p.settled, grid_for(a), {std::numbers::pi / 6, 0});
+  EXPECT_EQ(b.detached_count, 2u);
+  EXPECT_NEAR(b.height_m[3], 17 * a, 1e-15);
+  EXPECT_NEAR(b.height_m[4], 16 * a, 1e-15);
+  EXPECT_EQ(b.height_m[8], 0.0);
+  EXPECT_EQ(b.right_column, 5);
+  EXPECT_EQ(b.bank_particle_count, clean.bank_particle_count + 1);
+  EXPECT_EQ(b.settled_count, clean.settled_count + 3);
+  ASSERT_FALSE(b.diagnostics.empty());
+  EXPECT_EQ(b.diagnostics[0].rfind("2 settled particles touch no chain", 0), 0u);
+
+  SandbankOptions old{std::numbers::pi / 6, 0, 0.0, false};
+  const Sandbank without = compute_sandbank(p.view(), p.settled, grid_for(a), old);
+  EXPECT_NEAR(without.height_m[4], 40 * a + r, 1e-15);
+  EXPECT_EQ(without.right_column, 8);
 }
 
 TEST(Sandbank, DenserThanPackedReportsNegativeUnclamped) {
@@ -209,7 +241,7 @@ TEST(Sandbank, FloorOffsetAndBadInput) {
   Particles p;
   p.add(1.5e-3, 1.0 + 0.6e-3, 1e-3, 0.2e-3);
   const Sandbank b =
-      compute_sandbank(p.view(), p.settled, {0.0, 3e-3, 2, 1.0, 2e-3}, {0.6, 0.4e-3});
+      compute_sandbank(p.view(), p.settled, {0.0, 3e-3, 2, 1.0, 2e-3}, {0.6, 0.4e-3, 0.0, false});
   EXPECT_NEAR(b.height_m[0], 0.8e-3, 1e-12);
   std::vector<std::uint8_t> short_flags;
   EXPECT_THROW(compute_sandbank(p.view(), short_flags, {}), std::invalid_argument);

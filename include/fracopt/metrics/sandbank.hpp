@@ -2,7 +2,8 @@
 /// @file
 /// @brief The sandbank envelope and its pore volume ratio, paper eqs (15)–(16) with DESIGN.md §2:
 ///
-///   H_j = max over settled particles in column j of (y + r − floor),
+///   H_j = max over the floor-linked settled particles of column j of (y + r − floor)
+///         (linked: a chain of touching settled grains reaches the floor),
 ///   g_L, g_R = first and last column with H_j > d (one particle diameter) holding at least one
 ///              packed layer of grains, φ_pack l w d (the minimum bank),
 ///   V_t = Σ_{j=g_L}^{g_R} l H_j w,
@@ -41,6 +42,9 @@ struct SandbankOptions {
   /// Packed layers of its footprint (φ_pack l w d each) a column's settled grains must fill for
   /// the column to be bank; 0 counts any column higher than d (hand-built verification cases).
   double min_layers = 1.0;
+  /// Count a settled grain only when touching settled grains link it to the floor (grains held
+  /// on the fracture faces above the bank are not bank).
+  bool floor_connected = true;
 };
 
 /// @brief The bank at one instant.
@@ -60,10 +64,11 @@ struct Sandbank {
   double settled_volume_m3 = 0.0;       ///< every settled particle in the grid [m³]
   std::size_t settled_count = 0;        ///< settled particles inside the grid
   std::size_t bank_particle_count = 0;  ///< settled particles in columns g_L..g_R
+  std::size_t detached_count = 0;       ///< settled particles not linked to the floor
   /// C = 1 − V_p/(V_t φ_pack), not clamped (negative when the bank is denser than φ_pack);
   /// 0 without a bank.
   double pore_volume_ratio = 0.0;
-  double diameter_threshold_m = 0.0;     ///< d actually used [m]
+  double diameter_threshold_m = 0.0;  ///< d actually used [m]
   /// Settled grain volume a column needs to be bank: min_layers × φ_pack l w d [m³].
   double min_column_volume_m3 = 0.0;
   std::vector<std::string> diagnostics;  ///< why C is 0 or out of [0, 1), particles off-grid
