@@ -46,6 +46,8 @@ int cmd_optimize(int argc, char** argv) {
     ("out", "results file (HDF5); default DIR/optimize.h5 with --report, else NAME.opt.h5", cxxopts::value<std::string>())
     ("resume", "continue a killed run from its journal")
     ("max-evals", "screening budget (overrides the design)", cxxopts::value<int>())
+    ("confirm-candidates", "distinct best points confirmed at the ladder's next level (default 3)", cxxopts::value<int>())
+    ("confirm-replicas", "seeds per confirmed point (default: the design's replicas, at least 3)", cxxopts::value<int>())
     ("threads", "OpenMP threads per evaluation, 0 = all cores", cxxopts::value<int>()->default_value("0"))
     ("report", "write the stage-design report into this folder", cxxopts::value<std::string>())
     ("eval-timeout", "seconds after which a running evaluation is recorded as failed and not waited for (0 = none; docs/mpi.md)", cxxopts::value<double>()->default_value("0"))
@@ -65,6 +67,9 @@ int cmd_optimize(int argc, char** argv) {
   const auto vars = optimize::design_variables(d, &notes);
   auto options = optimize::options_from_design(d);
   if (args.count("max-evals")) options.max_evaluations = args["max-evals"].as<int>();
+  if (args.count("confirm-candidates"))
+    options.confirm_candidates = args["confirm-candidates"].as<int>();
+  if (args.count("confirm-replicas")) options.confirm_replicas = args["confirm-replicas"].as<int>();
   const int threads = args["threads"].as<int>();
 
   std::string report_dir = args.count("report") ? args["report"].as<std::string>() : "";

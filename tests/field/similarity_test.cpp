@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 fracopt::design::Design well_x() {
   return fracopt::design::load_design_file(fs::path(FRACOPT_SOURCE_DIR) /
-                                           "designs/well-x-stage.json");
+                                           "tests/field/data/well-x-paper-scale.json");
 }
 
 TEST(Similarity, PapersVelocityToPumpRateForWellX) {

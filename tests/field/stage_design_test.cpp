@@ -14,13 +14,19 @@ namespace {
 using namespace fracopt::field;
 namespace fs = std::filesystem;
 
+// Well X on the paper's 300 mm slot (tests/field/data): the hand-computed numbers below use its
+// 500x time scale; the shipped designs/well-x-stage.json runs the quarter-scale model.
 fracopt::design::Design load(const char* name) {
+  return fracopt::design::load_design_file(fs::path(FRACOPT_SOURCE_DIR) / "tests/field/data" / name);
+}
+
+fracopt::design::Design load_shipped(const char* name) {
   return fracopt::design::load_design_file(fs::path(FRACOPT_SOURCE_DIR) / "designs" / name);
 }
 
 // The paper's pulsed point mapped to well X: v = 0.269 m/s, 20 mPa·s, c = 0.08, 0.5 s / 0.5 s.
 StageDesign well_x_at_paper_point() {
-  const auto d = load("well-x-stage.json");
+  const auto d = load("well-x-paper-scale.json");
   ModelPoint p = model_point_of(d);
   p.velocity_m_s = 0.269;
   return build_stage_design(d, p);
@@ -58,7 +64,7 @@ TEST(StageDesign, TransitAndSofteningOnArrival) {
   EXPECT_NEAR(s.softening->fraction, 1.0, 1e-12);
   // At 12 m3/min (well X as pumped): 53.66412 / 12 = 4.47201 min; P = 33.83624; / 39.96182
   // = 0.846714.
-  auto d = load("well-x-stage.json");
+  auto d = load("well-x-paper-scale.json");
   ModelPoint p = model_point_of(d);
   p.velocity_m_s = 12.0 / 60.0 / 0.3096;
   const StageDesign fast = build_stage_design(d, p);
@@ -109,7 +115,7 @@ TEST(StageDesign, PulsedScheduleOfWellX) {
 }
 
 TEST(StageDesign, ContinuousScheduleSavesNothing) {
-  auto d = load("well-x-stage.json");
+  auto d = load("well-x-paper-scale.json");
   d.injection.schedule.mode = fracopt::design::ScheduleMode::kContinuous;
   const StageDesign s = build_stage_design(d, model_point_of(d));
   ASSERT_EQ(s.schedule.size(), 3u);  // pad, slurry, flush
@@ -119,7 +125,7 @@ TEST(StageDesign, ContinuousScheduleSavesNothing) {
 }
 
 TEST(StageDesign, RateOutsideTheStageLimitsIsFlaggedNotClipped) {
-  auto d = load("well-x-stage.json");
+  auto d = load("well-x-paper-scale.json");
   ModelPoint p = model_point_of(d);
   p.velocity_m_s = 1.0;  // 0.3096 x 60 = 18.576 m3/min > 14
   const StageDesign hi = build_stage_design(d, p);
@@ -131,14 +137,14 @@ TEST(StageDesign, RateOutsideTheStageLimitsIsFlaggedNotClipped) {
 }
 
 TEST(StageDesign, NoStageBlockIsAnInputError) {
-  const auto d = load("paper-base-case.json");
+  const auto d = load_shipped("paper-base-case.json");
   ASSERT_FALSE(d.stage.has_value());
   EXPECT_THROW(build_stage_design(d, model_point_of(d)), fracopt::InputError);
   EXPECT_EQ(unavailable_stage_design_json("no stage")["available"], false);
 }
 
 TEST(StageDesign, OptimumOverridesTheDesignAndUnknownNamesFail) {
-  const auto d = load("well-x-stage.json");
+  const auto d = load("well-x-paper-scale.json");
   const ModelPoint p = model_point_with(
       d,
       {{"velocity_m_s", 0.3}, {"viscosity_mPa_s", 35.0}, {"concentration", 0.05}, {"gap_s", 0.2}});
