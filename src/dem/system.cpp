@@ -1,6 +1,7 @@
 #include "fracopt/dem/system.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -80,16 +81,26 @@ void System::refresh_softening() {
 }
 
 void System::step() {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const double rebuild_before = times_.rebuild_s;
   if (stale_ || need_rebuild_) rebuild(nullptr);
   if (p_.adhesion.enabled && p_.adhesion.softening && p_.softening_update_steps > 0 &&
       steps_ % static_cast<std::uint64_t>(p_.softening_update_steps) == 0)
     refresh_softening();
   if (!coupling_ && steps_ % 1000 == 0) check_coupling_arrays_zero();
+  const auto t1 = Clock::now();
   forces_and_integrate();
+  const auto t2 = Clock::now();
   time_ += dt_;
   ++steps_;
   remove_outside();
   if (has_injector_) inject();
+  const auto t3 = Clock::now();
+  times_.forces_s += std::chrono::duration<double>(t2 - t1).count();
+  // rebuild() timed itself; what it took inside this step is not counted twice.
+  times_.other_s += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count() -
+                    (times_.rebuild_s - rebuild_before);
 }
 
 bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {

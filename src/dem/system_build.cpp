@@ -1,6 +1,7 @@
 // Neighbour-list rebuild: re-sort particles by cell, rebuild the half list, carry the contact
 // history over by particle identity.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <immintrin.h>
 #include <limits>
@@ -18,6 +19,7 @@ constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
 }  // namespace
 
 void System::rebuild(const std::vector<std::uint32_t>* drop) {
+  const auto t_start = std::chrono::steady_clock::now();
   const std::size_t n_old = pa_.size();
   const bool epsd2 = p_.rolling == physics::RollingModel::kEpsd2;
   // Threads for the build's phases; every phase gives the same result for any count.
@@ -305,6 +307,8 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
   stale_ = false;
   need_rebuild_ = false;
   ++list_builds_;
+  times_.rebuild_s +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 }
 
 }  // namespace fracopt::dem

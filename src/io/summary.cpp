@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/io/atomic_file.hpp"
@@ -20,6 +21,17 @@ using json = nlohmann::ordered_json;
 
 constexpr std::array<std::string_view, 4> kStageNames = {"softening", "height_growth",
                                                          "length_placement", "equilibrium"};
+
+// The "timing" object's keys in order, each with its field.
+constexpr std::array<std::pair<std::string_view, double TimingSummary::*>, 7> kTimingKeys = {{
+    {"dem_neighbour_s", &TimingSummary::dem_neighbour_s},
+    {"dem_forces_s", &TimingSummary::dem_forces_s},
+    {"dem_other_s", &TimingSummary::dem_other_s},
+    {"fluid_s", &TimingSummary::fluid_s},
+    {"coupling_s", &TimingSummary::coupling_s},
+    {"observers_s", &TimingSummary::observers_s},
+    {"other_s", &TimingSummary::other_s},
+}};
 
 bool is_stage_name(std::string_view name) {
   for (const auto s : kStageNames)
@@ -154,6 +166,15 @@ nlohmann::ordered_json to_json(const Summary& s) {
   j["wall_time_s"] = finite(s.wall_time_s, "wall_time_s");
   j["steps"] = {{"dem", s.steps.dem}, {"cfd", s.steps.cfd}};
   j["diagnostics"] = s.diagnostics;
+  if (s.timing) {
+    ojson t;
+    for (const auto& [key, field] : kTimingKeys) {
+      const double v = finite((*s.timing).*field, "timing");
+      if (v < 0.0) throw std::invalid_argument("summary: timing." + std::string(key) + " < 0");
+      t[std::string(key)] = v;
+    }
+    j["timing"] = std::move(t);
+  }
   return j;
 }
 
@@ -173,7 +194,10 @@ Summary summary_from_json(const nlohmann::ordered_json& j, const std::string& so
                            j["schema"].get<std::string>());
     c.raise();
   }
-  c.object(j, "",
+  // "timing" is optional: checked on its own below, and skipped here by a copy without it.
+  json required = j;
+  required.erase("timing");
+  c.object(required, "",
            {"schema", "design", "status", "pore_volume_ratio", "bank", "particles", "stages",
             "fidelity", "wall_time_s", "steps", "diagnostics"});
   if (!c.ok()) c.raise();
@@ -241,6 +265,22 @@ Summary summary_from_json(const nlohmann::ordered_json& j, const std::string& so
   } else {
     for (std::size_t i = 0; i < d.size(); ++i)
       s.diagnostics.push_back(c.string(d[i], "/diagnostics/" + std::to_string(i)));
+  }
+  if (j.contains("timing")) {
+    const json& t = j["timing"];
+    static_assert(kTimingKeys.size() == 7);
+    if (c.object(
+            t, "/timing",
+            {kTimingKeys[0].first, kTimingKeys[1].first, kTimingKeys[2].first, kTimingKeys[3].first,
+             kTimingKeys[4].first, kTimingKeys[5].first, kTimingKeys[6].first})) {
+      TimingSummary ts;
+      for (const auto& [key, field] : kTimingKeys) {
+        const std::string ptr = "/timing/" + std::string(key);
+        ts.*field = c.number(t[std::string(key)], ptr);
+        if (ts.*field < 0.0) c.error(ptr, "must be non-negative");
+      }
+      s.timing = ts;
+    }
   }
   if (!c.ok()) c.raise();
   return s;

@@ -32,6 +32,23 @@ double sphere_volume(double r) {
   return 4.0 / 3.0 * std::numbers::pi * r * r * r;
 }
 
+double seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+// Adds the wall time from construction to destruction to one phase.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(double& phase_s) : phase_s_(phase_s), start_(Clock::now()) {}
+  ~PhaseTimer() { phase_s_ += seconds(Clock::now() - start_); }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  double& phase_s_;
+  Clock::time_point start_;
+};
+
 std::string at_time(double t) {
   std::ostringstream s;
   s.precision(4);
@@ -106,11 +123,20 @@ class Loop {
     auto last_report = start;
     double next_series = 0.0, next_snapshot = 0.0;
     const double end = scene_.duration_s;
-    if (observer_) observer_->on_start(fluid_ ? &fluid_->grid() : nullptr);
-    observe(next_series, next_snapshot);
+    const dem::StepTimes dem_start = system_.step_times();
+    auto& timing = result_.timing;
+    {
+      PhaseTimer timer(timing.observers_s);
+      if (observer_) observer_->on_start(fluid_ ? &fluid_->grid() : nullptr);
+      observe(next_series, next_snapshot);
+    }
     while (system_.time() < end - 0.5 * system_.dt()) {
       if (!coupled_step()) break;
-      observe(next_series, next_snapshot);
+      {
+        PhaseTimer timer(timing.observers_s);
+        observe(next_series, next_snapshot);
+      }
+      PhaseTimer timer(timing.other_s);
       if (steady()) {
         result_.diagnostics.push_back("stopped early: bank steady" + at_time(system_.time()));
         break;
@@ -123,7 +149,11 @@ class Loop {
         progress_({t, end, system_.particles().size(), wall, t > 0 ? wall * (end - t) / t : 0.0});
       }
     }
-    finish(std::chrono::duration<double>(Clock::now() - start).count());
+    const dem::StepTimes& dem_end = system_.step_times();
+    timing.dem_neighbour_s = dem_end.rebuild_s - dem_start.rebuild_s;
+    timing.dem_forces_s = dem_end.forces_s - dem_start.forces_s;
+    timing.dem_other_s = dem_end.other_s - dem_start.other_s;
+    finish(seconds(Clock::now() - start));
     return std::move(result_);
   }
 
@@ -131,6 +161,14 @@ class Loop {
   // One fluid step with its DEM sub-steps; false when the run has failed.
   bool coupled_step() {
     auto& pa = system_.particles();
+    auto& timing = result_.timing;
+    auto t = Clock::now();
+    // Adds the time since the last lap to a phase.
+    const auto lap = [&t](double& phase_s) {
+      const auto now = Clock::now();
+      phase_s += seconds(now - t);
+      t = now;
+    };
     if (scene_.fluid_role == FluidRole::kSolved) {
       const auto arrays = particle_arrays(pa);
       const auto stats = coupling_->void_fraction(arrays, eps_);
@@ -142,21 +180,29 @@ class Loop {
       // keeps it stable in a packed bank; the correction from the last interval makes the
       // fluid's cumulative exchange equal to the particles' drag impulse.
       if (!correction_[0].empty()) fields_.force = correction_;
+      lap(timing.coupling_s);
       fluid_->step(scene_.cfd_dt_s, fields_);
       ++result_.cfd_steps;
+      lap(timing.fluid_s);
       coupling_->particle_terms(*fluid_, arrays, terms_);
       load_particle_terms(terms_, pa);
       pa.reset_drag_impulse();
     } else if (scene_.fluid_role == FluidRole::kStill) {
       load_still_fluid_terms(*coupling_, *fluid_, eps_, terms_, pa);
     }
+    lap(timing.coupling_s);
+    // The DEM phases come from the engine's own clocks (run() takes them at the end).
     for (std::uint64_t k = 0; k < scene_.substeps; ++k) system_.step();
     result_.dem_steps += scene_.substeps;
+    t = Clock::now();
     if (scene_.fluid_role == FluidRole::kSolved) {
       coupling_->momentum_correction(*fluid_, particle_arrays(pa), view(pa.jx), view(pa.jy),
                                      view(pa.jz), scene_.cfd_dt_s, correction_);
     }
-    return healthy();
+    lap(timing.coupling_s);
+    const bool ok = healthy();
+    lap(timing.other_s);
+    return ok;
   }
 
   bool healthy() {

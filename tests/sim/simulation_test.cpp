@@ -100,6 +100,45 @@ TEST(Simulation, SameSeedAndThreadsGiveTheSameRun) {
   EXPECT_EQ(a.bank.pore_volume_ratio, b.bank.pore_volume_ratio);
 }
 
+// Every phase is timed where it runs (none is a remainder), so the sum may fall short of the wall
+// time only by the loop's bookkeeping: ≥ 80 % here, on a scene of a few hundred particles where
+// that bookkeeping weighs most.
+TEST(Simulation, PhaseTimesAreNonNegativeAndAccountForTheWallTime) {
+  const auto d = flowing_design(true);
+  const Scene scene = make_scene(d, make_fidelity(d, design::FidelityPreset::kScreening), 7, 1);
+  ASSERT_EQ(scene.fluid_role, FluidRole::kSolved);
+  LastSnapshot observer;
+  const RunResult r = run_simulation(scene, &observer);
+  ASSERT_TRUE(r.ok) << r.failure;
+  const PhaseTimes& t = r.timing;
+  for (double s : {t.dem_neighbour_s, t.dem_forces_s, t.dem_other_s, t.fluid_s, t.coupling_s,
+                   t.observers_s, t.other_s})
+    EXPECT_GE(s, 0.0);
+  // Each phase ran, so each took some time.
+  EXPECT_GT(t.dem_neighbour_s, 0.0);
+  EXPECT_GT(t.dem_forces_s, 0.0);
+  EXPECT_GT(t.fluid_s, 0.0);
+  EXPECT_GT(t.coupling_s, 0.0);
+  EXPECT_GT(t.observers_s, 0.0);
+  EXPECT_LE(t.total_s(), r.wall_time_s * (1 + 1e-12));
+  EXPECT_GE(t.total_s(), 0.8 * r.wall_time_s)
+      << "neighbour " << t.dem_neighbour_s << " forces " << t.dem_forces_s << " dem other "
+      << t.dem_other_s << " fluid " << t.fluid_s << " coupling " << t.coupling_s << " observers "
+      << t.observers_s << " other " << t.other_s << " wall " << r.wall_time_s;
+}
+
+TEST(Simulation, StillFluidSceneSpendsNoTimeInTheFluidSolve) {
+  const auto d = settling_design(20.0);
+  const Scene scene = make_scene(d, make_fidelity(d), 1, 1);
+  ASSERT_EQ(scene.fluid_role, FluidRole::kStill);
+  const RunResult r = run_simulation(scene, nullptr);
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(r.timing.fluid_s, 0.0);
+  EXPECT_GT(r.timing.coupling_s, 0.0) << "the still fluid's drag terms are coupling";
+  EXPECT_GT(r.timing.dem_forces_s, 0.0);
+  EXPECT_LE(r.timing.total_s(), r.wall_time_s * (1 + 1e-12));
+}
+
 TEST(Simulation, UncoatedSandFormsNoClustersAndCoatedSandDoes) {
   const auto sand = flowing_design(false);
   const Scene s_sand =

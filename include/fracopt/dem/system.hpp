@@ -74,6 +74,14 @@ struct Diagnostics {
   bool finite = true;  ///< every position and velocity finite
 };
 
+/// @brief Wall seconds spent in the engine since construction, by part of the step (for profiling;
+/// docs/profile.md). One steady_clock read pair per step part and per rebuild, none per particle.
+struct StepTimes {
+  double rebuild_s = 0;  ///< neighbour-list builds with their re-sort (also those of removals) [s]
+  double forces_s = 0;   ///< forces_and_integrate: contacts, walls, adhesion, the update [s]
+  double other_s = 0;    ///< rest of step(): softening refresh, outlet removal scan, injection [s]
+};
+
 /// @brief Counts of particles that entered and left.
 struct FlowCounts {
   std::uint64_t injected = 0;
@@ -137,6 +145,8 @@ class System {
   /// @brief Tangential history of the contact between two particles (ids), or zeros: for tests.
   std::array<double, 3> contact_history(std::uint64_t id_a, std::uint64_t id_b) const;
   std::size_t list_builds() const { return list_builds_; }
+  /// @brief Cumulative wall seconds of step() and rebuild() since construction.
+  const StepTimes& step_times() const { return times_; }
 
  private:
   void rebuild(const std::vector<std::uint32_t>* drop);
@@ -174,6 +184,7 @@ class System {
   std::size_t last_contacts_ = 0;
   std::size_t last_wall_contacts_ = 0;
   double last_max_overlap_ = 0;
+  StepTimes times_{};
 
   // Half neighbour list (j > i) in CSR form, with per-entry contact history.
   std::vector<std::uint32_t> nb_start_;

@@ -51,6 +51,19 @@ struct StepCounts {
   std::uint64_t dem = 0, cfd = 0;
 };
 
+/// @brief Wall seconds of the run by phase (sim::PhaseTimes, docs/profile.md): the optional
+/// "timing" object, last in the JSON; summaries written before it existed have none.
+struct TimingSummary {
+  double dem_neighbour_s = 0.0;  ///< neighbour-list builds and re-sorts [s]
+  double dem_forces_s = 0.0;     ///< DEM forces and integration [s]
+  double dem_other_s = 0.0;      ///< outlet removal, injection, softening refresh [s]
+  double fluid_s = 0.0;          ///< fluid step [s]
+  double coupling_s = 0.0;       ///< void fraction, fluid at particles, exchange fields [s]
+  double observers_s = 0.0;      ///< series, snapshots, bank and cluster metrics, writes [s]
+  double other_s = 0.0;          ///< health checks, steady test, progress [s]
+  bool operator==(const TimingSummary&) const = default;
+};
+
 /// @brief Every field of the summary JSON.
 struct Summary {
   std::string design;  ///< the design's name
@@ -64,6 +77,7 @@ struct Summary {
   double wall_time_s = 0.0;
   StepCounts steps;
   std::vector<std::string> diagnostics;
+  std::optional<TimingSummary> timing;  ///< written only when set
 };
 
 /// @brief "ok" / "failed".

@@ -61,6 +61,26 @@ struct Progress {
   double eta_s = 0.0;   ///< estimated wall time left [s]
 };
 
+/// @brief Wall seconds of one run's time loop by phase (docs/profile.md). Each phase is timed
+/// where it runs, none is a remainder, so their sum falls short of wall_time_s only by the loop's
+/// own bookkeeping between the clock reads.
+struct PhaseTimes {
+  double dem_neighbour_s = 0.0;  ///< neighbour-list builds and particle re-sorts [s]
+  double dem_forces_s = 0.0;     ///< contact, wall and adhesion forces and the integration [s]
+  double dem_other_s = 0.0;      ///< rest of the DEM step: outlet removal, injection, softening [s]
+  double fluid_s = 0.0;          ///< the fluid step, pressure solve included [s]
+  /// void fraction, fluid at the particles, exchange fields, momentum correction [s]
+  double coupling_s = 0.0;
+  /// series (settling, bank, C), snapshots with cluster labels, the observer's writes [s]
+  double observers_s = 0.0;
+  double other_s = 0.0;  ///< health checks, the steady test, the progress callback [s]
+  /// @brief The sum of every phase [s].
+  double total_s() const {
+    return dem_neighbour_s + dem_forces_s + dem_other_s + fluid_s + coupling_s + observers_s +
+           other_s;
+  }
+};
+
 /// @brief The outcome of one evaluation.
 struct RunResult {
   bool ok = true;
@@ -74,6 +94,7 @@ struct RunResult {
   double injected_volume_m3 = 0.0;
   double placed_fraction = 0.0;  ///< settled / injected particle volume
   double wall_time_s = 0.0;
+  PhaseTimes timing;  ///< where wall_time_s went
   std::uint64_t dem_steps = 0, cfd_steps = 0;
   double dem_dt_s = 0.0, cfd_dt_s = 0.0;
   std::uint64_t clamped_cell_steps = 0;  ///< fluid steps × cells where ε hit the floor
