@@ -38,6 +38,9 @@ Summary make_summary(const sim::Scene& scene, const sim::RunResult& r) {
   s.wall_time_s = r.wall_time_s;
   s.steps = {r.dem_steps, r.cfd_steps};
   s.diagnostics = r.diagnostics;
+  const auto& t = r.timing;
+  s.timing = TimingSummary{t.dem_neighbour_s, t.dem_forces_s, t.dem_other_s, t.fluid_s,
+                           t.coupling_s,      t.observers_s,  t.other_s};
   return s;
 }
 

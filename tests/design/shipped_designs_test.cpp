@@ -94,7 +94,21 @@ TEST(ShippedDesigns, WellXStageIsSection33) {
   EXPECT_DOUBLE_EQ(d.stage->measured_depth_m, 5230);
   EXPECT_DOUBLE_EQ(d.stage->horizontal_length_m, 1500);
   EXPECT_DOUBLE_EQ(d.stage->casing_od_m, 0.1397);
-  for (DesignVariable v : kAllVariables) EXPECT_TRUE(d.optimization->variables[v]) << to_string(v);
+  // The main job runs the quarter-scale model (docs/calibration.md): the paper's gap, grains and
+  // fluid on a 75 x 15 mm slot, so the paper's 0.1-1.0 s gap range is a quarter of it and the
+  // field times (2000x here, 500x on the 300 mm slot) are the same. Pump rate and pulse gap are
+  // searched; viscosity and concentration stay the stage's.
+  EXPECT_DOUBLE_EQ(d.slot.length_m, 0.075);
+  EXPECT_DOUBLE_EQ(d.slot.height_m, 0.015);
+  EXPECT_DOUBLE_EQ(d.slot.width_m, 0.002);
+  const auto& vars = d.optimization->variables;
+  ASSERT_TRUE(vars[DesignVariable::kVelocity] && vars[DesignVariable::kGap]);
+  EXPECT_FALSE(vars[DesignVariable::kViscosity] || vars[DesignVariable::kConcentration]);
+  EXPECT_DOUBLE_EQ((*vars[DesignVariable::kGap])[0] * 4, 0.1);
+  EXPECT_DOUBLE_EQ((*vars[DesignVariable::kGap])[1] * 4, 1.0);
+  EXPECT_DOUBLE_EQ(d.injection.schedule.duration_s * 4, 5.0);
+  EXPECT_TRUE(d.proppant.coating.wall_adhesion);
+  EXPECT_EQ(d.contact.rolling_model, RollingModel::kEpsd2);
 }
 
 }  // namespace

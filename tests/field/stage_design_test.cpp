@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 // Well X on the paper's 300 mm slot (tests/field/data): the hand-computed numbers below use its
 // 500x time scale; the shipped designs/well-x-stage.json runs the quarter-scale model.
 fracopt::design::Design load(const char* name) {
-  return fracopt::design::load_design_file(fs::path(FRACOPT_SOURCE_DIR) / "tests/field/data" / name);
+  return fracopt::design::load_design_file(fs::path(FRACOPT_SOURCE_DIR) / "tests/field/data" /
+                                           name);
 }
 
 fracopt::design::Design load_shipped(const char* name) {

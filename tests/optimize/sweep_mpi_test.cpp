@@ -48,6 +48,7 @@ Records read_records(const fs::path& p) {
 nlohmann::json without_wall_time(const std::string& summary) {
   nlohmann::json j = nlohmann::json::parse(summary);
   j.erase("wall_time_s");
+  j.erase("timing");
   return j;
 }
 
