@@ -103,7 +103,7 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
   doc.sections.push_back(sections::design_inputs(in));
   doc.sections.push_back(sections::fidelity(in));
   doc.sections.push_back(sections::assumptions(in, stage));
-  doc.sections.push_back(sections::limitations());
+  doc.sections.push_back(sections::limitations(in));
   return doc;
 }
 

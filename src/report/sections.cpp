@@ -581,6 +581,14 @@ Section assumptions(const ReportInput& in, const json& sd) {
                       ".");
     b.items.push_back("Age at the slot inlet in the model: " + sig(soft.age_at_inlet_min, 3) +
                       " min of softening.");
+    b.items.push_back(std::string("Particle–wall adhesion ") +
+                      (d.proppant.coating.wall_adhesion
+                           ? "on: the coating also holds grains to the fracture faces"
+                           : "off: the coating acts between grains only") +
+                      "; rolling resistance model " +
+                      std::string(design::to_string(d.contact.rolling_model)) + " (μ_r " +
+                      sig(d.contact.particle_particle.rolling_friction, 3) + " grain–grain, " +
+                      sig(d.contact.particle_wall.rolling_friction, 3) + " grain–wall).");
     b.items.push_back(
         "Maximum adhesion force F_vis,max = " + sig(d.proppant.coating.max_adhesion_force_N, 3) +
         " N at reference overlap " + sig(d.proppant.coating.reference_overlap_m * 1e6, 3) +
@@ -599,13 +607,16 @@ Section assumptions(const ReportInput& in, const json& sd) {
   return s;
 }
 
-Section limitations() {
+Section limitations(const ReportInput& in) {
+  const auto& slot = in.design.slot;
   Section s{"What the model does not capture", {}};
   Bullets b;
   b.items = {
-      "A 300 × 60 × 2 mm slot stands for a fracture wing of tens of metres: rigid, parallel, "
-      "smooth walls of constant width — no fracture propagation, width taper, roughness, "
-      "tortuosity, natural fractures or leak-off into the formation.",
+      "A " + fixed(slot.length_m * 1e3, 0) + " × " + fixed(slot.height_m * 1e3, 0) + " × " +
+          fixed(slot.width_m * 1e3, 0) +
+          " mm slot stands for a fracture wing of tens of metres: rigid, parallel, "
+          "smooth walls of constant width — no fracture propagation, width taper, roughness, "
+          "tortuosity, natural fractures or leak-off into the formation.",
       "Closure: the bank is measured while the fracture is open; proppant embedment, crushing "
       "and the compaction of the pillars under closure stress are not modelled, so the pore "
       "volume ratio is not a conductivity.",
@@ -624,6 +635,13 @@ Section limitations() {
       "DEM results are noisy: the optimum's spread is that of the replicas at the confirming "
       "fidelity, not a full uncertainty.",
   };
+  if (in.design.proppant.coating.enabled) {
+    b.items.push_back(
+        "The coating's strength F_vis,max is not given by the paper; it is calibrated on a "
+        "model slot to form a floor bank, not against the paper's timeline (its bank starts "
+        "later than the paper's). Pore volume ratios compare designs under that one "
+        "calibration; their absolute values are not the paper's (docs/calibration.md).");
+  }
   s.blocks.push_back(b);
   return s;
 }

@@ -27,6 +27,6 @@ Section simulation(const ReportInput& in);
 Section design_inputs(const ReportInput& in);
 Section fidelity(const ReportInput& in);
 Section assumptions(const ReportInput& in, const nlohmann::json& stage);
-Section limitations();
+Section limitations(const ReportInput& in);
 
 }  // namespace fracopt::report::sections
