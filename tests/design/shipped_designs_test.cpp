@@ -1,5 +1,6 @@
 // Every design in designs/ validates, and each carries the paper's numbers it claims to.
 #include <filesystem>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -23,7 +24,7 @@ TEST(ShippedDesigns, AllValidate) {
     EXPECT_NO_THROW(load_design_file(e.path()));
     ++n;
   }
-  EXPECT_EQ(n, 7);
+  EXPECT_EQ(n, 10);
 }
 
 TEST(ShippedDesigns, BaseCaseIsThePapersTable1) {
@@ -76,6 +77,34 @@ TEST(ShippedDesigns, CalibrationSceneIsTheBaseCaseAtQuarterScale) {
   EXPECT_DOUBLE_EQ(q.proppant.diameter_m, b.proppant.diameter_m);
   EXPECT_DOUBLE_EQ(q.proppant.coating.max_adhesion_force_N,
                    b.proppant.coating.max_adhesion_force_N);
+}
+
+// The quarter-scale studies are the paper's studies scaled like the calibration scene, with the
+// calibrated coating (docs/calibration.md): only length, height, times, softening clock, coating
+// and rolling model differ, and the swept gaps are the paper-scale ones / 4.
+TEST(ShippedDesigns, QuarterStudiesAreThePapersStudiesAtQuarterScale) {
+  for (const char* study : {"velocity", "viscosity", "pulse-gap"}) {
+    SCOPED_TRACE(study);
+    const Design p = load((std::string("paper-") + study + "-study.json").c_str());
+    const Design q = load((std::string("quarter-") + study + "-study.json").c_str());
+    EXPECT_DOUBLE_EQ(q.slot.length_m, p.slot.length_m / 4);
+    EXPECT_DOUBLE_EQ(q.slot.height_m, p.slot.height_m / 4);
+    EXPECT_DOUBLE_EQ(q.injection.schedule.duration_s, p.injection.schedule.duration_s / 4);
+    EXPECT_DOUBLE_EQ(q.injection.schedule.gap_s, p.injection.schedule.gap_s / 4);
+    EXPECT_DOUBLE_EQ(q.proppant.coating.softening.time_scale,
+                     p.proppant.coating.softening.time_scale * 4);
+    EXPECT_DOUBLE_EQ(q.injection.velocity_m_s, p.injection.velocity_m_s);
+    EXPECT_DOUBLE_EQ(q.injection.concentration, p.injection.concentration);
+    EXPECT_DOUBLE_EQ(q.fluid.viscosity_Pa_s, p.fluid.viscosity_Pa_s);
+    EXPECT_DOUBLE_EQ(q.proppant.density_kg_m3, p.proppant.density_kg_m3);
+    EXPECT_DOUBLE_EQ(q.proppant.coating.max_adhesion_force_N, 1e-4);
+    EXPECT_TRUE(q.proppant.coating.wall_adhesion);
+    EXPECT_EQ(q.contact.rolling_model, RollingModel::kEpsd2);
+    ASSERT_TRUE(q.sweep && p.sweep);
+    EXPECT_EQ(q.sweep->seeds.size(), 2u);
+  }
+  const Design g = load("quarter-pulse-gap-study.json");
+  for (double gap : *g.sweep->vary.gap_s) EXPECT_LE(gap * 4, 1.0 + 1e-12);
 }
 
 TEST(ShippedDesigns, ConventionalSandDiffersOnlyInTheCoating) {
