@@ -165,7 +165,7 @@ std::optional<ChartSpec> history(const io::EvaluationRows& r) {
     c.data.push_back({"confirm.dat", confirm.str()});
     plots.push_back(
         "'confirm.dat' using 1:2 with points pt 5 ps 0.9 lc rgb '#2ca02c' "
-        "title 'confirmation (higher fidelity)'");
+        "title 'confirmation (replica seeds)'");
   }
   if (any_failed) {
     c.data.push_back({"failed.dat", failed.str()});
@@ -229,10 +229,14 @@ std::optional<ChartSpec> variables(const io::EvaluationRows& r, const nlohmann::
   const std::size_t rows_n = (shown.size() + cols - 1) / cols;
   c.width_px = 1000;
   c.height_px = static_cast<int>(330 * rows_n);
+  // Margins in pixels, not canvas fractions: with one row a tenth of the canvas left no room
+  // for the x label under the tick labels (seen in the well-X report).
+  const double h = c.height_px;
   std::ostringstream g;
   g << "set border lw 1 lc rgb '#555555'\nset grid lc rgb '#dddddd'\nset key off\n"
-    << "set multiplot layout " << rows_n << ',' << cols
-    << " margins 0.08,0.98,0.1,0.95 spacing 0.09,0.14\n";
+    << "set multiplot layout " << rows_n << ',' << cols << " margins 0.08,0.98,"
+    << gnuplot_number(60.0 / h) << ',' << gnuplot_number(1.0 - 15.0 / h) << " spacing 0.09,"
+    << gnuplot_number(75.0 / h) << "\n";
   for (std::size_t k = 0; k < shown.size(); ++k) {
     const std::size_t v = shown[k];
     std::ostringstream all, near, best;

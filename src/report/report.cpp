@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 
 #include "fracopt/io/atomic_file.hpp"
@@ -61,10 +62,17 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
       hist.blocks.push_back(sections::fidelity_use_table(rows));
       if (auto t = sections::screen_vs_confirm_table(rows)) {
         hist.blocks.push_back(*t);
+        const bool one_level = std::adjacent_find(rows.fidelity.begin(), rows.fidelity.end(),
+                                                  std::not_equal_to<>()) == rows.fidelity.end();
         hist.blocks.push_back(Paragraph{
-            "The difference is what the cheaper preset costs in accuracy at the points this run "
-            "confirmed; the knob-by-knob calibration against the reference preset is in the "
-            "project's reports/."});
+            one_level
+                ? "The ladder has one level: the confirmation re-runs the point at the same "
+                  "fidelity with other seeds, so the difference is seed-to-seed scatter, not a "
+                  "preset's error; the speed-vs-accuracy of the presets is in the project's "
+                  "reports/fidelity/."
+                : "The difference is what the cheaper preset costs in accuracy at the points "
+                  "this run confirmed; the knob-by-knob calibration against the reference preset "
+                  "is in the project's reports/fidelity/."});
       }
     } else {
       hist.blocks.push_back(Paragraph{"The file holds no /evaluations table.", true});

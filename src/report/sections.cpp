@@ -449,7 +449,15 @@ Section simulation(const ReportInput& in) {
   const auto mm = [](const std::optional<double>& v) {
     return v ? fixed(*v * 1e3, 1) + " mm" : "none";
   };
-  kv.items.push_back({"bank from / to", mm(sm.bank.left_m) + " / " + mm(sm.bank.right_m)});
+  std::string extent = mm(sm.bank.left_m) + " / " + mm(sm.bank.right_m);
+  if (sm.bank.left_m && sm.bank.right_m && in.design.slot.length_m > 0) {
+    // A bank of a column or two makes C the porosity of a few grains: say how much of the slot
+    // it covers so nobody reads a marginal deposit as a sandbank (seen in the well-X report).
+    const double share = (*sm.bank.right_m - *sm.bank.left_m) / in.design.slot.length_m;
+    extent += " (" + fixed(100 * share, 0) + " % of the slot length" +
+              (share < 0.2 ? ": a marginal deposit, C describes a few grains" : "") + ")";
+  }
+  kv.items.push_back({"bank from / to", extent});
   kv.items.push_back({"equilibrium bank height", mm(sm.bank.equilibrium_height_m)});
   kv.items.push_back({"bank envelope V_t / particle volume V_p",
                       sig(sm.bank.volume_m3 * 1e6, 4) + " cm³ / " +
