@@ -44,9 +44,11 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-// well-x-stage.json with hostile free text in name, description, well and formation.
+// Well X on the paper's slot (the bank fixtures below are 300 mm long) with hostile free text in
+// name, description, well and formation.
 json hostile_well_x() {
-  json d = json::parse(slurp(fs::path(FRACOPT_SOURCE_DIR) / "designs/well-x-stage.json"));
+  json d =
+      json::parse(slurp(fs::path(FRACOPT_SOURCE_DIR) / "tests/field/data/well-x-paper-scale.json"));
   d["name"] = kHostile;
   d["description"] = std::string("desc ") + kHostile + " & more";
   d["stage"]["well"] = kHostile;
@@ -240,6 +242,9 @@ TEST_F(Report, SimulateFileGivesBothFilesWithItsNumbersAndEscapedStrings) {
     EXPECT_NE(text->find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
     EXPECT_NE(text->find("400 / 240 / 20 / 140"), std::string::npos);  // particle counts
     EXPECT_NE(text->find("What the model does not capture"), std::string::npos);
+    EXPECT_NE(text->find("A 300 × 60 × 2 mm slot"), std::string::npos);  // the design's slot
+    EXPECT_NE(text->find("0.0 mm / 300.0 mm (100 % of the slot length)"), std::string::npos);
+    EXPECT_EQ(text->find("marginal deposit"), std::string::npos);
   }
   // A simulate file with a stage still gets the field mapping of its own point (0.27 m/s):
   // 0.27 x 0.3096 x 60 = 5.01552 m3/min.
