@@ -57,46 +57,42 @@ TEST(ShippedDesigns, StudiesSweepThePapersValues) {
   EXPECT_EQ(g.injection.schedule.mode, ScheduleMode::kPulsed);
 }
 
-// The calibration scene is the base case scaled by 1/4 in length, height, time and softening
-// clock, everything else the base case's.
+// `q` is `p` at a quarter of the length, height and time with the softening clock four times
+// faster; velocity, concentration, fluid and grains are `p`'s.
+void expect_quarter_scale(const Design& p, const Design& q) {
+  EXPECT_DOUBLE_EQ(q.slot.length_m, p.slot.length_m / 4);
+  EXPECT_DOUBLE_EQ(q.slot.height_m, p.slot.height_m / 4);
+  EXPECT_DOUBLE_EQ(q.slot.width_m, p.slot.width_m);
+  EXPECT_DOUBLE_EQ(q.injection.inlet.y_max_m, q.slot.height_m);
+  EXPECT_DOUBLE_EQ(q.injection.schedule.duration_s, p.injection.schedule.duration_s / 4);
+  EXPECT_DOUBLE_EQ(q.injection.schedule.pulse_s, p.injection.schedule.pulse_s / 4);
+  EXPECT_DOUBLE_EQ(q.injection.schedule.gap_s, p.injection.schedule.gap_s / 4);
+  EXPECT_DOUBLE_EQ(q.proppant.coating.softening.time_scale,
+                   p.proppant.coating.softening.time_scale * 4);
+  EXPECT_DOUBLE_EQ(q.injection.velocity_m_s, p.injection.velocity_m_s);
+  EXPECT_DOUBLE_EQ(q.injection.concentration, p.injection.concentration);
+  EXPECT_DOUBLE_EQ(q.fluid.viscosity_Pa_s, p.fluid.viscosity_Pa_s);
+  EXPECT_DOUBLE_EQ(q.proppant.diameter_m, p.proppant.diameter_m);
+  EXPECT_DOUBLE_EQ(q.proppant.density_kg_m3, p.proppant.density_kg_m3);
+}
+
+// The calibration scene is the base case at quarter scale, coating included.
 TEST(ShippedDesigns, CalibrationSceneIsTheBaseCaseAtQuarterScale) {
   const Design b = load("paper-base-case.json");
   const Design q = load("calibration-quarter.json");
-  EXPECT_DOUBLE_EQ(q.slot.length_m, b.slot.length_m / 4);
-  EXPECT_DOUBLE_EQ(q.slot.height_m, b.slot.height_m / 4);
-  EXPECT_DOUBLE_EQ(q.slot.width_m, b.slot.width_m);
-  EXPECT_DOUBLE_EQ(q.injection.inlet.y_max_m, q.slot.height_m);
-  EXPECT_DOUBLE_EQ(q.injection.schedule.duration_s, b.injection.schedule.duration_s / 4);
-  EXPECT_DOUBLE_EQ(q.injection.schedule.pulse_s, b.injection.schedule.pulse_s / 4);
-  EXPECT_DOUBLE_EQ(q.injection.schedule.gap_s, b.injection.schedule.gap_s / 4);
-  EXPECT_DOUBLE_EQ(q.proppant.coating.softening.time_scale,
-                   b.proppant.coating.softening.time_scale * 4);
-  EXPECT_DOUBLE_EQ(q.injection.velocity_m_s, b.injection.velocity_m_s);
-  EXPECT_DOUBLE_EQ(q.injection.concentration, b.injection.concentration);
-  EXPECT_DOUBLE_EQ(q.fluid.viscosity_Pa_s, b.fluid.viscosity_Pa_s);
-  EXPECT_DOUBLE_EQ(q.proppant.diameter_m, b.proppant.diameter_m);
+  expect_quarter_scale(b, q);
   EXPECT_DOUBLE_EQ(q.proppant.coating.max_adhesion_force_N,
                    b.proppant.coating.max_adhesion_force_N);
 }
 
-// The quarter-scale studies are the paper's studies scaled like the calibration scene, with the
-// calibrated coating (docs/calibration.md): only length, height, times, softening clock, coating
-// and rolling model differ, and the swept gaps are the paper-scale ones / 4.
+// The quarter-scale studies are the paper's studies at quarter scale with the coating calibrated
+// there (docs/calibration.md); the swept gaps are the paper-scale ones / 4.
 TEST(ShippedDesigns, QuarterStudiesAreThePapersStudiesAtQuarterScale) {
   for (const char* study : {"velocity", "viscosity", "pulse-gap"}) {
     SCOPED_TRACE(study);
     const Design p = load((std::string("paper-") + study + "-study.json").c_str());
     const Design q = load((std::string("quarter-") + study + "-study.json").c_str());
-    EXPECT_DOUBLE_EQ(q.slot.length_m, p.slot.length_m / 4);
-    EXPECT_DOUBLE_EQ(q.slot.height_m, p.slot.height_m / 4);
-    EXPECT_DOUBLE_EQ(q.injection.schedule.duration_s, p.injection.schedule.duration_s / 4);
-    EXPECT_DOUBLE_EQ(q.injection.schedule.gap_s, p.injection.schedule.gap_s / 4);
-    EXPECT_DOUBLE_EQ(q.proppant.coating.softening.time_scale,
-                     p.proppant.coating.softening.time_scale * 4);
-    EXPECT_DOUBLE_EQ(q.injection.velocity_m_s, p.injection.velocity_m_s);
-    EXPECT_DOUBLE_EQ(q.injection.concentration, p.injection.concentration);
-    EXPECT_DOUBLE_EQ(q.fluid.viscosity_Pa_s, p.fluid.viscosity_Pa_s);
-    EXPECT_DOUBLE_EQ(q.proppant.density_kg_m3, p.proppant.density_kg_m3);
+    expect_quarter_scale(p, q);
     EXPECT_DOUBLE_EQ(q.proppant.coating.max_adhesion_force_N, 1e-4);
     EXPECT_TRUE(q.proppant.coating.wall_adhesion);
     EXPECT_EQ(q.contact.rolling_model, RollingModel::kEpsd2);
@@ -127,15 +123,15 @@ TEST(ShippedDesigns, WellXStageIsSection33) {
   // fluid on a 75 x 15 mm slot, so the paper's 0.1-1.0 s gap range is a quarter of it and the
   // field times (2000x here, 500x on the 300 mm slot) are the same. Pump rate and pulse gap are
   // searched; viscosity and concentration stay the stage's.
+  expect_quarter_scale(
+      load_design_file(fs::path(FRACOPT_SOURCE_DIR) / "tests/field/data/well-x-paper-scale.json"),
+      d);
   EXPECT_DOUBLE_EQ(d.slot.length_m, 0.075);
-  EXPECT_DOUBLE_EQ(d.slot.height_m, 0.015);
-  EXPECT_DOUBLE_EQ(d.slot.width_m, 0.002);
   const auto& vars = d.optimization->variables;
   ASSERT_TRUE(vars[DesignVariable::kVelocity] && vars[DesignVariable::kGap]);
   EXPECT_FALSE(vars[DesignVariable::kViscosity] || vars[DesignVariable::kConcentration]);
   EXPECT_DOUBLE_EQ((*vars[DesignVariable::kGap])[0] * 4, 0.1);
   EXPECT_DOUBLE_EQ((*vars[DesignVariable::kGap])[1] * 4, 1.0);
-  EXPECT_DOUBLE_EQ(d.injection.schedule.duration_s * 4, 5.0);
   EXPECT_TRUE(d.proppant.coating.wall_adhesion);
   EXPECT_EQ(d.contact.rolling_model, RollingModel::kEpsd2);
 }
