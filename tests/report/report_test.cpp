@@ -68,7 +68,7 @@ class Report : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // A simulate file: summary C = 0.4321, 5 series rows, one snapshot of 200 particles.
-  fs::path write_simulate(const json& design) {
+  fs::path write_simulate(const json& design, double bank_left_m = 0.0, double bank_right_m = 0.3) {
     const fs::path path = dir_ / "run.h5";
     const fracopt::io::GridInfo grid{{100, 30, 1}, {0, 0, -1e-3}, {3e-3, 2e-3, 2e-3}};
     fracopt::io::ResultsWriter w(path, design.dump(), "fracopt.design/1", grid);
@@ -89,8 +89,8 @@ class Report : public ::testing::Test {
     fracopt::io::Summary s;
     s.design = "x";
     s.pore_volume_ratio = 0.4321;
-    s.bank.left_m = 0.0;
-    s.bank.right_m = 0.3;
+    s.bank.left_m = bank_left_m;
+    s.bank.right_m = bank_right_m;
     s.bank.equilibrium_height_m = 0.008;
     s.bank.volume_m3 = 1e-6;
     s.bank.particle_volume_m3 = 3e-7;
@@ -227,6 +227,17 @@ TEST(ReportText, EscapingAndBase64) {
   EXPECT_EQ(base64("Ma"), "TWE=");
   EXPECT_EQ(base64("M"), "TQ==");
   EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
+}
+
+// A bank of one 3 mm column in the 75 mm quarter-scale slot is flagged, not passed off as a
+// sandbank (the well-X optimum's bank was such a column).
+TEST_F(Report, AOneColumnBankIsCalledMarginal) {
+  const json d = json::parse(slurp(fs::path(FRACOPT_SOURCE_DIR) / "designs/well-x-stage.json"));
+  const auto out = write_report(write_simulate(d, 0.027, 0.030), dir_ / "rep");
+  const std::string md = slurp(out.markdown);
+  EXPECT_NE(md.find("27.0 mm / 30.0 mm (4 % of the slot length: a marginal deposit"),
+            std::string::npos);
+  EXPECT_NE(md.find("A 75 × 15 × 2 mm slot"), std::string::npos);
 }
 
 TEST_F(Report, SimulateFileGivesBothFilesWithItsNumbersAndEscapedStrings) {
