@@ -29,7 +29,7 @@ struct Measured {
   std::string failure;
   double c = 0.0, placed = 0.0, exited_fraction = 0.0, wall_s = 0.0, dem_dt_s = 0.0;
   std::size_t clusters = 0, largest = 0;
-  std::uint64_t injected = 0, settled = 0;
+  std::uint64_t injected = 0, settled = 0, seed = 0;
 };
 
 std::string csv_line(const Measured& m, const Measured* ref) {
@@ -44,27 +44,28 @@ std::string csv_line(const Measured& m, const Measured* ref) {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "%s,%s,%s,%g,%.4g,%g,%g,%.4g,%s,%.6f,%.6f,%.6f,%llu,%llu,%zu,%zu,%.6g,%.6g,%.6g,"
-                "%.2f,%.3g",
+                "%.2f,%.3g,%llu",
                 m.variant.name.c_str(), m.ok ? "ok" : "failed",
                 std::string(design::to_string(f.preset)).c_str(), f.stiffness_scale, m.dem_dt_s,
                 f.rayleigh_fraction, f.steps_per_contact, f.cfd_dt_s,
                 std::string(design::to_string(f.fluid_model)).c_str(), m.c, m.placed,
                 m.exited_fraction, static_cast<unsigned long long>(m.injected),
                 static_cast<unsigned long long>(m.settled), m.clusters, m.largest, dc, dp, de,
-                m.wall_s, speedup);
+                m.wall_s, speedup, static_cast<unsigned long long>(m.seed));
   return buf;
 }
 
 constexpr const char* kHeader =
     "variant,status,preset,stiffness_scale,dem_dt_s,rayleigh_fraction,steps_per_contact,cfd_dt_s,"
     "fluid_model,pore_volume_ratio,placed_fraction,exited_fraction,injected,settled,clusters,"
-    "largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference";
+    "largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference,seed";
 
 }  // namespace
 
 int bench_fidelity(const std::string& design_path, const std::string& out_dir, int threads,
-                   const std::vector<std::string>& only) {
+                   const std::vector<std::string>& only, std::optional<std::uint64_t> seed) {
   const design::Design d = design::load_design_file(design_path);
+  const std::uint64_t run_seed = seed.value_or(d.numerics.seed);
   std::vector<sim::FidelityVariant> variants = sim::fidelity_variants(d);
   if (!only.empty()) {
     std::vector<sim::FidelityVariant> kept;
@@ -85,11 +86,12 @@ int bench_fidelity(const std::string& design_path, const std::string& out_dir, i
   std::printf("%-30s %8s %9s %9s %9s %8s %9s\n", "variant", "C", "|dC|", "|dexit|", "|dplace|",
               "wall_s", "speed-up");
   for (const auto& v : variants) {
-    const sim::Scene scene = sim::make_scene(d, v.fidelity, d.numerics.seed, threads);
+    const sim::Scene scene = sim::make_scene(d, v.fidelity, run_seed, threads);
     const auto t0 = std::chrono::steady_clock::now();
     const sim::RunResult r = sim::run_simulation(scene, nullptr);
     Measured m;
     m.variant = v;
+    m.seed = run_seed;
     m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     m.ok = r.ok;
     m.failure = r.failure;

@@ -76,13 +76,17 @@ void expect_quarter_scale(const Design& p, const Design& q) {
   EXPECT_DOUBLE_EQ(q.proppant.density_kg_m3, p.proppant.density_kg_m3);
 }
 
-// The calibration scene is the base case at quarter scale, coating included.
+// The calibration scene is the base case at quarter scale with the calibrated coating.
 TEST(ShippedDesigns, CalibrationSceneIsTheBaseCaseAtQuarterScale) {
   const Design b = load("paper-base-case.json");
   const Design q = load("calibration-quarter.json");
   expect_quarter_scale(b, q);
-  EXPECT_DOUBLE_EQ(q.proppant.coating.max_adhesion_force_N,
-                   b.proppant.coating.max_adhesion_force_N);
+  // The coating calibrated at the quarter scale (docs/calibration.md), and a settle speed at
+  // which both seeds form the bank (C is otherwise 0 or 0.85 by seed: reports/fidelity).
+  EXPECT_DOUBLE_EQ(q.proppant.coating.max_adhesion_force_N, 1e-4);
+  EXPECT_TRUE(q.proppant.coating.wall_adhesion);
+  EXPECT_EQ(q.contact.rolling_model, RollingModel::kEpsd2);
+  EXPECT_DOUBLE_EQ(q.bank.settle_speed_m_s, 5e-3);
 }
 
 // The quarter-scale studies are the paper's studies at quarter scale with the coating calibrated

@@ -57,7 +57,7 @@ TEST(FidelityStudy, BenchWritesOneCsvRowPerVariantMeasuredAgainstReference) {
   fs::remove_all(dir);
   const std::string cmd = std::string(FRACOPT_EXE) + " bench fidelity --design " +
                           FRACOPT_SOURCE_DIR + "/tests/sim/data/tiny-coupled.json --out " +
-                          dir.string() + " --threads 1 --only screening 2>&1";
+                          dir.string() + " --threads 1 --only screening --seed 3 2>&1";
   std::string out;
   ASSERT_EQ(fracopt::testing::run_command(cmd, &out), 0) << out;
   std::ifstream csv(dir / "fidelity.csv");
@@ -69,9 +69,10 @@ TEST(FidelityStudy, BenchWritesOneCsvRowPerVariantMeasuredAgainstReference) {
   EXPECT_NE(header.find("abs_dC"), std::string::npos);
   EXPECT_EQ(ref.rfind("reference,ok,reference,", 0), 0u) << ref;
   EXPECT_EQ(scr.rfind("screening,ok,screening,0.25,", 0), 0u) << scr;
-  // The reference's own errors are 0 and its speed-up 1.
+  // The reference's own errors are 0, its speed-up 1, and --seed replaced the design's.
   EXPECT_NE(ref.find(",0,0,0,"), std::string::npos) << ref;
-  EXPECT_EQ(ref.substr(ref.size() - 2), ",1") << ref;
+  EXPECT_EQ(ref.substr(ref.size() - 4), ",1,3") << ref;
+  EXPECT_EQ(scr.substr(scr.size() - 2), ",3") << scr;
   EXPECT_TRUE(fs::exists(dir / "fidelity.png"));
   fs::remove_all(dir);
 }
