@@ -152,9 +152,10 @@ bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {
       const double Fx = fx[i] + mi * gx + ex[i];
       const double Fy = fy[i] + mi * gy + ey[i];
       const double Fz = fz[i] + mi * gz + ez[i];
-      const double v1x = ph::implicit_drag_velocity(vx[i], ux[i], Fx, k[i], mi, dt);
-      const double v1y = ph::implicit_drag_velocity(vy[i], uy[i], Fy, k[i], mi, dt);
-      const double v1z = ph::implicit_drag_velocity(vz[i], uz[i], Fz, k[i], mi, dt);
+      const ph::DragRelaxation r = ph::drag_relaxation(k[i], mi, dt);
+      const double v1x = ph::implicit_drag_velocity(vx[i], ux[i], Fx, k[i], mi, dt, r);
+      const double v1y = ph::implicit_drag_velocity(vy[i], uy[i], Fy, k[i], mi, dt, r);
+      const double v1z = ph::implicit_drag_velocity(vz[i], uz[i], Fz, k[i], mi, dt, r);
       jx[i] += mi * (v1x - vx[i]) - Fx * dt;
       jy[i] += mi * (v1y - vy[i]) - Fy * dt;
       jz[i] += mi * (v1z - vz[i]) - Fz * dt;
@@ -212,13 +213,30 @@ void System::check_coupling_arrays_zero() const {
         "dem::System: coupling arrays are set but set_coupling(true) was not called");
 }
 
+void System::watch_outlets() {
+  outlet_watch_.clear();
+  const double half_skin = 0.5 * skin_;
+  const std::size_t n = pa_.size();
+  const double* ref[3] = {pa_.x_ref.data(), pa_.y_ref.data(), pa_.z_ref.data()};
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int f = 0; f < 6; ++f) {
+      if (!p_.open[f]) continue;
+      const int d = f / 2;
+      const double c = ref[d][i];
+      if ((f % 2 == 0) ? c <= half_skin : c >= p_.box[d] - half_skin) {
+        outlet_watch_.push_back(static_cast<std::uint32_t>(i));
+        break;
+      }
+    }
+  }
+}
+
 void System::remove_outside() {
   bool any_open = false;
   for (bool o : p_.open) any_open |= o;
   if (!any_open) return;
   std::vector<std::uint32_t> gone;
-  const std::size_t n = pa_.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto check = [&](std::size_t i) {
     const double c[3] = {pa_.x[i], pa_.y[i], pa_.z[i]};
     for (int f = 0; f < 6; ++f) {
       if (!p_.open[f]) continue;
@@ -227,9 +245,18 @@ void System::remove_outside() {
       if (out) {
         gone.push_back(static_cast<std::uint32_t>(i));
         ++flow_.exited[f];
-        break;
+        return;
       }
     }
+  };
+  // Until a particle has moved half the skin from where the last build saw it (which sets
+  // need_rebuild_), it can only have crossed an open face if the build saw it within half the
+  // skin of that face: the watch list. Any other step scans everyone, so the particles removed
+  // are exactly those of a full scan, in the same order.
+  if (stale_ || need_rebuild_) {
+    for (std::size_t i = 0, n = pa_.size(); i < n; ++i) check(i);
+  } else {
+    for (std::uint32_t i : outlet_watch_) check(i);
   }
   remove_particles(std::move(gone));
 }

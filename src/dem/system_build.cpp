@@ -304,6 +304,7 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     block_reach_[t] = reach;
     for (auto& col : foreign_[t]) col.resize(n);
   }
+  watch_outlets();
   stale_ = false;
   need_rebuild_ = false;
   ++list_builds_;

@@ -1,6 +1,7 @@
 // The particle store, contact history across re-sorting and removal, determinism, walls,
 // injection, outlet, drag coupling and energy.
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -257,6 +258,42 @@ TEST(Outlet, OpenFaceRemovesAndCountsParticles) {
   s.run(4000);
   EXPECT_EQ(s.flow().exited[static_cast<int>(fd::Face::kXMax)], 5u);
   EXPECT_EQ(s.particles().size(), 1u);
+}
+
+// remove_outside checks only the particles the last build saw near an open face (the watch list)
+// until someone has moved half the skin; a particle must still leave on the very step it crosses,
+// wherever it started and whichever particle triggered the builds in between.
+TEST(Outlet, ParticleLeavesOnTheStepItCrossesWhereverTheLastBuildSawIt) {
+  fd::Params p = small_slot(1);
+  p.adhesion.enabled = false;
+  p.open[static_cast<int>(fd::Face::kXMax)] = true;
+  p.gravity = {0, 0, 0};
+  fd::System s(p);
+  const double dt = s.dt();
+  // Starts from 0.1 to 8 mm short of the face (the skin is 0.05 mm), speeds 0.01–0.4 m/s, one
+  // row each so that they never touch.
+  const double gap_mm[] = {0.1, 0.7, 1.9, 3.3, 5.2, 8.0};
+  const double speed[] = {0.013, 0.4, 0.09, 0.27, 0.031, 0.37};
+  std::vector<std::uint64_t> expected_step;
+  for (int i = 0; i < 6; ++i) {
+    s.add_particle(at(0.01 - gap_mm[i] * 1e-3, 0.0008 + 0.0015 * i, 0.001, speed[i], 0, 0));
+    expected_step.push_back(
+        static_cast<std::uint64_t>(std::floor(gap_mm[i] * 1e-3 / (speed[i] * dt))) + 1);
+  }
+  std::vector<std::uint64_t> left_at(6, 0);
+  for (std::uint64_t step = 1; step <= 800000 && s.particles().size() > 0; ++step) {
+    s.step();
+    std::vector<bool> present(6, false);
+    for (std::size_t k = 0; k < s.particles().size(); ++k) present[s.particles().id[k]] = true;
+    for (int i = 0; i < 6; ++i)
+      if (!present[i] && left_at[i] == 0) left_at[i] = step;
+  }
+  for (int i = 0; i < 6; ++i) {
+    SCOPED_TRACE(i);
+    // ±1: x accumulates v·dt per step, so a crossing within round-off of a step may go either way.
+    EXPECT_NEAR(static_cast<double>(left_at[i]), static_cast<double>(expected_step[i]), 1.0);
+  }
+  EXPECT_EQ(s.flow().exited[static_cast<int>(fd::Face::kXMax)], 6u);
 }
 
 // The velocity update is the exact exponential drag solution; the accumulated impulse

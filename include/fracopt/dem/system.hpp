@@ -162,6 +162,8 @@ class System {
   /// Symplectic Euler for particles [i0, i1); true if one moved more than skin/2 since the build.
   bool integrate_block(std::uint32_t i0, std::uint32_t i1);
   void remove_outside();
+  /// After a build: the particles within half the skin of an open face (remove_outside's list).
+  void watch_outlets();
   void inject();
   void refresh_softening();
   void check_coupling_arrays_zero() const;
@@ -176,6 +178,7 @@ class System {
   bool coupling_ = false;
   bool stale_ = true;
   bool need_rebuild_ = true;
+  std::vector<std::uint32_t> outlet_watch_;
   double skin_ = 0;
   double cell_ = 0;
   std::array<int, 3> ncell_{1, 1, 1};

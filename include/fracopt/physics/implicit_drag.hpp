@@ -22,13 +22,31 @@ namespace fracopt::physics {
 /// @param m    particle mass [kg]
 /// @param dt   time step [s]
 /// @return velocity at the end of the step [m/s]
-inline double implicit_drag_velocity(double v0, double u, double F, double k, double m, double dt) {
+/// @brief The factor 1 − e^{−k dt / m} of implicit_drag_velocity. It is the same for a
+/// particle's three components, so the integrator computes it once per particle (the profile's
+/// largest single cost was three expm1 calls per particle, docs/profile.md).
+struct DragRelaxation {
+  double a = 0.0;      ///< k dt / m
+  double relax = 0.0;  ///< 1 − e^{−a}; unused below a = 1e-12 (the k → 0 limit)
+};
+
+inline DragRelaxation drag_relaxation(double k, double m, double dt) {
   const double a = k * dt / m;
-  if (a < 1e-12) return v0 + F * dt / m;
   // -expm1(-a) = 1 − e^{−a}, accurate for small a.
-  const double relax = -std::expm1(-a);
+  return {a, a < 1e-12 ? 0.0 : -std::expm1(-a)};
+}
+
+/// @brief implicit_drag_velocity with the relaxation factor of drag_relaxation(k, m, dt):
+/// bit-identical to it.
+inline double implicit_drag_velocity(double v0, double u, double F, double k, double m, double dt,
+                                     const DragRelaxation& r) {
+  if (r.a < 1e-12) return v0 + F * dt / m;
   const double v_inf = u + F / k;
-  return v0 + (v_inf - v0) * relax;
+  return v0 + (v_inf - v0) * r.relax;
+}
+
+inline double implicit_drag_velocity(double v0, double u, double F, double k, double m, double dt) {
+  return implicit_drag_velocity(v0, u, F, k, m, dt, drag_relaxation(k, m, dt));
 }
 
 }  // namespace fracopt::physics
