@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "fracopt/design/errors.hpp"
@@ -63,9 +64,9 @@ constexpr const char* kHeader =
 }  // namespace
 
 int bench_fidelity(const std::string& design_path, const std::string& out_dir, int threads,
-                   const std::vector<std::string>& only, std::optional<std::uint64_t> seed) {
+                   const std::vector<std::string>& only, std::vector<std::uint64_t> seeds) {
   const design::Design d = design::load_design_file(design_path);
-  const std::uint64_t run_seed = seed.value_or(d.numerics.seed);
+  if (seeds.empty()) seeds.push_back(d.numerics.seed);
   std::vector<sim::FidelityVariant> variants = sim::fidelity_variants(d);
   if (!only.empty()) {
     std::vector<sim::FidelityVariant> kept;
@@ -83,48 +84,67 @@ int bench_fidelity(const std::string& design_path, const std::string& out_dir, i
   const std::filesystem::path dir(out_dir);
   std::filesystem::create_directories(dir);
   std::vector<Measured> done;
-  std::printf("%-30s %8s %9s %9s %9s %8s %9s\n", "variant", "C", "|dC|", "|dexit|", "|dplace|",
-              "wall_s", "speed-up");
-  for (const auto& v : variants) {
-    const sim::Scene scene = sim::make_scene(d, v.fidelity, run_seed, threads);
-    const auto t0 = std::chrono::steady_clock::now();
-    const sim::RunResult r = sim::run_simulation(scene, nullptr);
-    Measured m;
-    m.variant = v;
-    m.seed = run_seed;
-    m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    m.ok = r.ok;
-    m.failure = r.failure;
-    m.c = r.bank.pore_volume_ratio;
-    m.placed = r.placed_fraction;
-    m.injected = r.injected;
-    m.settled = r.settled;
-    m.exited_fraction = r.injected ? static_cast<double>(r.exited) / r.injected : 0.0;
-    m.clusters = r.clusters.count;
-    m.largest = r.clusters.largest;
-    m.dem_dt_s = r.dem_dt_s;
-    done.push_back(m);
-    const Measured& ref = done.front();
-    const double speed = m.wall_s > 0 ? ref.wall_s / m.wall_s : 0.0;
-    std::printf("%-30s %8.4f %9.4f %9.4f %9.4f %8.1f %8.2fx%s\n", v.name.c_str(), m.c,
-                std::fabs(m.c - ref.c), std::fabs(m.exited_fraction - ref.exited_fraction),
-                std::fabs(m.placed - ref.placed), m.wall_s, speed,
-                m.ok ? "" : ("  FAILED: " + m.failure).c_str());
-    std::fflush(stdout);
-    std::ostringstream csv;
-    csv << kHeader << '\n';
-    for (const auto& x : done) csv << csv_line(x, &ref) << '\n';
-    io::write_text_atomically(dir / "fidelity.csv", csv.str());
+  // Each row is measured against the reference of its own seed (the first run of that seed).
+  const auto reference_of = [&](const Measured& m) -> const Measured& {
+    for (const auto& x : done)
+      if (x.seed == m.seed) return x;
+    return m;
+  };
+  std::printf("%-30s %5s %8s %9s %9s %9s %8s %9s\n", "variant", "seed", "C", "|dC|", "|dexit|",
+              "|dplace|", "wall_s", "speed-up");
+  for (const std::uint64_t seed : seeds) {
+    for (const auto& v : variants) {
+      const sim::Scene scene = sim::make_scene(d, v.fidelity, seed, threads);
+      const auto t0 = std::chrono::steady_clock::now();
+      const sim::RunResult r = sim::run_simulation(scene, nullptr);
+      Measured m;
+      m.variant = v;
+      m.seed = seed;
+      m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      m.ok = r.ok;
+      m.failure = r.failure;
+      m.c = r.bank.pore_volume_ratio;
+      m.placed = r.placed_fraction;
+      m.injected = r.injected;
+      m.settled = r.settled;
+      m.exited_fraction = r.injected ? static_cast<double>(r.exited) / r.injected : 0.0;
+      m.clusters = r.clusters.count;
+      m.largest = r.clusters.largest;
+      m.dem_dt_s = r.dem_dt_s;
+      done.push_back(m);
+      const Measured& ref = reference_of(m);
+      const double speed = m.wall_s > 0 ? ref.wall_s / m.wall_s : 0.0;
+      std::printf("%-30s %5llu %8.4f %9.4f %9.4f %9.4f %8.1f %8.2fx%s\n", v.name.c_str(),
+                  static_cast<unsigned long long>(seed), m.c, std::fabs(m.c - ref.c),
+                  std::fabs(m.exited_fraction - ref.exited_fraction),
+                  std::fabs(m.placed - ref.placed), m.wall_s, speed,
+                  m.ok ? "" : ("  FAILED: " + m.failure).c_str());
+      std::fflush(stdout);
+      std::ostringstream csv;
+      csv << kHeader << '\n';
+      for (const auto& x : done) csv << csv_line(x, &reference_of(x)) << '\n';
+      io::write_text_atomically(dir / "fidelity.csv", csv.str());
+    }
   }
   std::vector<report::FidelityPoint> points;
   for (const auto& m : done) {
     if (!m.ok) continue;
-    const Measured& ref = done.front();
+    const Measured& ref = reference_of(m);
     points.push_back({m.variant.name, m.wall_s, std::fabs(m.c - ref.c),
                       std::fabs(m.exited_fraction - ref.exited_fraction),
-                      std::fabs(m.placed - ref.placed)});
+                      std::fabs(m.placed - ref.placed), seeds.size() > 1 ? m.seed : 0});
   }
-  const report::ChartImage img = report::Gnuplot().draw(report::fidelity_chart(points, d.name));
+  // The noise floor: how far the reference itself moves from seed to seed. A variant's error
+  // below it cannot be told from a change of seed.
+  std::optional<double> scatter;
+  for (const auto& a : done)
+    for (const auto& b : done)
+      if (a.ok && b.ok && a.variant.name == "reference" && b.variant.name == "reference" &&
+          a.seed < b.seed)
+        scatter = std::max(scatter.value_or(0.0), std::fabs(a.c - b.c));
+  if (scatter) std::printf("reference's seed-to-seed |dC| (the noise floor): %.4f\n", *scatter);
+  const report::ChartImage img =
+      report::Gnuplot().draw(report::fidelity_chart(points, d.name, scatter));
   if (img.error) {
     std::cerr << "fracopt bench fidelity: chart not drawn: " << *img.error << '\n';
   } else {

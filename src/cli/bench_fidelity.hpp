@@ -1,6 +1,5 @@
 #pragma once
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,9 +7,11 @@ namespace fracopt::cli {
 
 /// `fracopt bench fidelity`: every variant of sim::fidelity_variants on one design; writes
 /// out_dir/fidelity.csv (after each run) and out_dir/fidelity.png, prints a table. `only`
-/// restricts the variants (reference always runs: it is the baseline); `seed` replaces the
-/// design's, so one scene's seed-to-seed scatter can be set beside the variants' errors.
+/// restricts the variants (reference always runs: it is the baseline). Every variant runs with
+/// each of `seeds` (empty: the design's seed) and is measured against the reference of the same
+/// seed; with two seeds or more the reference's own seed-to-seed |ΔC| is printed and charted as
+/// the noise floor the variants' errors must be read against.
 int bench_fidelity(const std::string& design_path, const std::string& out_dir, int threads,
-                   const std::vector<std::string>& only, std::optional<std::uint64_t> seed);
+                   const std::vector<std::string>& only, std::vector<std::uint64_t> seeds);
 
 }  // namespace fracopt::cli

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -44,7 +45,9 @@ int cmd_bench(int argc, char** argv) {
     ("scenario", "upper | dense", cxxopts::value<std::string>()->default_value("upper"))
     ("particles", "number of particles", cxxopts::value<int>()->default_value("20000"))
     ("threads", "OpenMP threads", cxxopts::value<int>()->default_value("1"))
-    ("seed", "dem: fill seed; fidelity: replaces the design's seed", cxxopts::value<int>()->default_value("1"))
+    ("seed", "dem: fill seed", cxxopts::value<int>()->default_value("1"))
+    ("seeds", "fidelity: seeds to run every variant with, comma-separated (default: the design's)",
+     cxxopts::value<std::vector<int>>())
     ("dt", "time step [s]", cxxopts::value<double>()->default_value("3e-6"))
     ("design", "fidelity: the calibration scene (design file)", cxxopts::value<std::string>())
     ("out", "fidelity: folder for fidelity.csv and fidelity.png",
@@ -70,14 +73,19 @@ int cmd_bench(int argc, char** argv) {
     const std::vector<std::string> only = args.count("only")
                                               ? args["only"].as<std::vector<std::string>>()
                                               : std::vector<std::string>{};
-    std::optional<std::uint64_t> seed;
-    if (args.count("seed")) {
-      const int s = args["seed"].as<int>();
-      if (s < 0) throw InputError("fracopt bench: --seed must be >= 0, got " + std::to_string(s));
-      seed = static_cast<std::uint64_t>(s);
+    std::vector<std::uint64_t> seeds;
+    if (args.count("seeds")) {
+      for (const int s : args["seeds"].as<std::vector<int>>()) {
+        if (s < 0)
+          throw InputError("fracopt bench fidelity: --seeds must be >= 0, got " +
+                           std::to_string(s));
+        if (std::find(seeds.begin(), seeds.end(), static_cast<std::uint64_t>(s)) != seeds.end())
+          throw InputError("fracopt bench fidelity: --seeds lists " + std::to_string(s) + " twice");
+        seeds.push_back(static_cast<std::uint64_t>(s));
+      }
     }
     return bench_fidelity(args["design"].as<std::string>(), args["out"].as<std::string>(), t, only,
-                          seed);
+                          seeds);
   }
   if (engine != "dem")
     throw InputError("fracopt bench: engine must be dem or fidelity, got " + engine);

@@ -20,7 +20,8 @@ std::string safe_label(const std::string& s) {
 
 }  // namespace
 
-ChartSpec fidelity_chart(const std::vector<FidelityPoint>& points, const std::string& scene) {
+ChartSpec fidelity_chart(const std::vector<FidelityPoint>& points, const std::string& scene,
+                         std::optional<double> seed_scatter_dC) {
   std::ostringstream data;
   double worst = 1e-3;
   for (const auto& p : points) {
@@ -29,9 +30,10 @@ ChartSpec fidelity_chart(const std::vector<FidelityPoint>& points, const std::st
     data << gnuplot_number(p.wall_time_s) << ' ' << gnuplot_number(floor(p.abs_dC)) << ' '
          << gnuplot_number(floor(p.abs_dexited)) << ' ' << gnuplot_number(floor(p.abs_dplaced))
          << ' ' << gnuplot_number(floor(std::max({p.abs_dC, p.abs_dexited, p.abs_dplaced})))
-         << " \"" << safe_label(p.name) << "\"\n";
+         << " \"" << safe_label(p.name) << (p.seed ? " s" + std::to_string(p.seed) : "") << "\"\n";
     worst = std::max({worst, p.abs_dC, p.abs_dexited, p.abs_dplaced});
   }
+  if (seed_scatter_dC) worst = std::max(worst, *seed_scatter_dC);
   ChartSpec c;
   c.name = "fidelity";
   c.png = true;
@@ -45,7 +47,15 @@ ChartSpec fidelity_chart(const std::vector<FidelityPoint>& points, const std::st
     << "set ylabel 'error against reference (1e-4 = none)'\n"
     << "set yrange [5e-5:" << gnuplot_number(worst * 8.0) << "]\n"
     << "set arrow from graph 0, first 0.02 to graph 1, first 0.02 nohead dt 2 lc rgb '#d62728'\n"
-    << "plot 'fidelity.dat' using 1:2 with points pt 7 ps 1.4 lc rgb '#1f77b4' title '|ΔC|', "
+    << "set label 'target |ΔC| 0.02' at graph 0.01, first 0.023 tc rgb '#d62728' font ',8'\n";
+  if (seed_scatter_dC && *seed_scatter_dC > 0) {
+    const std::string y = gnuplot_number(std::max(*seed_scatter_dC, 1e-4));
+    g << "set arrow from graph 0, first " << y << " to graph 1, first " << y
+      << " nohead dt 3 lc rgb '#555555'\n"
+      << "set label \"reference's seed-to-seed |ΔC|\" at graph 0.01, first " << y
+      << "*1.15 tc rgb '#555555' font ',8'\n";
+  }
+  g << "plot 'fidelity.dat' using 1:2 with points pt 7 ps 1.4 lc rgb '#1f77b4' title '|ΔC|', "
     << "'' using 1:3 with points pt 5 ps 1.0 lc rgb '#2ca02c' title '|Δ exited fraction|', "
     << "'' using 1:4 with points pt 9 ps 1.0 lc rgb '#ff7f0e' title '|Δ placed fraction|', "
     << "'' using 1:5:6 with labels rotate by 35 left offset 0.6,0.6 font ',8' notitle\n";
