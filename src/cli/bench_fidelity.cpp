@@ -8,9 +8,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/load.hpp"
@@ -60,6 +62,31 @@ constexpr const char* kHeader =
     "variant,status,preset,stiffness_scale,dem_dt_s,rayleigh_fraction,steps_per_contact,cfd_dt_s,"
     "fluid_model,pore_volume_ratio,placed_fraction,exited_fraction,injected,settled,clusters,"
     "largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference,seed";
+
+// The noise floor: how far the reference itself moves from seed to seed. A variant's error
+// below it cannot be told from a change of seed.
+std::optional<double> seed_scatter(const std::vector<std::pair<std::uint64_t, double>>& ref_c) {
+  std::optional<double> scatter;
+  for (const auto& a : ref_c)
+    for (const auto& b : ref_c)
+      if (a.first < b.first)
+        scatter = std::max(scatter.value_or(0.0), std::fabs(a.second - b.second));
+  return scatter;
+}
+
+void draw_chart(const std::vector<report::FidelityPoint>& points,
+                const std::vector<std::pair<std::uint64_t, double>>& reference_c,
+                const std::string& scene, const std::filesystem::path& dir) {
+  const std::optional<double> scatter = seed_scatter(reference_c);
+  if (scatter) std::printf("reference's seed-to-seed |dC| (the noise floor): %.4f\n", *scatter);
+  const report::ChartImage img =
+      report::Gnuplot().draw(report::fidelity_chart(points, scene, scatter));
+  if (img.error) {
+    std::cerr << "fracopt bench fidelity: chart not drawn: " << *img.error << '\n';
+  } else {
+    io::write_text_atomically(dir / "fidelity.png", img.content);
+  }
+}
 
 }  // namespace
 
@@ -127,29 +154,68 @@ int bench_fidelity(const std::string& design_path, const std::string& out_dir, i
     }
   }
   std::vector<report::FidelityPoint> points;
+  std::vector<std::pair<std::uint64_t, double>> reference_c;
   for (const auto& m : done) {
     if (!m.ok) continue;
     const Measured& ref = reference_of(m);
     points.push_back({m.variant.name, m.wall_s, std::fabs(m.c - ref.c),
                       std::fabs(m.exited_fraction - ref.exited_fraction),
                       std::fabs(m.placed - ref.placed), seeds.size() > 1 ? m.seed : 0});
+    if (m.variant.name == "reference") reference_c.emplace_back(m.seed, m.c);
   }
-  // The noise floor: how far the reference itself moves from seed to seed. A variant's error
-  // below it cannot be told from a change of seed.
-  std::optional<double> scatter;
-  for (const auto& a : done)
-    for (const auto& b : done)
-      if (a.ok && b.ok && a.variant.name == "reference" && b.variant.name == "reference" &&
-          a.seed < b.seed)
-        scatter = std::max(scatter.value_or(0.0), std::fabs(a.c - b.c));
-  if (scatter) std::printf("reference's seed-to-seed |dC| (the noise floor): %.4f\n", *scatter);
-  const report::ChartImage img =
-      report::Gnuplot().draw(report::fidelity_chart(points, d.name, scatter));
-  if (img.error) {
-    std::cerr << "fracopt bench fidelity: chart not drawn: " << *img.error << '\n';
-  } else {
-    io::write_text_atomically(dir / "fidelity.png", img.content);
+  draw_chart(points, reference_c, d.name, dir);
+  return 0;
+}
+
+int redraw_fidelity_chart(const std::string& out_dir, const std::string& scene) {
+  const std::filesystem::path dir(out_dir);
+  const std::filesystem::path file = dir / "fidelity.csv";
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot be read (run fracopt bench fidelity first)");
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+    return out;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  const auto column = [&](const std::string& name) -> std::size_t {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end())
+      throw InputError(file.string() + ": line 1: expected a column named " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t c_name = column("variant"), c_status = column("status"),
+                    c_c = column("pore_volume_ratio"), c_dc = column("abs_dC"),
+                    c_dx = column("abs_dexited"), c_dp = column("abs_dplaced"),
+                    c_wall = column("wall_time_s"), c_seed = column("seed");
+  std::vector<report::FidelityPoint> points;
+  std::vector<std::pair<std::uint64_t, double>> reference_c;
+  std::vector<std::uint64_t> seeds;
+  for (int row = 2; std::getline(in, line); ++row) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cell = split(line);
+    if (cell.size() != header.size())
+      throw InputError(file.string() + ": line " + std::to_string(row) + ": expected " +
+                       std::to_string(header.size()) + " columns, found " +
+                       std::to_string(cell.size()));
+    if (cell[c_status] != "ok") continue;
+    try {
+      const std::uint64_t seed = std::stoull(cell[c_seed]);
+      if (std::find(seeds.begin(), seeds.end(), seed) == seeds.end()) seeds.push_back(seed);
+      points.push_back({cell[c_name], std::stod(cell[c_wall]), std::stod(cell[c_dc]),
+                        std::stod(cell[c_dx]), std::stod(cell[c_dp]), seed});
+      if (cell[c_name] == "reference") reference_c.emplace_back(seed, std::stod(cell[c_c]));
+    } catch (const std::logic_error&) {
+      throw InputError(file.string() + ": line " + std::to_string(row) +
+                       ": expected numbers in the seed, C, error and wall-time columns");
+    }
   }
+  if (seeds.size() < 2)
+    for (auto& p : points) p.seed = 0;
+  draw_chart(points, reference_c, scene, dir);
   return 0;
 }
 

@@ -14,4 +14,8 @@ namespace fracopt::cli {
 int bench_fidelity(const std::string& design_path, const std::string& out_dir, int threads,
                    const std::vector<std::string>& only, std::vector<std::uint64_t> seeds);
 
+/// `fracopt bench fidelity --redraw`: the chart again from out_dir/fidelity.csv, e.g. after the
+/// rows of runs made one seed at a time have been put into one file.
+int redraw_fidelity_chart(const std::string& out_dir, const std::string& scene);
+
 }  // namespace fracopt::cli

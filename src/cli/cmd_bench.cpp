@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -7,6 +8,7 @@
 
 #include "fracopt/dem/bench.hpp"
 #include "fracopt/design/errors.hpp"
+#include "fracopt/design/load.hpp"
 
 #include "bench_fidelity.hpp"
 #include "commands.hpp"
@@ -54,6 +56,7 @@ int cmd_bench(int argc, char** argv) {
      cxxopts::value<std::string>()->default_value("reports/fidelity"))
     ("only", "fidelity: run only these variants (and reference), comma-separated",
      cxxopts::value<std::vector<std::string>>())
+    ("redraw", "fidelity: only redraw fidelity.png from the --out folder's fidelity.csv")
     ("h,help", "show this help");
   // clang-format on
   opts.parse_positional({"engine"});
@@ -67,6 +70,16 @@ int cmd_bench(int argc, char** argv) {
     throw InputError("fracopt bench: an engine is required (dem | fidelity)");
   const std::string engine = args["engine"].as<std::string>();
   if (engine == "fidelity") {
+    if (args.count("redraw")) {
+      // Without a design, the folder's name titles the chart.
+      const std::filesystem::path out =
+          std::filesystem::absolute(args["out"].as<std::string>()).lexically_normal();
+      const std::string scene =
+          args.count("design") ? design::load_design_file(args["design"].as<std::string>()).name
+          : out.has_filename() ? out.filename().string()
+                               : out.parent_path().filename().string();
+      return redraw_fidelity_chart(args["out"].as<std::string>(), scene);
+    }
     if (!args.count("design")) throw InputError("fracopt bench fidelity: --design is required");
     const int t = args["threads"].as<int>();
     if (t < 0) throw InputError("fracopt bench: --threads must be >= 0, got " + std::to_string(t));

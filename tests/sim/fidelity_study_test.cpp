@@ -105,6 +105,17 @@ TEST(FidelityStudy, EachSeedHasItsOwnReferenceAndTheirScatterIsTheNoiseFloor) {
   // The second seed's reference is its own baseline: no error, speed-up 1.
   EXPECT_NE(rows[2].find(",0,0,0,"), std::string::npos) << rows[2];
   EXPECT_EQ(rows[2].substr(rows[2].size() - 4), ",1,4") << rows[2];
+  // The chart can be drawn again from the CSV alone (rows of one-seed runs put together).
+  fs::remove(dir / "fidelity.png");
+  std::string redraw;
+  ASSERT_EQ(
+      fracopt::testing::run_command(
+          std::string(FRACOPT_EXE) + " bench fidelity --redraw --out " + dir.string() + " 2>&1",
+          &redraw),
+      0)
+      << redraw;
+  EXPECT_NE(redraw.find("the noise floor"), std::string::npos) << redraw;
+  EXPECT_TRUE(fs::exists(dir / "fidelity.png"));
   fs::remove_all(dir);
 }
 
