@@ -100,6 +100,8 @@ TEST(ShippedDesigns, QuarterStudiesAreThePapersStudiesAtQuarterScale) {
     EXPECT_DOUBLE_EQ(q.proppant.coating.max_adhesion_force_N, 1e-4);
     EXPECT_TRUE(q.proppant.coating.wall_adhesion);
     EXPECT_EQ(q.contact.rolling_model, RollingModel::kEpsd2);
+    // The settle speed of the flowing calibrated scenes (docs/calibration.md).
+    EXPECT_DOUBLE_EQ(q.bank.settle_speed_m_s, 5e-3);
     ASSERT_TRUE(q.sweep && p.sweep);
     EXPECT_EQ(q.sweep->seeds.size(), 2u);
   }
@@ -138,6 +140,7 @@ TEST(ShippedDesigns, WellXStageIsSection33) {
   EXPECT_DOUBLE_EQ((*vars[DesignVariable::kGap])[1] * 4, 1.0);
   EXPECT_TRUE(d.proppant.coating.wall_adhesion);
   EXPECT_EQ(d.contact.rolling_model, RollingModel::kEpsd2);
+  EXPECT_DOUBLE_EQ(d.bank.settle_speed_m_s, 5e-3);
 }
 
 }  // namespace
