@@ -52,8 +52,8 @@ ChartSpec fidelity_chart(const std::vector<FidelityPoint>& points, const std::st
     const std::string y = gnuplot_number(std::max(*seed_scatter_dC, 1e-4));
     g << "set arrow from graph 0, first " << y << " to graph 1, first " << y
       << " nohead dt 3 lc rgb '#555555'\n"
-      << "set label \"reference's seed-to-seed |ΔC|\" at graph 0.01, first " << y
-      << "*1.15 tc rgb '#555555' font ',8'\n";
+      << "set label \"reference's seed-to-seed |ΔC|\" at graph 0.99, first " << y
+      << "/1.3 right tc rgb '#555555' font ',8'\n";
   }
   g << "plot 'fidelity.dat' using 1:2 with points pt 7 ps 1.4 lc rgb '#1f77b4' title '|ΔC|', "
     << "'' using 1:3 with points pt 5 ps 1.0 lc rgb '#2ca02c' title '|Δ exited fraction|', "
