@@ -10,9 +10,14 @@ namespace fracopt::cli {
 /// restricts the variants (reference always runs: it is the baseline). Every variant runs with
 /// each of `seeds` (empty: the design's seed) and is measured against the reference of the same
 /// seed; with two seeds or more the reference's own seed-to-seed |ΔC| is printed and charted as
-/// the noise floor the variants' errors must be read against.
+/// the noise floor the variants' errors must be read against. Each row names its scene (a
+/// fingerprint of the design file). With `append` an existing out_dir/fidelity.csv is kept: a
+/// variant it already holds for this scene, seed and knobs is not run again (a kept reference
+/// is the baseline of the new rows of its seed), new rows are added after it, and the chart
+/// shows them all; a file holding another scene's rows is refused (InputError).
 int bench_fidelity(const std::string& design_path, const std::string& out_dir, int threads,
-                   const std::vector<std::string>& only, std::vector<std::uint64_t> seeds);
+                   const std::vector<std::string>& only, std::vector<std::uint64_t> seeds,
+                   bool append);
 
 /// `fracopt bench fidelity --redraw`: the chart again from out_dir/fidelity.csv, e.g. after the
 /// rows of runs made one seed at a time have been put into one file.

@@ -57,6 +57,8 @@ int cmd_bench(int argc, char** argv) {
     ("only", "fidelity: run only these variants (and reference), comma-separated",
      cxxopts::value<std::vector<std::string>>())
     ("redraw", "fidelity: only redraw fidelity.png from the --out folder's fidelity.csv")
+    ("append", "fidelity: keep the --out folder's fidelity.csv and add to it; what it already "
+     "holds for this design, seed and knobs (the reference included) is not run again")
     ("h,help", "show this help");
   // clang-format on
   opts.parse_positional({"engine"});
@@ -98,7 +100,7 @@ int cmd_bench(int argc, char** argv) {
       }
     }
     return bench_fidelity(args["design"].as<std::string>(), args["out"].as<std::string>(), t, only,
-                          seeds);
+                          seeds, args.count("append") > 0);
   }
   if (engine != "dem")
     throw InputError("fracopt bench: engine must be dem or fidelity, got " + engine);

@@ -2,6 +2,7 @@
 // reference in exactly its knob, and `fracopt bench fidelity` measures them against reference.
 #include "fracopt/sim/fidelity_study.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,50 @@ design::Design tiny() {
   return design::load_design_file(std::string(FRACOPT_SOURCE_DIR) +
                                   "/tests/sim/data/tiny-coupled.json");
 }
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
+  return out;
+}
+
+std::vector<std::string> csv_rows(const fs::path& file) {
+  std::ifstream csv(file);
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> rows;
+  while (std::getline(csv, line)) rows.push_back(line);
+  return rows;
+}
+
+// The last three cells of a row: speed-up, seed, scene.
+std::string tail3(const std::string& row) {
+  const auto c = cells(row);
+  return c.size() < 3 ? "" : c[c.size() - 3] + "," + c[c.size() - 2] + "," + c[c.size() - 1];
+}
+
+std::string bench(const std::string& design, const fs::path& dir, const std::string& extra) {
+  return std::string(FRACOPT_EXE) + " bench fidelity --design " + design + " --out " +
+         dir.string() + " --threads 1 " + extra + " 2>&1";
+}
+
+// The bench's printed line for `variant`, its words single-spaced up to " of " the file.
+std::string printed_row(const std::string& out, const std::string& variant) {
+  std::stringstream ss(out);
+  for (std::string line; std::getline(ss, line);) {
+    std::stringstream words(line);
+    std::string w, joined;
+    if (!(words >> w) || w != variant) continue;
+    joined = w;
+    while (words >> w && w != "of") joined += " " + w;
+    return joined;
+  }
+  return "";
+}
+
+const std::string kTinyDesign =
+    std::string(FRACOPT_SOURCE_DIR) + "/tests/sim/data/tiny-coupled.json";
 
 int differing_knobs(const Fidelity& a, const Fidelity& b) {
   int n = 0;
@@ -70,10 +115,12 @@ TEST(FidelityStudy, BenchWritesOneCsvRowPerVariantMeasuredAgainstReference) {
   EXPECT_NE(header.find("abs_dC"), std::string::npos);
   EXPECT_EQ(ref.rfind("reference,ok,reference,", 0), 0u) << ref;
   EXPECT_EQ(scr.rfind("screening,ok,screening,0.25,", 0), 0u) << scr;
-  // The reference's own errors are 0, its speed-up 1, and --seeds replaced the design's seed.
+  // The reference's own errors are 0, its speed-up 1, and --seeds replaced the design's seed;
+  // every row names the scene it was measured on.
   EXPECT_NE(ref.find(",0,0,0,"), std::string::npos) << ref;
-  EXPECT_EQ(ref.substr(ref.size() - 4), ",1,3") << ref;
-  EXPECT_EQ(scr.substr(scr.size() - 2), ",3") << scr;
+  EXPECT_EQ(tail3(ref).rfind("1,3,fnv1a64:", 0), 0u) << ref;
+  EXPECT_EQ(cells(scr).at(cells(scr).size() - 2), "3") << scr;
+  EXPECT_EQ(cells(scr).back(), cells(ref).back());
   EXPECT_TRUE(fs::exists(dir / "fidelity.png"));
   fs::remove_all(dir);
 }
@@ -97,14 +144,14 @@ TEST(FidelityStudy, EachSeedHasItsOwnReferenceAndTheirScatterIsTheNoiseFloor) {
   while (std::getline(csv, line)) rows.push_back(line);
   ASSERT_EQ(rows.size(), 4u);
   const std::string names[] = {"reference,", "screening,", "reference,", "screening,"};
-  const std::string seeds[] = {",3", ",3", ",4", ",4"};
+  const std::string seeds[] = {"3", "3", "4", "4"};
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(rows[i].rfind(names[i], 0), 0u) << rows[i];
-    EXPECT_EQ(rows[i].substr(rows[i].size() - 2), seeds[i]) << rows[i];
+    EXPECT_EQ(cells(rows[i]).at(cells(rows[i]).size() - 2), seeds[i]) << rows[i];
   }
   // The second seed's reference is its own baseline: no error, speed-up 1.
   EXPECT_NE(rows[2].find(",0,0,0,"), std::string::npos) << rows[2];
-  EXPECT_EQ(rows[2].substr(rows[2].size() - 4), ",1,4") << rows[2];
+  EXPECT_EQ(tail3(rows[2]).rfind("1,4,", 0), 0u) << rows[2];
   // The chart can be drawn again from the CSV alone (rows of one-seed runs put together).
   fs::remove(dir / "fidelity.png");
   std::string redraw;
@@ -116,6 +163,104 @@ TEST(FidelityStudy, EachSeedHasItsOwnReferenceAndTheirScatterIsTheNoiseFloor) {
       << redraw;
   EXPECT_NE(redraw.find("the noise floor"), std::string::npos) << redraw;
   EXPECT_TRUE(fs::exists(dir / "fidelity.png"));
+  fs::remove_all(dir);
+}
+
+// --append picks a study up where it stopped: what the file holds for this scene, seed and knobs
+// is not run again, the kept reference is the baseline of the new rows, and the chart is redrawn
+// from all of them.
+TEST(FidelityStudy, AppendRunsOnlyWhatTheFileLacksAgainstTheKeptReference) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("fracopt-bench-fidelity-append-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // The bookkeeping is under test, not the physics: the tiny scene cut short, its coating weaker
+  // so that reference's step is not the adhesive contact's.
+  const fs::path design = dir / "short.json";
+  {
+    std::ifstream in(kTinyDesign);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    const auto replace = [&](const std::string& from, const std::string& to) {
+      const auto at = s.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      s.replace(at, from.size(), to);
+    };
+    replace("\"duration_s\": 0.1", "\"duration_s\": 0.04");
+    replace("\"max_adhesion_force_N\": 1e-4", "\"max_adhesion_force_N\": 1e-5");
+    std::ofstream(design) << s;
+  }
+  std::string out;
+  ASSERT_EQ(fracopt::testing::run_command(bench(design.string(), dir, "--only screening --seeds 3"),
+                                          &out),
+            0)
+      << out;
+  const std::vector<std::string> before = csv_rows(dir / "fidelity.csv");
+  ASSERT_EQ(before.size(), 2u);
+  fs::remove(dir / "fidelity.png");
+  ASSERT_EQ(fracopt::testing::run_command(
+                bench(design.string(), dir,
+                      "--append --only screening,reference+standard_dem_step --seeds 3"),
+                &out),
+            0)
+      << out;
+  EXPECT_EQ(printed_row(out, "reference"), "reference 3 kept from line 2") << out;
+  EXPECT_EQ(printed_row(out, "screening"), "screening 3 kept from line 3") << out;
+  EXPECT_EQ(printed_row(out, "reference+standard_dem_step").find("kept"), std::string::npos) << out;
+  const std::vector<std::string> after = csv_rows(dir / "fidelity.csv");
+  ASSERT_EQ(after.size(), 3u);
+  EXPECT_EQ(after[0], before[0]);
+  EXPECT_EQ(after[1], before[1]);
+  const auto ref = cells(after[0]), knob = cells(after[2]);
+  ASSERT_EQ(knob.size(), ref.size());
+  EXPECT_EQ(knob[0], "reference+standard_dem_step");
+  // Column 9 is C, 16 |ΔC|: the new row's error is against the kept reference's C.
+  EXPECT_NEAR(std::stod(knob[16]), std::fabs(std::stod(knob[9]) - std::stod(ref[9])), 2e-6);
+  EXPECT_EQ(knob.back(), ref.back());
+  EXPECT_TRUE(fs::exists(dir / "fidelity.png"));
+
+  // Another design's rows are not mixed in: the file names the scene of each row.
+  const fs::path other = dir / "other.json";
+  {
+    std::ifstream in(design);
+    std::ofstream o(other);
+    o << in.rdbuf() << "\n";
+  }
+  ASSERT_EQ(fracopt::testing::run_command(
+                bench(other.string(), dir, "--append --only screening --seeds 3"), &out),
+            2)
+      << out;
+  EXPECT_NE(out.find("fidelity.csv: line 2: --append: the row was measured on another scene"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(csv_rows(dir / "fidelity.csv"), after);
+  fs::remove_all(dir);
+}
+
+// A file written before rows named their scene cannot be matched to a design: refused, kept.
+TEST(FidelityStudy, AppendToAFileWithoutSceneColumnIsBadInput) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("fracopt-bench-fidelity-old-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string old =
+      "variant,status,preset,stiffness_scale,dem_dt_s,rayleigh_fraction,steps_per_contact,"
+      "cfd_dt_s,fluid_model,pore_volume_ratio,placed_fraction,exited_fraction,injected,settled,"
+      "clusters,largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference,"
+      "seed\n"
+      "reference,ok,reference,1,2e-07,0.3,20,0.0001,depth_averaged,0.8,0.04,0.7,10,1,1,1,0,0,0,"
+      "10,1,3\n";
+  { std::ofstream(dir / "fidelity.csv") << old; }
+  std::string out;
+  EXPECT_EQ(fracopt::testing::run_command(bench(kTinyDesign, dir, "--append --seeds 3"), &out), 2)
+      << out;
+  EXPECT_NE(out.find("fidelity.csv: line 1: expected a column named scene"), std::string::npos)
+      << out;
+  std::ifstream in(dir / "fidelity.csv");
+  std::stringstream kept;
+  kept << in.rdbuf();
+  EXPECT_EQ(kept.str(), old);
   fs::remove_all(dir);
 }
 
