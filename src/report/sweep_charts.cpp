@@ -54,13 +54,15 @@ std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::str
     auto [it, fresh] = series_of.emplace(key, data.size());
     if (fresh) {
       data.emplace_back();
-      titles.push_back(title.empty() ? "mean of the seeds" : title);
+      titles.push_back(title.empty() ? "C, mean of the seeds" : title);
     }
     const auto& sd = p.at("std_pore_volume_ratio");
+    const auto& placed = p.value("mean_placed_fraction", nlohmann::json());
     data[it->second] << gnuplot_number(p.at("variables").at(variable).get<double>()) << ' '
                      << gnuplot_number(mean.get<double>()) << ' '
                      << gnuplot_number(sd.is_number() ? sd.get<double>() : 0.0) << ' '
-                     << p.at("n_ok").get<int>() << ' ' << p.at("n").get<int>() << '\n';
+                     << p.at("n_ok").get<int>() << ' ' << p.at("n").get<int>() << ' '
+                     << (placed.is_number() ? gnuplot_number(placed.get<double>()) : "NaN") << '\n';
     any = true;
   }
   if (!any) return std::nullopt;
@@ -70,6 +72,8 @@ std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::str
   std::ostringstream g;
   g << kChartStyle << "set key above nobox\nset xlabel '" << *label
     << "'\nset ylabel 'pore volume ratio C (mean, error bar: ± sample std)'\n"
+    << "set y2label 'placed fraction (mean, dashed)'\nset y2tics\nset ytics nomirror\n"
+    << "set y2range [0:*]\n"
     << "set offsets graph 0.05, graph 0.05, graph 0.1, graph 0.05\nset yrange [0:*]\nplot ";
   for (std::size_t s = 0; s < data.size(); ++s) {
     const std::string file = "series" + std::to_string(s) + ".dat";
@@ -79,7 +83,9 @@ std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::str
     g << (s ? ", " : "") << "'" << file << "' using 1:2:3 with yerrorlines lw 2 pt 7 lc rgb '"
       << rgb << "' title '" << titles[s] << "', '" << file
       << "' using 1:($2+$3):(sprintf('n=%d/%d', $4, $5)) with labels offset 0,0.9 tc rgb '" << rgb
-      << "' notitle";
+      << "' notitle, '" << file
+      << "' using 1:6 axes x1y2 with linespoints lw 1.5 dt 2 pt 6 lc rgb '" << rgb << "' title '"
+      << (data.size() > 1 ? titles[s] + ": " : std::string()) << "placed fraction'";
   }
   g << '\n';
   c.script = g.str();

@@ -131,6 +131,13 @@ TEST_F(SweepCli, RunsWritesTheReportAndResumesWithoutRepeating) {
     EXPECT_DOUBLE_EQ(f.sweep["points"][p]["mean_pore_volume_ratio"].get<double>(), 0.5 * (a + b));
   }
   EXPECT_TRUE(fs::exists(rep / "velocity_m_s.svg")) << text;
+  {
+    // Beside C, the chart carries the placed fraction on its right axis.
+    std::ifstream svg(rep / "velocity_m_s.svg");
+    std::stringstream content;
+    content << svg.rdbuf();
+    EXPECT_NE(content.str().find("placed fraction"), std::string::npos);
+  }
   EXPECT_TRUE(fs::exists(rep / "velocity_m_s.png")) << text;
 
   // A killed sweep: the journal keeps its first two evaluations, the results file is gone.
