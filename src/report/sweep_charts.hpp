@@ -14,8 +14,8 @@ namespace fracopt::report::charts {
 /// Mean pore volume ratio against `variable` (a name of the `/sweep` JSON's axes) with error
 /// bars (± sample std; none where n_ok < 2) and "n=k" above each point; one line per
 /// combination of the other axes' values; the mean placed fraction of each point on the right
-/// axis, dashed (where C is 0 or a plateau, it is what shows the transport trend). nullopt when no point of `variable` has a mean, or
-/// the name is not a design variable the report knows.
+/// axis, dashed (where C is 0 or a plateau, it is what shows the transport trend). nullopt when no
+/// point of `variable` has a mean, or the name is not a design variable the report knows.
 std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::string& variable);
 
 }  // namespace fracopt::report::charts
