@@ -48,7 +48,9 @@ Particles::Particles()
       x_ref(g_stagger++),
       y_ref(g_stagger++),
       z_ref(g_stagger++),
-      wall_touch(g_stagger++) {
+      wall_touch(g_stagger++),
+      drag_relax(g_stagger++),
+      drag_relax_k(g_stagger++) {
   for (auto& f : wall_xi)
     for (auto& c : f) c = Column<double>(g_stagger++);
   for (auto& f : wall_roll)
@@ -58,10 +60,10 @@ Particles::Particles()
 template <class F>
 void Particles::for_each_column(F&& f) {
   f(id);
-  for (auto* c :
-       {&x,      &y,      &z,      &vx, &vy,     &vz,   &wx,    &wy,     &wz,   &fx,  &fy,
-        &fz,     &tx,     &ty,     &tz, &radius, &mass, &age,   &drag_k, &ufx,  &ufy, &ufz,
-        &fext_x, &fext_y, &fext_z, &jx, &jy,     &jz,   &x_ref, &y_ref,  &z_ref})
+  for (auto* c : {&x,      &y,     &z,     &vx,    &vy,         &vz,          &wx,     &wy,   &wz,
+                  &fx,     &fy,    &fz,    &tx,    &ty,         &tz,          &radius, &mass, &age,
+                  &drag_k, &ufx,   &ufy,   &ufz,   &fext_x,     &fext_y,      &fext_z, &jx,   &jy,
+                  &jz,     &x_ref, &y_ref, &z_ref, &drag_relax, &drag_relax_k})
     f(*c);
   f(sleeping);
   f(wall_touch);

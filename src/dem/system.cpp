@@ -43,12 +43,14 @@ System::System(Params params) : p_(params) {
 void System::update_pair_constants() {
   const auto& a = p_.particle;
   const auto& w = p_.wall;
-  e_pp_ = ph::effective_youngs(a.youngs, a.poisson, a.youngs, a.poisson);
-  g_pp_ = ph::effective_shear(a.youngs, a.poisson, a.youngs, a.poisson);
-  e_pw_ = ph::effective_youngs(a.youngs, a.poisson, w.youngs, w.poisson);
-  g_pw_ = ph::effective_shear(a.youngs, a.poisson, w.youngs, w.poisson);
-  beta_pp_ = ph::restitution_beta(p_.pp.restitution);
-  beta_pw_ = ph::restitution_beta(p_.pw.restitution);
+  law_pp_ = ph::contact_law_constants(
+      ph::effective_youngs(a.youngs, a.poisson, a.youngs, a.poisson),
+      ph::effective_shear(a.youngs, a.poisson, a.youngs, a.poisson), p_.pp.restitution,
+      p_.pp.static_friction, p_.pp.rolling_friction, dt_);
+  law_pw_ = ph::contact_law_constants(
+      ph::effective_youngs(a.youngs, a.poisson, w.youngs, w.poisson),
+      ph::effective_shear(a.youngs, a.poisson, w.youngs, w.poisson), p_.pw.restitution,
+      p_.pw.static_friction, p_.pw.rolling_friction, dt_);
 }
 
 std::uint64_t System::add_particle(const ParticleInit& p) {
@@ -67,6 +69,10 @@ void System::remove_particles(std::vector<std::uint32_t> indices) {
   std::sort(indices.begin(), indices.end());
   indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
   rebuild(&indices);
+}
+
+std::size_t System::leaving_count() const {
+  return parked_.size();
 }
 
 void System::refresh_softening() {
@@ -141,34 +147,47 @@ bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {
   double* jz = pa_.jz.data();
   int moved = 0;
   if (coupling_) {
+    // The relaxation factor only changes with drag_k (once per fluid step): one expm1 per
+    // particle and fluid step, and the update below has no library call left to vectorise over.
+    double* relax = pa_.drag_relax.data();
+    double* relax_k = pa_.drag_relax_k.data();
     for (std::uint32_t i = i0; i < i1; ++i) {
-      age[i] += dt;
-      if (sleep[i]) {
-        vx[i] = vy[i] = vz[i] = 0.0;
-        wx[i] = wy[i] = wz[i] = 0.0;
-        continue;
+      if (k[i] != relax_k[i]) {
+        relax_k[i] = k[i];
+        relax[i] = ph::drag_relaxation(k[i], m[i], dt).relax;
       }
-      const double mi = m[i];
+    }
+    // physics::implicit_drag_velocity written out with selects (bit-identical to it): the k → 0
+    // limit below a = 1e-12; sleepers are held at rest and give the fluid no impulse.
+#pragma omp simd reduction(| : moved)
+    for (std::size_t i = i0; i < i1; ++i) {
+      age[i] += dt;
+      const bool awake = sleep[i] == 0;
+      const double mi = m[i], ki = k[i], ri = relax[i];
       const double Fx = fx[i] + mi * gx + ex[i];
       const double Fy = fy[i] + mi * gy + ey[i];
       const double Fz = fz[i] + mi * gz + ez[i];
-      const ph::DragRelaxation r = ph::drag_relaxation(k[i], mi, dt);
-      const double v1x = ph::implicit_drag_velocity(vx[i], ux[i], Fx, k[i], mi, dt, r);
-      const double v1y = ph::implicit_drag_velocity(vy[i], uy[i], Fy, k[i], mi, dt, r);
-      const double v1z = ph::implicit_drag_velocity(vz[i], uz[i], Fz, k[i], mi, dt, r);
-      jx[i] += mi * (v1x - vx[i]) - Fx * dt;
-      jy[i] += mi * (v1y - vy[i]) - Fy * dt;
-      jz[i] += mi * (v1z - vz[i]) - Fz * dt;
+      const bool free = ki * dt / mi < 1e-12;
+      const double v0x = vx[i], v0y = vy[i], v0z = vz[i];
+      const double fx1 = free ? v0x + Fx * dt / mi : v0x + (ux[i] + Fx / ki - v0x) * ri;
+      const double fy1 = free ? v0y + Fy * dt / mi : v0y + (uy[i] + Fy / ki - v0y) * ri;
+      const double fz1 = free ? v0z + Fz * dt / mi : v0z + (uz[i] + Fz / ki - v0z) * ri;
+      const double v1x = awake ? fx1 : 0.0;
+      const double v1y = awake ? fy1 : 0.0;
+      const double v1z = awake ? fz1 : 0.0;
+      jx[i] += awake ? mi * (v1x - v0x) - Fx * dt : 0.0;
+      jy[i] += awake ? mi * (v1y - v0y) - Fy * dt : 0.0;
+      jz[i] += awake ? mi * (v1z - v0z) - Fz * dt : 0.0;
       vx[i] = v1x;
       vy[i] = v1y;
       vz[i] = v1z;
-      x[i] += v1x * dt;
-      y[i] += v1y * dt;
-      z[i] += v1z * dt;
+      x[i] += awake ? v1x * dt : 0.0;
+      y[i] += awake ? v1y * dt : 0.0;
+      z[i] += awake ? v1z * dt : 0.0;
       const double inv_i = dt / (0.4 * mi * rad[i] * rad[i]);
-      wx[i] += tx[i] * inv_i;
-      wy[i] += ty[i] * inv_i;
-      wz[i] += tz[i] * inv_i;
+      wx[i] = awake ? wx[i] + tx[i] * inv_i : 0.0;
+      wy[i] = awake ? wy[i] + ty[i] * inv_i : 0.0;
+      wz[i] = awake ? wz[i] + tz[i] * inv_i : 0.0;
       const double dx = x[i] - xr[i], dy = y[i] - yr[i], dz = z[i] - zr[i];
       moved |= (dx * dx + dy * dy + dz * dz > half_skin2) ? 1 : 0;
     }
@@ -235,30 +254,54 @@ void System::remove_outside() {
   bool any_open = false;
   for (bool o : p_.open) any_open |= o;
   if (!any_open) return;
-  std::vector<std::uint32_t> gone;
+  parked_flag_.resize(pa_.size(), 0);
   const auto check = [&](std::size_t i) {
+    if (parked_flag_[i]) return;
     const double c[3] = {pa_.x[i], pa_.y[i], pa_.z[i]};
     for (int f = 0; f < 6; ++f) {
       if (!p_.open[f]) continue;
       const int d = f / 2;
       const bool out = (f % 2 == 0) ? c[d] < 0.0 : c[d] > p_.box[d];
       if (out) {
-        gone.push_back(static_cast<std::uint32_t>(i));
         ++flow_.exited[f];
+        park(static_cast<std::uint32_t>(i), f);
         return;
       }
     }
   };
   // Until a particle has moved half the skin from where the last build saw it (which sets
   // need_rebuild_), it can only have crossed an open face if the build saw it within half the
-  // skin of that face: the watch list. Any other step scans everyone, so the particles removed
-  // are exactly those of a full scan, in the same order.
+  // skin of that face: the watch list. Any other step scans everyone, so the particles that
+  // leave are exactly those of a full scan, in the same order.
   if (stale_ || need_rebuild_) {
     for (std::size_t i = 0, n = pa_.size(); i < n; ++i) check(i);
   } else {
     for (std::uint32_t i : outlet_watch_) check(i);
   }
-  remove_particles(std::move(gone));
+}
+
+void System::park(std::uint32_t i, int face) {
+  // Out of every contact: one metre beyond the face it left by, its own slot along that axis so
+  // that two parked grains never touch each other, the box's middle along the other two axes so
+  // that it touches no wall. Held at rest (sleeping) and at its build reference (no skin
+  // trigger), it costs nothing until the next build drops it.
+  parked_.push_back(i);
+  parked_flag_[i] = 1;
+  const int d = face / 2;
+  double pos[3] = {0.5 * p_.box[0], 0.5 * p_.box[1], 0.5 * p_.box[2]};
+  const double beyond = 1.0 + 4.0 * p_.max_radius * static_cast<double>(parked_.size());
+  pos[d] = face % 2 == 0 ? -beyond : p_.box[d] + beyond;
+  pa_.x[i] = pa_.x_ref[i] = pos[0];
+  pa_.y[i] = pa_.y_ref[i] = pos[1];
+  pa_.z[i] = pa_.z_ref[i] = pos[2];
+  pa_.vx[i] = pa_.vy[i] = pa_.vz[i] = 0.0;
+  pa_.wx[i] = pa_.wy[i] = pa_.wz[i] = 0.0;
+  pa_.sleeping[i] = 1;
+}
+
+void System::flush_removals() {
+  if (parked_.empty()) return;
+  rebuild(nullptr);
 }
 
 }  // namespace fracopt::dem

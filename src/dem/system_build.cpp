@@ -45,6 +45,9 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     if (drop)
       for (std::uint32_t i : *drop)
         if (i < n_old) cell_of_[i] = kGone;
+    // The grains that left through an open face since the last build go with this one.
+    for (std::uint32_t i : parked_)
+      if (i < n_old) cell_of_[i] = kGone;
   }
 
   // 2. Counting sort by cell. Thread t owns a contiguous range of cells: it counts its cells'
@@ -54,9 +57,10 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
   cell_start_.resize(ncells + 1);
   cell_pos_.resize(ncells);
   range_total_.assign(nb, 0);
-  const bool sort_now =
-      drop != nullptr || n_old != (nb_start_.empty() ? 0 : nb_start_.size() - 1) ||
-      p_.sort_every <= 1 || rebuilds_since_sort_ + 1 >= static_cast<std::size_t>(p_.sort_every);
+  const bool sort_now = drop != nullptr || !parked_.empty() ||
+                        n_old != (nb_start_.empty() ? 0 : nb_start_.size() - 1) ||
+                        p_.sort_every <= 1 ||
+                        rebuilds_since_sort_ + 1 >= static_cast<std::size_t>(p_.sort_every);
 #pragma omp parallel num_threads(nb)
   {
     // Ranges by the team actually granted (it may be smaller than asked).
@@ -255,6 +259,7 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
   const std::size_t total = nb_start_[n];
   nb_j_.resize(total);
   nb_i_.resize(total);
+  nb_live_.resize(total);
   for (int c = 0; c < 3; ++c) {
     hxi_[c].resize(total);
     hroll_[c].resize(epsd2 ? total : 0);
@@ -274,6 +279,11 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     for (int c = 0; c < 3; ++c) {
       std::copy(pt.h[c].begin(), pt.h[c].end(), hxi_[c].data() + off);
       if (epsd2) std::copy(pt.h[3 + c].begin(), pt.h[3 + c].end(), hroll_[c].data() + off);
+    }
+    for (std::size_t e = 0; e < pt.j.size(); ++e) {
+      bool has = false;
+      for (int c = 0; c < nh; ++c) has |= pt.h[c][e] != 0.0;
+      nb_live_[off + e] = has ? 1 : 0;
     }
     // Reference positions for the skin test.
     std::copy(x + a0, x + a1, xr + a0);
@@ -304,6 +314,8 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     block_reach_[t] = reach;
     for (auto& col : foreign_[t]) col.resize(n);
   }
+  parked_.clear();
+  parked_flag_.assign(n, 0);
   watch_outlets();
   stale_ = false;
   need_rebuild_ = false;

@@ -194,6 +194,9 @@ class Loop {
     // The DEM phases come from the engine's own clocks (run() takes them at the end).
     for (std::uint64_t k = 0; k < scene_.substeps; ++k) system_.step();
     result_.dem_steps += scene_.substeps;
+    // Grains that left during the sub-steps are dropped before anyone reads the arrays (their
+    // drag impulse goes with them, as it did when each exit rebuilt at once).
+    system_.flush_removals();
     t = Clock::now();
     if (scene_.fluid_role == FluidRole::kSolved) {
       coupling_->momentum_correction(*fluid_, particle_arrays(pa), view(pa.jx), view(pa.jy),

@@ -257,7 +257,9 @@ TEST(Outlet, OpenFaceRemovesAndCountsParticles) {
   s.add_particle(at(0.002, 0.005, 0.001, -0.01, 0, 0));
   s.run(4000);
   EXPECT_EQ(s.flow().exited[static_cast<int>(fd::Face::kXMax)], 5u);
+  s.flush_removals();
   EXPECT_EQ(s.particles().size(), 1u);
+  EXPECT_EQ(s.leaving_count(), 0u);
 }
 
 // remove_outside checks only the particles the last build saw near an open face (the watch list)
@@ -281,8 +283,15 @@ TEST(Outlet, ParticleLeavesOnTheStepItCrossesWhereverTheLastBuildSawIt) {
         static_cast<std::uint64_t>(std::floor(gap_mm[i] * 1e-3 / (speed[i] * dt))) + 1);
   }
   std::vector<std::uint64_t> left_at(6, 0);
+  std::uint64_t counted = 0;
   for (std::uint64_t step = 1; step <= 800000 && s.particles().size() > 0; ++step) {
     s.step();
+    // The exit is counted on the step it happens; the grain itself is dropped at the next build
+    // (flushed here to see which one it was).
+    const std::uint64_t now = s.flow().exited[static_cast<int>(fd::Face::kXMax)];
+    if (now == counted) continue;
+    counted = now;
+    s.flush_removals();
     std::vector<bool> present(6, false);
     for (std::size_t k = 0; k < s.particles().size(); ++k) present[s.particles().id[k]] = true;
     for (int i = 0; i < 6; ++i)
@@ -294,6 +303,40 @@ TEST(Outlet, ParticleLeavesOnTheStepItCrossesWhereverTheLastBuildSawIt) {
     EXPECT_NEAR(static_cast<double>(left_at[i]), static_cast<double>(expected_step[i]), 1.0);
   }
   EXPECT_EQ(s.flow().exited[static_cast<int>(fd::Face::kXMax)], 6u);
+}
+
+// A grain that leaves costs no build of its own: it is parked out of every contact and dropped
+// with the next build, and from the step it crosses its partner feels nothing of it.
+TEST(Outlet, LeavingGrainWaitsForTheNextBuildAndPullsNoMore) {
+  fd::Params p = small_slot(1);
+  p.open[static_cast<int>(fd::Face::kXMax)] = true;
+  p.gravity = {0, 0, 0};
+  fd::System s(p);
+  // An adhering pair moving out together at 0.02 m/s: the outer one crosses first.
+  const double r = 2e-4;
+  s.add_particle(at(0.01 - 0.5 * r, 0.005, 0.001, 0.02, 0, 0));
+  // Overlap 3 nm: about where adhesion balances the Hertz force at this K.
+  s.add_particle(at(0.01 - 2.5 * r + 3e-9, 0.005, 0.001, 0.02, 0, 0));
+  std::uint64_t step = 0;
+  while (s.flow().exited[static_cast<int>(fd::Face::kXMax)] == 0 && step < 100000) {
+    s.step();
+    ++step;
+  }
+  ASSERT_EQ(s.flow().exited[static_cast<int>(fd::Face::kXMax)], 1u);
+  ASSERT_EQ(s.contact_count(), 1u);  // they still touched when the outer one crossed
+  const std::size_t builds = s.list_builds();
+  EXPECT_EQ(s.leaving_count(), 1u);
+  EXPECT_EQ(s.particles().size(), 2u);
+  const double v_inner = s.particles().vx[s.particles().id[0] == 1 ? 0 : 1];
+  s.step();
+  // No contact left, and the inner grain keeps its speed exactly: nothing pulls it any more.
+  EXPECT_EQ(s.contact_count(), 0u);
+  EXPECT_EQ(s.particles().vx[s.particles().id[0] == 1 ? 0 : 1], v_inner);
+  EXPECT_EQ(s.list_builds(), builds);
+  s.flush_removals();
+  EXPECT_EQ(s.particles().size(), 1u);
+  EXPECT_EQ(s.particles().id[0], 1u);
+  EXPECT_EQ(s.list_builds(), builds + 1);
 }
 
 // The velocity update is the exact exponential drag solution; the accumulated impulse

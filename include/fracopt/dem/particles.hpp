@@ -47,6 +47,9 @@ class Particles {
   Column<double> wall_roll[6][3];      ///< epsd2 rolling torque [N m]
   Column<double> x_ref, y_ref, z_ref;  ///< positions at the last neighbour-list build
   Column<std::uint8_t> wall_touch;     ///< bit f set: in contact with Face f in the last step
+  // The drag relaxation 1 − e^{−k dt/m} and the drag_k it was computed for (internal to the
+  // System): drag_k changes once per fluid step, the DEM takes many steps in between.
+  Column<double> drag_relax, drag_relax_k;
 
   /// @brief Sets the drag impulse accumulators to zero.
   void reset_drag_impulse();

@@ -6,7 +6,7 @@
 /// One step (symplectic Euler with the exact exponential drag update):
 ///   forces F_c(x_n, v_n) (contacts, adhesion) → v_{n+1} = implicit_drag_velocity(v_n, u_f,
 ///   F_c + m g + f_ext, drag_k, m, dt) → x_{n+1} = x_n + v_{n+1} dt, ω_{n+1} = ω_n + T dt/I →
-///   remove particles through open faces → inject.
+///   park particles that crossed an open face (dropped at the next build) → inject.
 
 #include <array>
 #include <cstddef>
@@ -17,6 +17,7 @@
 #include "fracopt/dem/column.hpp"
 #include "fracopt/dem/params.hpp"
 #include "fracopt/dem/particles.hpp"
+#include "fracopt/physics/contact_law.hpp"
 
 namespace fracopt::dem {
 
@@ -108,6 +109,14 @@ class System {
   /// @brief Remove particles by current index (any order, duplicates allowed). Re-indexes the rest;
   /// contact histories follow.
   void remove_particles(std::vector<std::uint32_t> indices);
+  /// @brief A grain that crosses an open face is counted in flow() on that step and leaves every
+  /// contact at once, but stays in particles() — parked far outside the box, at rest — until the
+  /// next neighbour-list build drops it (an exit costs no build of its own). Callers that read
+  /// the particle arrays call this first: it drops the parked grains now (one build, or nothing
+  /// when none is parked).
+  void flush_removals();
+  /// @brief Grains parked since the last build (see flush_removals).
+  std::size_t leaving_count() const;
   /// @brief Random non-overlapping fill (also against particles already present); returns how many
   /// were placed (fewer than asked only when the box is too full).
   std::size_t fill_random(const FillSpec& spec);
@@ -154,14 +163,17 @@ class System {
   /// then (after one barrier) adds the boundary buffers of lower blocks in thread order and
   /// integrates its own block.
   void forces_and_integrate();
-  void pair_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, double* const* foreign,
-                        std::size_t& contacts, double& max_ov);
-  /// Vectorised walls for block [i0, i1) (cdt / no rolling, AVX-512); false: use the scalar loop.
-  bool wall_forces_fast(int t, std::uint32_t i0, std::uint32_t i1, std::size_t& contacts,
-                        double& max_ov);
+  /// The particle–particle contacts of block [i0, i1): forces on partners beyond the block go
+  /// to `foreign`.
+  void pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* const* foreign,
+                   std::size_t& contacts, double& max_ov);
+  /// The particle–wall contacts of block [i0, i1).
+  void wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t& contacts,
+                   double& max_ov);
   /// Symplectic Euler for particles [i0, i1); true if one moved more than skin/2 since the build.
   bool integrate_block(std::uint32_t i0, std::uint32_t i1);
   void remove_outside();
+  void park(std::uint32_t i, int face);
   /// After a build: the particles within half the skin of an open face (remove_outside's list).
   void watch_outlets();
   void inject();
@@ -179,6 +191,8 @@ class System {
   bool stale_ = true;
   bool need_rebuild_ = true;
   std::vector<std::uint32_t> outlet_watch_;
+  std::vector<std::uint32_t> parked_;      ///< left through an open face since the last build
+  std::vector<std::uint8_t> parked_flag_;  ///< per particle: 1 when in parked_
   double skin_ = 0;
   double cell_ = 0;
   std::array<int, 3> ncell_{1, 1, 1};
@@ -195,6 +209,9 @@ class System {
   Column<double> hxi_[3];       ///< tangential displacement ξ of i relative to j [m]
   Column<double> hroll_[3];     ///< epsd2 rolling torque history [N m]
   Column<std::uint32_t> nb_i_;  ///< owner i of each entry (for the compacted pair passes)
+  /// 1: the entry's histories may be non-zero (it touched in the last step or came from the old
+  /// list with a history); 0: they are all zero.
+  Column<std::uint8_t> nb_live_;
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> cell_pos_;
   // The list of the previous build, kept until the new one has looked its histories up.
@@ -230,7 +247,7 @@ class System {
   Column<double> p_ratio_;  ///< per particle P/P_max (1 when softening is off)
 
   // Precomputed material constants.
-  double e_pp_ = 0, g_pp_ = 0, beta_pp_ = 0, e_pw_ = 0, g_pw_ = 0, beta_pw_ = 0;
+  physics::ContactLawConstants law_pp_{}, law_pw_{};
 
   bool has_injector_ = false;
   InjectorSpec inj_{};
