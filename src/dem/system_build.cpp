@@ -16,6 +16,12 @@ namespace {
 
 constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
 
+// A step's work per particle, per list entry and per touching contact, for balancing the thread
+// blocks. Measured on the calibration scene at 0.15 s (perf self time over the counts of 2 400
+// particles, 1 900 list entries, 1 600 contacts; one thread): a touching contact's law and
+// scatter cost about 3.5 list-entry checks, a particle's update and wall test about 2.8.
+constexpr double kEntryWork = 1.0, kContactWork = 3.5, kParticleWork = 2.8;
+
 }  // namespace
 
 void System::rebuild(const std::vector<std::uint32_t>* drop) {
@@ -260,6 +266,8 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
   nb_j_.resize(total);
   nb_i_.resize(total);
   nb_live_.resize(total);
+  work_.resize(n + 1);
+  work_[0] = 0.0;
   for (int c = 0; c < 3; ++c) {
     hxi_[c].resize(total);
     hroll_[c].resize(epsd2 ? total : 0);
@@ -285,28 +293,35 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       for (int c = 0; c < nh; ++c) has |= pt.h[c][e] != 0.0;
       nb_live_[off + e] = has ? 1 : 0;
     }
+    // Each particle's share of a step's work, for the thread blocks below.
+    for (std::uint32_t i = a0; i < a1; ++i) {
+      std::uint32_t touching = 0;
+      for (std::uint32_t k = nb_start_[i]; k < nb_start_[i + 1]; ++k) touching += nb_live_[k];
+      work_[i + 1] =
+          kParticleWork + kEntryWork * (nb_start_[i + 1] - nb_start_[i]) + kContactWork * touching;
+    }
     // Reference positions for the skin test.
     std::copy(x + a0, x + a1, xr + a0);
     std::copy(y + a0, y + a1, yr + a0);
     std::copy(z + a0, z + a1, zr + a0);
   }
 
-  // 5. Thread blocks (balanced by list entries) and their reach.
+  // 5. Thread blocks, balanced by a step's work (kEntryWork...) and not by list entries alone: a
+  // contact that touched at the build (a live history) stands for one that will touch. The
+  // weights only move the block boundaries: the result stays the same for a fixed thread count.
   const int nt = p_.threads;
   block_.assign(nt + 1, 0);
   block_reach_.assign(nt, 0);
-  const std::size_t entries = nb_j_.size();
-  {
+  if (nt > 1) {
+    for (std::size_t i = 0; i < n; ++i) work_[i + 1] += work_[i];
     std::size_t i = 0;
     for (int t = 1; t < nt; ++t) {
-      const double target = static_cast<double>(t) / nt;
-      while (i < n && (static_cast<double>(nb_start_[i]) + 2.0 * i) <
-                          target * (static_cast<double>(entries) + 2.0 * n))
-        ++i;
+      const double target = work_[n] * t / nt;
+      while (i < n && work_[i] < target) ++i;
       block_[t] = static_cast<std::uint32_t>(i);
     }
-    block_[nt] = static_cast<std::uint32_t>(n);
   }
+  block_[nt] = static_cast<std::uint32_t>(n);
   for (int t = 0; t < nt; ++t) {
     std::uint32_t reach = block_[t + 1];
     for (std::uint32_t i = block_[t]; i < block_[t + 1]; ++i)

@@ -117,29 +117,37 @@ void System::wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t&
     }
   }
 #endif
-  // Branch-free but for the rare contact that just ended: which faces a grain touches is data
-  // the branch predictor cannot learn.
-  int faces[6], nf = 0;
-  for (int f = 0; f < 6; ++f)
-    if (solid[f]) faces[nf++] = f;
-  for (; i < i1; ++i) {
-    std::uint32_t now = 0;
-    for (int q = 0; q < nf; ++q) {
-      const int f = faces[q];
-      const int d = f / 2;
-      const double dist = (f % 2 == 0) ? P[d][i] : p_.box[d] - P[d][i];
-      const std::uint32_t touch = rad[i] - dist > 0.0 ? 1u : 0u;
-      sc.wall[f][nw[f]] = i;
-      nw[f] += touch;
-      now |= touch << f;
+  // One face at a time, branch-free (which faces a grain touches is data the branch predictor
+  // cannot learn), its count in a register; then the contacts that just ended, which are rare.
+  if (i < i1) {
+    sc.now.resize(i1 - i0);
+    std::uint8_t* now = sc.now.data() - i0;
+    std::fill(now + i, now + i1, std::uint8_t{0});
+    for (int f = 0; f < 6; ++f) {
+      if (!solid[f]) continue;
+      const double* pd = P[f / 2];
+      const double box = p_.box[f / 2];
+      const bool lower = f % 2 == 0;
+      std::uint32_t* out = sc.wall[f].data();
+      std::uint32_t m = nw[f];
+      for (std::uint32_t k = i; k < i1; ++k) {
+        const double dist = lower ? pd[k] : box - pd[k];
+        const std::uint32_t touch = rad[k] - dist > 0.0 ? 1u : 0u;
+        out[m] = k;
+        m += touch;
+        now[k] |= static_cast<std::uint8_t>(touch << f);
+      }
+      nw[f] = m;
     }
-    const std::uint32_t ended = wtouch[i] & ~now;
-    if (ended) {
-      for (int f = 0; f < 6; ++f)
-        if (ended & (1u << f))
-          for (int c = 0; c < nh; ++c) history(f, c)[i] = 0.0;
+    for (std::uint32_t k = i; k < i1; ++k) {
+      const std::uint32_t ended = wtouch[k] & ~static_cast<std::uint32_t>(now[k]);
+      if (ended) {
+        for (int f = 0; f < 6; ++f)
+          if (ended & (1u << f))
+            for (int c = 0; c < nh; ++c) history(f, c)[k] = 0.0;
+      }
+      wtouch[k] = now[k];
     }
-    wtouch[i] = static_cast<std::uint8_t>(now);
   }
 
   // (W2) the law per face over its touching particles.

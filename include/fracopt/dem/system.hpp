@@ -232,6 +232,7 @@ class System {
   struct PairScratch {
     Column<std::uint32_t> touch;
     Column<std::uint32_t> wall[6];  ///< per face: block particles touching it
+    Column<std::uint8_t> now;       ///< per block particle: the faces it touches this step
     // Streams of the law pass, each in its own 4 KiB offset class (see column.hpp).
     Column<double> f0{60}, f1{61}, f2{62}, ti0{63}, ti1{64}, ti2{65}, tj0{66}, tj1{67}, tj2{68};
     Column<double> dx{69}, dy{70}, dz{71};  ///< separation x_i − x_j of the touching entries
@@ -242,6 +243,7 @@ class System {
   // partners outside the block go to that thread's buffer, summed in thread order.
   std::vector<std::uint32_t> block_;
   std::vector<std::uint32_t> block_reach_;
+  std::vector<double> work_;  ///< prefix sum of the per-particle work estimate (rebuild scratch)
   std::vector<std::array<Column<double>, 6>> foreign_;
 
   Column<double> p_ratio_;  ///< per particle P/P_max (1 when softening is off)
