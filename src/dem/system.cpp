@@ -82,8 +82,12 @@ void System::refresh_softening() {
     p_ratio_.fill(1.0);
     return;
   }
-  for (std::size_t i = 0; i < n; ++i)
-    p_ratio_[i] = ph::penetration_ratio(p_.adhesion.law, pa_.age[i]);
+  // A pow per particle every softening_update_steps: on the paper's slot worth threading.
+  const int nb = std::max(1, std::min(p_.threads, static_cast<int>(n / 4096) + 1));
+  double* pr = p_ratio_.data();
+  const double* age = pa_.age.data();
+#pragma omp parallel for num_threads(nb) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) pr[i] = ph::penetration_ratio(p_.adhesion.law, age[i]);
 }
 
 void System::step() {
@@ -274,10 +278,32 @@ void System::remove_outside() {
   // skin of that face: the watch list. Any other step scans everyone, so the particles that
   // leave are exactly those of a full scan, in the same order.
   if (stale_ || need_rebuild_) {
-    for (std::size_t i = 0, n = pa_.size(); i < n; ++i) check(i);
+    if (any_outside()) {
+      for (std::size_t i = 0, n = pa_.size(); i < n; ++i) check(i);
+    }
   } else {
     for (std::uint32_t i : outlet_watch_) check(i);
   }
+}
+
+bool System::any_outside() const {
+  // Branch-free over everyone (the full scan's common answer is "nobody"), the parked excepted.
+  const std::size_t n = pa_.size();
+  const double* c[3] = {pa_.x.data(), pa_.y.data(), pa_.z.data()};
+  const std::uint8_t* parked = parked_flag_.data();
+  int any = 0;
+  for (int f = 0; f < 6; ++f) {
+    if (!p_.open[f]) continue;
+    const double* pd = c[f / 2];
+    const double box = p_.box[f / 2];
+    const bool lower = f % 2 == 0;
+#pragma omp simd reduction(| : any)
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool out = lower ? pd[i] < 0.0 : pd[i] > box;
+      any |= (out && parked[i] == 0) ? 1 : 0;
+    }
+  }
+  return any != 0;
 }
 
 void System::park(std::uint32_t i, int face) {

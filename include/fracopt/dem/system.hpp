@@ -174,6 +174,8 @@ class System {
   bool integrate_block(std::uint32_t i0, std::uint32_t i1);
   void remove_outside();
   void park(std::uint32_t i, int face);
+  /// Whether any particle not parked is beyond an open face.
+  bool any_outside() const;
   /// After a build: the particles within half the skin of an open face (remove_outside's list).
   void watch_outlets();
   void inject();
