@@ -26,12 +26,20 @@ struct ContactLawConstants {
   double mu = 0;       ///< static friction μ_s
   double mu_roll = 0;  ///< rolling friction μ_r
   double dt = 0;       ///< time step [s]
+  /// √(S_t/S_n) = √(4 G*/E*): c_t = c_n √(S_t/S_n) saves a square root per contact.
+  double ct_over_cn = 0;
 };
 
 /// @brief Constants of one pair kind from its materials and coefficients.
 inline ContactLawConstants contact_law_constants(double e_star, double g_star, double restitution,
                                                  double mu, double mu_roll, double dt) {
-  return {e_star, g_star, -2.0 * kSqrtFiveOverSix * restitution_beta(restitution), mu, mu_roll, dt};
+  return {e_star,
+          g_star,
+          -2.0 * kSqrtFiveOverSix * restitution_beta(restitution),
+          mu,
+          mu_roll,
+          dt,
+          std::sqrt(4.0 * g_star / e_star)};
 }
 
 /// @brief The force and torques one contact puts on its two sides.
@@ -65,7 +73,7 @@ inline ContactForces contact_law(const ContactLawConstants& c, double e0, double
   const double kt = 8.0 * c.g_star * a;
   const double kn = 2.0 / 3.0 * sn;
   const double cn = c.damp * std::sqrt(sn * m_star);
-  const double ct = c.damp * std::sqrt(kt * m_star);
+  const double ct = cn * c.ct_over_cn;
   // Relative velocity at the contact point, tangential part.
   const double vn = vr0 * e0 + vr1 * e1 + vr2 * e2;
   const double wc0 = lever_i * wi0 + lever_j * wj0;
@@ -90,10 +98,10 @@ inline ContactForces contact_law(const ContactLawConstants& c, double e0, double
   const double ft0 = slide ? fs0 * ratio : fs0 - ct * vt0;
   const double ft1 = slide ? fs1 * ratio : fs1 - ct * vt1;
   const double ft2 = slide ? fs2 * ratio : fs2 - ct * vt2;
-  const double inv_kt = kt > 0.0 ? -1.0 / kt : 0.0;
-  h0 = slide ? ft0 * inv_kt : s0;
-  h1 = slide ? ft1 * inv_kt : s1;
-  h2 = slide ? ft2 * inv_kt : s2;
+  // Sliding: the spring rescaled onto the cap, ξ = F_t / (−k_t) = ratio · ξ (no division).
+  h0 = slide ? s0 * ratio : s0;
+  h1 = slide ? s1 * ratio : s1;
+  h2 = slide ? s2 * ratio : s2;
   // Normal force with the adhesion's pull, tangential force, and the friction torque.
   const double fnt = fn - f_adhesion;
   ContactForces out;
