@@ -11,6 +11,8 @@
 #include "fracopt/physics/adhesion.hpp"
 #include "fracopt/physics/contact_law.hpp"
 
+#include "law_arrays.hpp"
+
 namespace fracopt::dem {
 
 namespace ph = fracopt::physics;
@@ -22,12 +24,10 @@ struct PairLawArrays {
   const std::uint32_t* touch;
   const std::uint32_t* nbi;
   const std::uint32_t* nbj;
-  const double *sdx, *sdy, *sdz;
-  const double *rad, *mass, *pr;
-  const double *vx, *vy, *vz, *wx, *wy, *wz;
-  double *h0, *h1, *h2;  // tangential history per list entry
-  double *q0, *q1, *q2;  // epsd2 rolling history per list entry (null otherwise)
-  double *f0, *f1, *f2, *a0, *a1, *a2, *b0, *b1, *b2;
+  const double* sep[3];  // the touching entries' x_i − x_j
+  LawParticles p;
+  double* h[6];    // per list entry: tangential history, then epsd2 rolling history (or null)
+  double* out[9];  // per touching entry: force on i, torque on i, torque on j
 };
 
 template <ph::RollingModel kRolling>
@@ -38,41 +38,36 @@ double pair_law(const ph::ContactLawConstants& c, double K, bool lens, const Pai
   for (std::uint32_t q = 0; q < nt; ++q) {
     const std::uint32_t k = A.touch[q];
     const std::uint32_t i = A.nbi[k], j = A.nbj[k];
-    const double dx = A.sdx[q], dy = A.sdy[q], dz = A.sdz[q];
-    const double ri = A.rad[i], rj = A.rad[j];
+    const double dx = A.sep[0][q], dy = A.sep[1][q], dz = A.sep[2][q];
+    const double ri = A.p.rad[i], rj = A.p.rad[j];
     const double rs = ri + rj;
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double inv_r = 1.0 / r;
     const double delta = rs - r;
-    const double mi = A.mass[i], mj = A.mass[j];
+    const double mi = A.p.mass[i], mj = A.p.mass[j];
     const double r_star = ri * rj / rs;
     const double m_star = mi * mj / (mi + mj);
     ov = std::max(ov, delta / std::min(ri, rj));
     const double area =
         lens ? ph::sjkr_lens_area(ri, rj, r) : ph::paper_adhesion_area(r_star, delta);
-    const double fa = K * area * 0.5 * (A.pr[i] + A.pr[j]);
+    const double fa = K * area * 0.5 * (A.p.pr[i] + A.p.pr[j]);
     const auto law = [&](double& q0, double& q1, double& q2) {
-      return ph::contact_law<kRolling>(
-          c, dx * inv_r, dy * inv_r, dz * inv_r, delta, r_star, m_star, ri - 0.5 * delta,
-          rj - 0.5 * delta, A.vx[i] - A.vx[j], A.vy[i] - A.vy[j], A.vz[i] - A.vz[j], A.wx[i],
-          A.wy[i], A.wz[i], A.wx[j], A.wy[j], A.wz[j], fa, A.h0[k], A.h1[k], A.h2[k], q0, q1, q2);
+      return ph::contact_law<kRolling>(c, dx * inv_r, dy * inv_r, dz * inv_r, delta, r_star, m_star,
+                                       ri - 0.5 * delta, rj - 0.5 * delta, A.p.vx[i] - A.p.vx[j],
+                                       A.p.vy[i] - A.p.vy[j], A.p.vz[i] - A.p.vz[j], A.p.wx[i],
+                                       A.p.wy[i], A.p.wz[i], A.p.wx[j], A.p.wy[j], A.p.wz[j], fa,
+                                       A.h[0][k], A.h[1][k], A.h[2][k], q0, q1, q2);
     };
-    ph::ContactForces out;
-    if constexpr (kRolling == ph::RollingModel::kEpsd2) {
-      out = law(A.q0[k], A.q1[k], A.q2[k]);
-    } else {
-      double none0 = 0.0, none1 = 0.0, none2 = 0.0;  // no rolling history: never read
-      out = law(none0, none1, none2);
-    }
-    A.f0[q] = out.f0;
-    A.f1[q] = out.f1;
-    A.f2[q] = out.f2;
-    A.a0[q] = out.ti0;
-    A.a1[q] = out.ti1;
-    A.a2[q] = out.ti2;
-    A.b0[q] = out.tj0;
-    A.b1[q] = out.tj1;
-    A.b2[q] = out.tj2;
+    const ph::ContactForces out = with_rolling_history<kRolling>(A.h, k, law);
+    A.out[0][q] = out.f0;
+    A.out[1][q] = out.f1;
+    A.out[2][q] = out.f2;
+    A.out[3][q] = out.ti0;
+    A.out[4][q] = out.ti1;
+    A.out[5][q] = out.ti2;
+    A.out[6][q] = out.tj0;
+    A.out[7][q] = out.tj1;
+    A.out[8][q] = out.tj2;
   }
   return ov;
 }
@@ -164,50 +159,21 @@ void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* cons
   // (B) the contact law over the touching entries.
   for (auto* c : {&sc.f0, &sc.f1, &sc.f2, &sc.ti0, &sc.ti1, &sc.ti2, &sc.tj0, &sc.tj1, &sc.tj2})
     c->resize(nt);
-  const PairLawArrays arrays{tl,
-                             nbi,
-                             nbj,
-                             sdx,
-                             sdy,
-                             sdz,
-                             rad,
-                             pa_.mass.data(),
-                             p_ratio_.data(),
-                             pa_.vx.data(),
-                             pa_.vy.data(),
-                             pa_.vz.data(),
-                             pa_.wx.data(),
-                             pa_.wy.data(),
-                             pa_.wz.data(),
-                             h[0],
-                             h[1],
-                             h[2],
-                             h[3],
-                             h[4],
-                             h[5],
-                             sc.f0.data(),
-                             sc.f1.data(),
-                             sc.f2.data(),
-                             sc.ti0.data(),
-                             sc.ti1.data(),
-                             sc.ti2.data(),
-                             sc.tj0.data(),
-                             sc.tj1.data(),
-                             sc.tj2.data()};
+  const PairLawArrays arrays{
+      tl,
+      nbi,
+      nbj,
+      {sdx, sdy, sdz},
+      law_particles(pa_, p_ratio_.data()),
+      {h[0], h[1], h[2], h[3], h[4], h[5]},
+      {sc.f0.data(), sc.f1.data(), sc.f2.data(), sc.ti0.data(), sc.ti1.data(), sc.ti2.data(),
+       sc.tj0.data(), sc.tj1.data(), sc.tj2.data()}};
   const bool adh = p_.adhesion.enabled && p_.adhesion.k > 0;
   const double K = adh ? p_.adhesion.k : 0.0;
   const bool lens = p_.adhesion.area == ph::AdhesionArea::kSjkrLens;
-  switch (p_.rolling) {
-    case ph::RollingModel::kNone:
-      max_ov = pair_law<ph::RollingModel::kNone>(law_pp_, K, lens, arrays, nt);
-      break;
-    case ph::RollingModel::kCdt:
-      max_ov = pair_law<ph::RollingModel::kCdt>(law_pp_, K, lens, arrays, nt);
-      break;
-    case ph::RollingModel::kEpsd2:
-      max_ov = pair_law<ph::RollingModel::kEpsd2>(law_pp_, K, lens, arrays, nt);
-      break;
-  }
+  max_ov = ph::visit_rolling(p_.rolling, [&](auto model) {
+    return pair_law<decltype(model)::value>(law_pp_, K, lens, arrays, nt);
+  });
 
   // (C) scatter, in list order (deterministic).
   double* F[6] = {pa_.fx.data(), pa_.fy.data(), pa_.fz.data(),

@@ -10,6 +10,8 @@
 #include "fracopt/physics/adhesion.hpp"
 #include "fracopt/physics/contact_law.hpp"
 
+#include "law_arrays.hpp"
+
 namespace fracopt::dem {
 
 namespace ph = fracopt::physics;
@@ -19,11 +21,9 @@ namespace {
 struct WallLawArrays {
   const std::uint32_t* list;  // particles touching the face
   const double* pos;          // the coordinate normal to the face
-  const double *rad, *mass, *pr;
-  const double *vx, *vy, *vz, *wx, *wy, *wz;
-  double *h0, *h1, *h2;  // the face's tangential history per particle
-  double *q0, *q1, *q2;  // the face's epsd2 rolling history per particle (null otherwise)
-  double* F[6];          // force and torque accumulators
+  LawParticles p;
+  double* h[6];  // the face's tangential history, then its epsd2 rolling history (or null)
+  double* F[6];  // force and torque accumulators
 };
 
 template <ph::RollingModel kRolling>
@@ -37,24 +37,18 @@ double wall_law(const ph::ContactLawConstants& c, double K, bool lens, int face,
 #pragma omp simd reduction(max : ov)
   for (std::uint32_t q = 0; q < n; ++q) {
     const std::uint32_t k = A.list[q];
-    const double ri = A.rad[k];
+    const double ri = A.p.rad[k];
     const double dist = lower ? A.pos[k] : box - A.pos[k];
     const double delta = ri - dist;
     ov = std::max(ov, delta / ri);
     const double area = lens ? ph::sjkr_wall_area(ri, delta) : ph::paper_adhesion_area(ri, delta);
-    const double fa = K * area * A.pr[k];
+    const double fa = K * area * A.p.pr[k];
     const auto law = [&](double& q0, double& q1, double& q2) {
-      return ph::contact_law<kRolling>(c, e0, e1, e2, delta, ri, A.mass[k], dist, 0.0, A.vx[k],
-                                       A.vy[k], A.vz[k], A.wx[k], A.wy[k], A.wz[k], 0.0, 0.0, 0.0,
-                                       fa, A.h0[k], A.h1[k], A.h2[k], q0, q1, q2);
+      return ph::contact_law<kRolling>(c, e0, e1, e2, delta, ri, A.p.mass[k], dist, 0.0, A.p.vx[k],
+                                       A.p.vy[k], A.p.vz[k], A.p.wx[k], A.p.wy[k], A.p.wz[k], 0.0,
+                                       0.0, 0.0, fa, A.h[0][k], A.h[1][k], A.h[2][k], q0, q1, q2);
     };
-    ph::ContactForces out;
-    if constexpr (kRolling == ph::RollingModel::kEpsd2) {
-      out = law(A.q0[k], A.q1[k], A.q2[k]);
-    } else {
-      double none0 = 0.0, none1 = 0.0, none2 = 0.0;  // no rolling history: never read
-      out = law(none0, none1, none2);
-    }
+    const ph::ContactForces out = with_rolling_history<kRolling>(A.h, k, law);
     A.F[0][k] += out.f0;
     A.F[1][k] += out.f1;
     A.F[2][k] += out.f2;
@@ -163,34 +157,13 @@ void System::wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t&
     const WallLawArrays A{
         sc.wall[f].data(),
         P[d],
-        rad,
-        pa_.mass.data(),
-        p_ratio_.data(),
-        pa_.vx.data(),
-        pa_.vy.data(),
-        pa_.vz.data(),
-        pa_.wx.data(),
-        pa_.wy.data(),
-        pa_.wz.data(),
-        history(f, 0),
-        history(f, 1),
-        history(f, 2),
-        epsd2 ? history(f, 3) : nullptr,
-        epsd2 ? history(f, 4) : nullptr,
-        epsd2 ? history(f, 5) : nullptr,
+        law_particles(pa_, p_ratio_.data()),
+        {history(f, 0), history(f, 1), history(f, 2), epsd2 ? history(f, 3) : nullptr,
+         epsd2 ? history(f, 4) : nullptr, epsd2 ? history(f, 5) : nullptr},
         {pa_.fx.data(), pa_.fy.data(), pa_.fz.data(), pa_.tx.data(), pa_.ty.data(), pa_.tz.data()}};
-    double face_ov = 0.0;
-    switch (p_.rolling) {
-      case ph::RollingModel::kNone:
-        face_ov = wall_law<ph::RollingModel::kNone>(law_pw_, K, lens, f, p_.box[d], A, nw[f]);
-        break;
-      case ph::RollingModel::kCdt:
-        face_ov = wall_law<ph::RollingModel::kCdt>(law_pw_, K, lens, f, p_.box[d], A, nw[f]);
-        break;
-      case ph::RollingModel::kEpsd2:
-        face_ov = wall_law<ph::RollingModel::kEpsd2>(law_pw_, K, lens, f, p_.box[d], A, nw[f]);
-        break;
-    }
+    const double face_ov = ph::visit_rolling(p_.rolling, [&](auto model) {
+      return wall_law<decltype(model)::value>(law_pw_, K, lens, f, p_.box[d], A, nw[f]);
+    });
     ov = std::max(ov, face_ov);
   }
   contacts = count;

@@ -91,15 +91,7 @@ Result kernel(const ph::ContactLawConstants& c, Contact k) {
 }
 
 Result kernel(ph::RollingModel m, const ph::ContactLawConstants& c, const Contact& k) {
-  switch (m) {
-    case ph::RollingModel::kNone:
-      return kernel<ph::RollingModel::kNone>(c, k);
-    case ph::RollingModel::kCdt:
-      return kernel<ph::RollingModel::kCdt>(c, k);
-    case ph::RollingModel::kEpsd2:
-      return kernel<ph::RollingModel::kEpsd2>(c, k);
-  }
-  return {};
+  return ph::visit_rolling(m, [&](auto model) { return kernel<decltype(model)::value>(c, k); });
 }
 
 // A random contact of 0.2 mm grains: overlaps from 1e-4 to 1e-2 R, speeds up to 1 m/s, spins up

@@ -12,6 +12,7 @@
 /// to that composition, to round-off, for all three models, pairs and walls.
 
 #include <cmath>
+#include <type_traits>
 
 #include "fracopt/physics/hertz_mindlin.hpp"
 #include "fracopt/physics/rolling.hpp"
@@ -146,6 +147,21 @@ inline ContactForces contact_law(const ContactLawConstants& c, double e0, double
   out.tj1 = -lever_j * tq1 - m1;
   out.tj2 = -lever_j * tq2 - m2;
   return out;
+}
+
+/// @brief Calls f(std::integral_constant<RollingModel, m>{}) for the run-time model m, so that
+/// a loop templated on the model is chosen once, outside the loop.
+template <class F>
+decltype(auto) visit_rolling(RollingModel m, F&& f) {
+  switch (m) {
+    case RollingModel::kCdt:
+      return f(std::integral_constant<RollingModel, RollingModel::kCdt>{});
+    case RollingModel::kEpsd2:
+      return f(std::integral_constant<RollingModel, RollingModel::kEpsd2>{});
+    case RollingModel::kNone:
+      break;
+  }
+  return f(std::integral_constant<RollingModel, RollingModel::kNone>{});
 }
 
 }  // namespace fracopt::physics
