@@ -115,8 +115,8 @@ void System::wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t&
   // cannot learn), its count in a register; then the contacts that just ended, which are rare.
   if (i < i1) {
     sc.now.resize(i1 - i0);
-    std::uint8_t* now = sc.now.data() - i0;
-    std::fill(now + i, now + i1, std::uint8_t{0});
+    std::uint8_t* now = sc.now.data();  // index k − i0
+    std::fill(now + (i - i0), now + (i1 - i0), std::uint8_t{0});
     for (int f = 0; f < 6; ++f) {
       if (!solid[f]) continue;
       const double* pd = P[f / 2];
@@ -129,18 +129,18 @@ void System::wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t&
         const std::uint32_t touch = rad[k] - dist > 0.0 ? 1u : 0u;
         out[m] = k;
         m += touch;
-        now[k] |= static_cast<std::uint8_t>(touch << f);
+        now[k - i0] |= static_cast<std::uint8_t>(touch << f);
       }
       nw[f] = m;
     }
     for (std::uint32_t k = i; k < i1; ++k) {
-      const std::uint32_t ended = wtouch[k] & ~static_cast<std::uint32_t>(now[k]);
+      const std::uint32_t ended = wtouch[k] & ~static_cast<std::uint32_t>(now[k - i0]);
       if (ended) {
         for (int f = 0; f < 6; ++f)
           if (ended & (1u << f))
             for (int c = 0; c < nh; ++c) history(f, c)[k] = 0.0;
       }
-      wtouch[k] = now[k];
+      wtouch[k] = now[k - i0];
     }
   }
 
