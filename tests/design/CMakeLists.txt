@@ -41,3 +41,19 @@ add_test(NAME design.cli.validate.several
 add_test(NAME design.cli.describe COMMAND fracopt validate --describe)
 set_tests_properties(design.cli.describe PROPERTIES PASS_REGULAR_EXPRESSION
                      "/injection/concentration +number +\\(required\\) +in \\[0, 0.5\\)")
+
+# What users read stays byte-identical when the key table is rebuilt: the golden files were
+# written by the table as it stood before (regenerate them only for a change meant to be seen).
+add_test(NAME design.golden.describe
+         COMMAND ${CMAKE_COMMAND} -DFRACOPT=$<TARGET_FILE:fracopt> -DARGS=--describe
+                 -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/describe.txt
+                 -DACTUAL=${CMAKE_CURRENT_BINARY_DIR}/describe.actual
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_output.cmake)
+file(GLOB bad_designs RELATIVE ${bad} ${bad}/*.json)
+list(SORT bad_designs)
+list(JOIN bad_designs "|" bad_designs)
+add_test(NAME design.golden.bad_messages
+         COMMAND ${CMAKE_COMMAND} -DFRACOPT=$<TARGET_FILE:fracopt> "-DARGS=${bad_designs}"
+                 -DDIR=${bad} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/bad-messages.txt
+                 -DACTUAL=${CMAKE_CURRENT_BINARY_DIR}/bad-messages.actual
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_output.cmake)

@@ -1,5 +1,9 @@
 // Parsing and validation of design text: defaults, SI conversion, every error at once, echoes.
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -197,6 +201,26 @@ TEST(DesignVariables, ResolvedJsonRoundTripsEveryShippedDesign) {
     EXPECT_EQ(resolved_design_json(again), resolved);
     EXPECT_DOUBLE_EQ(again.fluid.viscosity_Pa_s, d.fluid.viscosity_Pa_s);
   }
+}
+
+// The resolved echo of every shipped design, as the key table wrote it before it was rebuilt
+// (golden/resolved-designs.txt): its defaults, units and order stay what results files hold.
+TEST(DesignVariables, ResolvedJsonOfShippedDesignsIsGolden) {
+  const fs::path dir = fs::path(FRACOPT_SOURCE_DIR) / "designs";
+  std::set<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() == ".json") files.insert(e.path());
+  }
+  std::string actual;
+  for (const auto& p : files) {
+    actual +=
+        p.filename().string() + "\n" + resolved_design_json(load_design_file(p)).dump(1) + "\n";
+  }
+  std::ifstream golden(fs::path(FRACOPT_SOURCE_DIR) / "tests/design/golden/resolved-designs.txt");
+  ASSERT_TRUE(golden) << "golden/resolved-designs.txt is missing";
+  const std::string expected((std::istreambuf_iterator<char>(golden)),
+                             std::istreambuf_iterator<char>());
+  EXPECT_EQ(actual, expected);
 }
 
 TEST(DesignEnums, NamesRoundTrip) {
