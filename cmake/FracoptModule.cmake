@@ -7,6 +7,7 @@ target_include_directories(fracopt_options INTERFACE ${PROJECT_SOURCE_DIR}/inclu
 # GCC 12 false positives: -Warray-bounds inside std::map as nlohmann-json (JSON_DIAGNOSTICS) uses
 # it, and -Wmaybe-uninitialized inside Eigen's AVX-512 kernels under -march=native (GCC bugs
 # 104475 / 105593 family). Both fire in library headers, never in our code; clang stays clean.
+# This is the one place they are silenced: no source repeats them as a pragma.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(fracopt_options INTERFACE -Wno-array-bounds -Wno-maybe-uninitialized)
 endif()

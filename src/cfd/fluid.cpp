@@ -4,13 +4,8 @@
 #include <cmath>
 #include <string>
 
-// GCC 12 reports a false -Wmaybe-uninitialized inside its AVX-512 intrinsics when it inlines
-// Eigen's conjugate gradient (-march=native); the headers are not ours to fix.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
-#pragma GCC diagnostic pop
 
 #include "fracopt/design/errors.hpp"
 

@@ -3,12 +3,6 @@
 
 #include <algorithm>
 
-// GCC 12 reports -Warray-bounds inside std::map when a json string is built in an inlined lambda
-// (GCC bug 105329 family, a false positive); the table's code is correct.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic ignored "-Warray-bounds"
-#endif
-
 namespace fracopt::design::detail {
 namespace {
 

@@ -1,10 +1,4 @@
 // The optimisation and sweep variables, read and written in file units.
-// The same GCC 12 -Warray-bounds false positive as in keys.cpp (nlohmann headers
-// instantiated in this file), hence before the includes.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic ignored "-Warray-bounds"
-#endif
-
 #include "fracopt/design/variables.hpp"
 
 #include "fracopt/design/errors.hpp"

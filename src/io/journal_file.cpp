@@ -1,7 +1,3 @@
-// GCC 12 -O3 reports a false -Warray-bounds inside libstdc++'s red-black tree for nlohmann::json
-// objects (GCC PR 107138); it must be silenced before the first include to reach that header.
-#pragma GCC diagnostic ignored "-Warray-bounds"
-
 #include "fracopt/io/journal_file.hpp"
 
 #include <cerrno>

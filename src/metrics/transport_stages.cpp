@@ -1,8 +1,5 @@
 #include "fracopt/metrics/transport_stages.hpp"
 
-// GCC 12 with -march=native flags Eigen's AVX-512 intrinsics as maybe-uninitialized (a known
-// false positive in avx512fintrin.h); it says nothing about this file.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <algorithm>
 #include <array>
 #include <cmath>

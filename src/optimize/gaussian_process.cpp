@@ -1,7 +1,3 @@
-// GCC 12 with -march=native (AVX-512) reports a false -Wmaybe-uninitialized inside Eigen's
-// packet intrinsics (Eigen issue 2556); silenced before the first include to reach them.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-
 #include "fracopt/optimize/gaussian_process.hpp"
 
 #include <cmath>

@@ -1,7 +1,3 @@
-// GCC 12 -O3 reports a false -Warray-bounds inside libstdc++'s red-black tree for nlohmann::json
-// objects (GCC PR 107138); it must be silenced before the first include to reach that header.
-#pragma GCC diagnostic ignored "-Warray-bounds"
-
 // The parallel interface over MPI (docs/mpi.md): requests and results as JSON strings over
 // point-to-point messages, rank 0 polling a dynamic queue, workers evaluating on a thread while
 // their main thread listens.

@@ -1,7 +1,3 @@
-// GCC 12 -O3 reports a false -Warray-bounds inside libstdc++'s red-black tree for nlohmann::json
-// objects (GCC PR 107138); it must be silenced before the first include to reach that header.
-#pragma GCC diagnostic ignored "-Warray-bounds"
-
 // Running a sweep: the journal (shared with the optimizer) decides what is left to run, the pool
 // runs it in one batch, the records come back in plan order with their statistics.
 #include <algorithm>

@@ -1,6 +1,3 @@
-// GCC 12 reports -Warray-bounds inside std::map when nlohmann::json objects are built at -O2
-// and above (a known false positive of that compiler); it says nothing about this file.
-#pragma GCC diagnostic ignored "-Warray-bounds"
 #include "sweep_charts.hpp"
 
 #include <cmath>

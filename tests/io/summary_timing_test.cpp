@@ -1,5 +1,3 @@
-// GCC 12 false positive inside std::map with nlohmann::json at -O2 (see src/io/summary.cpp).
-#pragma GCC diagnostic ignored "-Warray-bounds"
 #include <limits>
 
 #include <gtest/gtest.h>

@@ -1,6 +1,3 @@
-// See src/io/evaluation_table.cpp: GCC 12's false -Warray-bounds with nlohmann::json + H5Cpp.h.
-#pragma GCC diagnostic ignored "-Warray-bounds"
-
 #include <filesystem>
 #include <unistd.h>
 

@@ -1,6 +1,5 @@
 // The report from synthetic results files: files written, numbers from the file, schedule rows
 // recomputed from the stored optimum, hostile strings escaped, bad files refused.
-#pragma GCC diagnostic ignored "-Warray-bounds"
 #include "fracopt/report/report.hpp"
 
 #include <cmath>
