@@ -56,6 +56,8 @@ struct Key {
   std::function<nlohmann::json(const Design&)> load;          // SI -> file value
 };
 
+/// The table, built once (key_table.cpp), in the order `--describe` lists it.
+std::vector<Key> build_key_table();
 const std::vector<Key>& keys();
 const Key* find_key(std::string_view pointer);
 
