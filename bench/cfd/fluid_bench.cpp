@@ -102,7 +102,7 @@ void run(FluidModel model, int refine, int particles, int steps, double dem_rate
       "\"fluid_steps_per_s\":%.1f,\"coupling_s\":%.3e,\"dem_estimate_s\":%.3e,"
       "\"dem_rate_particle_steps_per_s\":%.3g,\"fluid_share\":%.4f,\"min_fluid_step_s\":%.3e,"
       "\"min_coupling_s\":%.3e,\"fluid_share_min\":%.4f,\"clamped_cells\":%d}\n",
-      model == FluidModel::three_d ? "3d" : "depth_averaged", g.nx, g.ny, g.nz, particles, t_fluid,
+      model == FluidModel::k3d ? "3d" : "depth_averaged", g.nx, g.ny, g.nz, particles, t_fluid,
       1.0 / t_fluid, t_couple, t_dem, dem_rate, share, min_fluid, min_couple, share_min, clamped);
 }
 
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
   const int particles = argc > 1 ? std::stoi(argv[1]) : 50000;
   const int steps = argc > 2 ? std::stoi(argv[2]) : 20;
   const double dem_rate = 1e7;  // particle-steps per second on one core (DEM target)
-  for (FluidModel m : {FluidModel::depth_averaged, FluidModel::three_d}) {
+  for (FluidModel m : {FluidModel::kDepthAveraged, FluidModel::k3d}) {
     for (int refine : {1, 2}) run(m, refine, particles, steps, dem_rate);
   }
   return 0;

@@ -57,17 +57,18 @@ int main(int argc, char** argv) {
   const std::string only = argc > 5 ? argv[5] : "";  // run one algorithm
   const double ei_xi = argc > 6 ? std::atof(argv[6]) : fo::OptimizerOptions{}.ei_xi;
   const std::vector<fo::Algorithm> algorithms = {
-      fo::Algorithm::gn_direct_l, fo::Algorithm::gn_crs2_lm, fo::Algorithm::gn_isres,
-      fo::Algorithm::g_mlsl_lds,  fo::Algorithm::ln_bobyqa,  fo::Algorithm::ln_cobyla,
-      fo::Algorithm::ln_sbplx,    fo::Algorithm::surrogate};
-  const std::vector<ft::TestFunctionKind> kinds = {
-      ft::TestFunctionKind::smooth, ft::TestFunctionKind::multimodal, ft::TestFunctionKind::noisy};
+      fo::Algorithm::kGnDirectL, fo::Algorithm::kGnCrs2Lm, fo::Algorithm::kGnIsres,
+      fo::Algorithm::kGMlslLds,  fo::Algorithm::kLnBobyqa, fo::Algorithm::kLnCobyla,
+      fo::Algorithm::kLnSbplx,   fo::Algorithm::kSurrogate};
+  const std::vector<ft::TestFunctionKind> kinds = {ft::TestFunctionKind::kSmooth,
+                                                   ft::TestFunctionKind::kMultimodal,
+                                                   ft::TestFunctionKind::kNoisy};
 
   std::printf("| algorithm | smooth | multimodal | noisy (sigma 0.02) | wall s / run |\n");
   std::printf("|---|---|---|---|---|\n");
   for (auto a : algorithms) {
     if (!only.empty() && fo::to_string(a) != only) continue;
-    const int budget = a == fo::Algorithm::surrogate ? surrogate_budget : nlopt_budget;
+    const int budget = a == fo::Algorithm::kSurrogate ? surrogate_budget : nlopt_budget;
     std::string row = "| ";
     row.append(fo::to_string(a)).append(" |");
     double wall = 0;

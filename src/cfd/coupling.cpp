@@ -11,7 +11,7 @@ namespace fracopt::cfd {
 Coupling::Coupling(const Fluid& fluid, const CouplingParams& params)
     : grid_(fluid.grid()),
       params_(params),
-      depth_averaged_(fluid.params().model == FluidModel::depth_averaged),
+      depth_averaged_(fluid.params().model == FluidModel::kDepthAveraged),
       gap_(fluid.params().width),
       z_mid_(fluid.params().z_min + 0.5 * fluid.params().width),
       brinkman_length_(fluid.params().width / std::sqrt(12.0)) {

@@ -74,10 +74,13 @@ Fluid::Fluid(const FluidParams& params) : params_(params), impl_(std::make_uniqu
   check_positive(params.density, "fluid density");
   check_positive(params.cell[0], "cell size x");
   check_positive(params.cell[1], "cell size y");
+  if (params.model == FluidModel::kNone) {
+    throw InputError("cfd: fluid model none has no fluid to solve");
+  }
   if (params.inlet_y_max < params.inlet_y_min) {
     throw InputError("cfd: inlet span y_max must be >= y_min");
   }
-  const bool three_d = params.model == FluidModel::three_d;
+  const bool three_d = params.model == FluidModel::k3d;
   if (three_d) check_positive(params.cell[2], "cell size z");
   grid_.nx = cells_along(params.length, params.cell[0]);
   grid_.ny = cells_along(params.height, params.cell[1]);
@@ -196,7 +199,7 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
   const double mu = params_.viscosity;
   const double rho = params_.density;
   const double vol_c = g.cell_volume();
-  const bool three_d = params_.model == FluidModel::three_d;
+  const bool three_d = params_.model == FluidModel::k3d;
   const double friction = three_d ? 0.0 : 12.0 * mu / (params_.width * params_.width);
   const bool have_k = !ex.k.empty();
   FluidStepReport report;

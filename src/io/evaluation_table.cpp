@@ -10,7 +10,7 @@ namespace fracopt::io {
 namespace {
 
 // Fields in row order. Variable columns sit after "phase"; names are checked for clashes.
-enum class Kind { u64, f64, str };
+enum class Kind { kU64, kF64, kStr };
 struct Field {
   std::string name;
   Kind kind;
@@ -22,21 +22,21 @@ const char* const kFixedNames[] = {
     "placed_fraction", "objective", "wall_time_s", "diagnostic", "summary_json"};
 
 std::vector<Field> layout(const std::vector<std::string>& variables, std::size_t* row_size) {
-  std::vector<Field> f = {{"index", Kind::u64}, {"phase", Kind::str}};
+  std::vector<Field> f = {{"index", Kind::kU64}, {"phase", Kind::kStr}};
   for (const auto& v : variables) {
     for (const char* fixed : kFixedNames)
       if (v == fixed) throw std::invalid_argument("variable name clashes with a column: " + v);
-    f.push_back({v, Kind::f64});
+    f.push_back({v, Kind::kF64});
   }
-  for (const auto& extra : std::vector<Field>{{"fidelity", Kind::str},
-                                              {"seed", Kind::u64},
-                                              {"status", Kind::str},
-                                              {"pore_volume_ratio", Kind::f64},
-                                              {"placed_fraction", Kind::f64},
-                                              {"objective", Kind::f64},
-                                              {"wall_time_s", Kind::f64},
-                                              {"diagnostic", Kind::str},
-                                              {"summary_json", Kind::str}})
+  for (const auto& extra : std::vector<Field>{{"fidelity", Kind::kStr},
+                                              {"seed", Kind::kU64},
+                                              {"status", Kind::kStr},
+                                              {"pore_volume_ratio", Kind::kF64},
+                                              {"placed_fraction", Kind::kF64},
+                                              {"objective", Kind::kF64},
+                                              {"wall_time_s", Kind::kF64},
+                                              {"diagnostic", Kind::kStr},
+                                              {"summary_json", Kind::kStr}})
     f.push_back(extra);
   std::size_t off = 0;
   for (auto& field : f) {
@@ -53,13 +53,13 @@ H5::CompType compound_type(const std::vector<Field>& fields, std::size_t row_siz
   const H5::StrType vstr(H5::PredType::C_S1, H5T_VARIABLE);
   for (const auto& f : fields) {
     switch (f.kind) {
-      case Kind::u64:
+      case Kind::kU64:
         t.insertMember(f.name, f.offset, H5::PredType::NATIVE_UINT64);
         break;
-      case Kind::f64:
+      case Kind::kF64:
         t.insertMember(f.name, f.offset, H5::PredType::NATIVE_DOUBLE);
         break;
-      case Kind::str:
+      case Kind::kStr:
         t.insertMember(f.name, f.offset, vstr);
         break;
     }
@@ -184,7 +184,7 @@ EvaluationTable read_evaluation_table(const H5::Group& parent) {
       std::memcpy(&u, p, 8);
       std::memcpy(&d, p, 8);
       std::memcpy(&c, p, 8);
-      const std::string s = f.kind == Kind::str && c ? c : "";
+      const std::string s = f.kind == Kind::kStr && c ? c : "";
       if (f.name == "index")
         rec.index = u;
       else if (f.name == "phase")

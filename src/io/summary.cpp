@@ -120,7 +120,7 @@ class Checker {
 }  // namespace
 
 std::string_view to_string(RunStatus status) {
-  return status == RunStatus::ok ? "ok" : "failed";
+  return status == RunStatus::kOk ? "ok" : "failed";
 }
 
 nlohmann::ordered_json to_json(const Summary& s) {
@@ -201,7 +201,7 @@ Summary summary_from_json(const nlohmann::ordered_json& j, const std::string& so
   s.design = c.string(j["design"], "/design");
   const auto status = c.string(j["status"], "/status");
   if (status == "ok" || status == "failed")
-    s.status = status == "ok" ? RunStatus::ok : RunStatus::failed;
+    s.status = status == "ok" ? RunStatus::kOk : RunStatus::kFailed;
   else
     c.error("/status", "must be \"ok\" or \"failed\", got \"" + status + "\"");
   s.pore_volume_ratio = c.number(j["pore_volume_ratio"], "/pore_volume_ratio");

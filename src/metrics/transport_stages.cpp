@@ -69,7 +69,7 @@ StageDetection detect_transport_stages(std::span<const double> time_s,
     out.diagnostics.push_back("no observations: no transport stage");
     return out;
   }
-  out.stages.push_back({TransportStage::softening, time_s[0]});
+  out.stages.push_back({TransportStage::kSoftening, time_s[0]});
   if (n < 4) {
     out.diagnostics.push_back("fewer than 4 observations: only the softening stage is reported");
     return out;
@@ -120,14 +120,14 @@ StageDetection detect_transport_stages(std::span<const double> time_s,
     out.diagnostics.push_back("the bank height never grows by min_rise_m: no height_growth stage");
     return out;
   }
-  out.stages.push_back({TransportStage::height_growth, growth_start});
+  out.stages.push_back({TransportStage::kHeightGrowth, growth_start});
 
   if (!plateau) {
     out.diagnostics.push_back(
         "the bank height is still rising at the end: no length_placement stage");
     return out;
   }
-  out.stages.push_back({TransportStage::length_placement, growth_end});
+  out.stages.push_back({TransportStage::kLengthPlacement, growth_end});
 
   const double h_final = bank_height_m[n - 1], l_final = bank_length_m[n - 1];
   auto steady = [&](std::size_t k) {
@@ -138,7 +138,7 @@ StageDetection detect_transport_stages(std::span<const double> time_s,
   for (std::size_t k = n; k-- > 0 && steady(k);) first_steady = k;
   while (first_steady < n && time_s[first_steady] < growth_end) ++first_steady;
   if (first_steady < n && t_end - time_s[first_steady] >= o.min_steady_s) {
-    out.stages.push_back({TransportStage::equilibrium, time_s[first_steady]});
+    out.stages.push_back({TransportStage::kEquilibrium, time_s[first_steady]});
   } else {
     out.diagnostics.push_back(
         "height and length not steady for min_steady_s at the end: no equilibrium stage");

@@ -7,15 +7,15 @@ namespace fracopt::optimize {
 namespace {
 
 constexpr std::array<std::pair<Algorithm, const char*>, 9> kNames = {{
-    {Algorithm::auto_select, "auto"},
-    {Algorithm::gn_direct_l, "GN_DIRECT_L"},
-    {Algorithm::gn_crs2_lm, "GN_CRS2_LM"},
-    {Algorithm::gn_isres, "GN_ISRES"},
-    {Algorithm::g_mlsl_lds, "G_MLSL_LDS"},
-    {Algorithm::ln_bobyqa, "LN_BOBYQA"},
-    {Algorithm::ln_cobyla, "LN_COBYLA"},
-    {Algorithm::ln_sbplx, "LN_SBPLX"},
-    {Algorithm::surrogate, "surrogate"},
+    {Algorithm::kAuto, "auto"},
+    {Algorithm::kGnDirectL, "GN_DIRECT_L"},
+    {Algorithm::kGnCrs2Lm, "GN_CRS2_LM"},
+    {Algorithm::kGnIsres, "GN_ISRES"},
+    {Algorithm::kGMlslLds, "G_MLSL_LDS"},
+    {Algorithm::kLnBobyqa, "LN_BOBYQA"},
+    {Algorithm::kLnCobyla, "LN_COBYLA"},
+    {Algorithm::kLnSbplx, "LN_SBPLX"},
+    {Algorithm::kSurrogate, "surrogate"},
 }};
 
 }  // namespace
@@ -42,20 +42,20 @@ std::string algorithm_names() {
 }
 
 bool is_local(Algorithm a) {
-  return a == Algorithm::ln_bobyqa || a == Algorithm::ln_cobyla || a == Algorithm::ln_sbplx;
+  return a == Algorithm::kLnBobyqa || a == Algorithm::kLnCobyla || a == Algorithm::kLnSbplx;
 }
 
 bool supports_constraints(Algorithm a) {
-  return a == Algorithm::ln_cobyla || a == Algorithm::gn_isres || a == Algorithm::surrogate;
+  return a == Algorithm::kLnCobyla || a == Algorithm::kGnIsres || a == Algorithm::kSurrogate;
 }
 
 std::string to_string(Kernel k) {
-  return k == Kernel::matern52 ? "matern52" : "squared_exponential";
+  return k == Kernel::kMatern52 ? "matern52" : "squared_exponential";
 }
 
 std::optional<Kernel> kernel_from_string(const std::string& name) {
-  if (name == "matern52") return Kernel::matern52;
-  if (name == "squared_exponential") return Kernel::squared_exponential;
+  if (name == "matern52") return Kernel::kMatern52;
+  if (name == "squared_exponential") return Kernel::kSquaredExponential;
   return std::nullopt;
 }
 

@@ -23,18 +23,18 @@ EvaluationResult evaluate_guarded(const Evaluator& evaluate, const EvaluationReq
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    res.status = EvaluationResult::Status::failed;
+    res.status = EvaluationResult::Status::kFailed;
     res.diagnostic = std::string("evaluator threw: ") + e.what();
   } catch (...) {
-    res.status = EvaluationResult::Status::failed;
+    res.status = EvaluationResult::Status::kFailed;
     res.diagnostic = "evaluator threw a non-standard exception";
   }
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!(res.wall_time_s > 0)) res.wall_time_s = elapsed;
-  if (res.status == EvaluationResult::Status::ok &&
+  if (res.status == EvaluationResult::Status::kOk &&
       (!std::isfinite(res.pore_volume_ratio) || !std::isfinite(res.placed_fraction))) {
-    res.status = EvaluationResult::Status::failed;
+    res.status = EvaluationResult::Status::kFailed;
     res.diagnostic = "non-finite result: pore_volume_ratio " +
                      std::to_string(res.pore_volume_ratio) + ", placed_fraction " +
                      std::to_string(res.placed_fraction) +

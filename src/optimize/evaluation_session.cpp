@@ -138,7 +138,7 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
     rec->seed = seed;
     const EvaluationResult res = evaluate_guarded(evaluate_, EvaluationRequest{x, fidelity, seed});
     rec->wall_time_s = res.wall_time_s;
-    rec->ok = res.status == EvaluationResult::Status::ok;
+    rec->ok = res.status == EvaluationResult::Status::kOk;
     rec->pore_volume_ratio = res.pore_volume_ratio;
     rec->placed_fraction = res.placed_fraction;
     rec->diagnostic = res.diagnostic;
@@ -183,7 +183,7 @@ void EvaluationSession::prefetch(const std::vector<EvaluationRequest>& requests,
     rec.fidelity = todo[i].fidelity;
     rec.seed = todo[i].seed;
     rec.wall_time_s = res.wall_time_s;
-    rec.ok = res.status == EvaluationResult::Status::ok;
+    rec.ok = res.status == EvaluationResult::Status::kOk;
     rec.pore_volume_ratio = res.pore_volume_ratio;
     rec.placed_fraction = res.placed_fraction;
     rec.diagnostic = res.diagnostic;

@@ -22,7 +22,7 @@ constexpr double kLogSn2Lo = -18.420680743952367, kLogSn2Hi = 0.0;
 double GaussianProcess::kernel(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                const Eigen::VectorXd& inv_len, double s2) const {
   const double r2 = (a - b).cwiseProduct(inv_len).squaredNorm();
-  if (kernel_ == Kernel::squared_exponential) return s2 * std::exp(-0.5 * r2);
+  if (kernel_ == Kernel::kSquaredExponential) return s2 * std::exp(-0.5 * r2);
   const double r = std::sqrt(5.0 * r2);
   return s2 * (1.0 + r + r * r / 3.0) * std::exp(-r);
 }

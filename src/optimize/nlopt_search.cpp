@@ -11,19 +11,19 @@ namespace {
 
 nlopt::algorithm nlopt_algorithm(Algorithm a) {
   switch (a) {
-    case Algorithm::gn_direct_l:
+    case Algorithm::kGnDirectL:
       return nlopt::GN_DIRECT_L;
-    case Algorithm::gn_crs2_lm:
+    case Algorithm::kGnCrs2Lm:
       return nlopt::GN_CRS2_LM;
-    case Algorithm::gn_isres:
+    case Algorithm::kGnIsres:
       return nlopt::GN_ISRES;
-    case Algorithm::g_mlsl_lds:
+    case Algorithm::kGMlslLds:
       return nlopt::G_MLSL_LDS;
-    case Algorithm::ln_bobyqa:
+    case Algorithm::kLnBobyqa:
       return nlopt::LN_BOBYQA;
-    case Algorithm::ln_cobyla:
+    case Algorithm::kLnCobyla:
       return nlopt::LN_COBYLA;
-    case Algorithm::ln_sbplx:
+    case Algorithm::kLnSbplx:
       return nlopt::LN_SBPLX;
     default:
       break;
@@ -84,7 +84,7 @@ nlopt::opt make_opt(Algorithm a, int d, const OptimizerOptions& o) {
   if (o.ftol_abs > 0) opt.set_ftol_abs(o.ftol_abs);
   opt.set_maxeval(o.max_evaluations);
   if (is_local(a)) opt.set_initial_step(o.initial_step);
-  if (a == Algorithm::g_mlsl_lds) {
+  if (a == Algorithm::kGMlslLds) {
     // The local searches stop on their own tolerance; the driver's budget caps the total.
     nlopt::opt local(nlopt_algorithm(o.mlsl_local_algorithm), d);
     local.set_xtol_rel(std::max(o.xtol_rel, 1e-4));

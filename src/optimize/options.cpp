@@ -50,10 +50,10 @@ bool OptimizerOptions::is_valid(std::string* error) const {
   p.check(initial_points == 0 || initial_points >= 2, "initial_points", "must be 0 (auto) or >= 2",
           initial_points);
   const Algorithm resolved = resolve_algorithm(*this);
-  if (resolved == Algorithm::surrogate && initial_points > 0)
+  if (resolved == Algorithm::kSurrogate && initial_points > 0)
     p.check(max_evaluations > initial_points * screen_replicas, "max_evaluations",
             "must exceed initial_points * screen_replicas for the surrogate", max_evaluations);
-  if (resolved == Algorithm::surrogate && initial_points == 0)
+  if (resolved == Algorithm::kSurrogate && initial_points == 0)
     p.check(max_evaluations >= 4 * screen_replicas, "max_evaluations",
             "must be >= 4 * screen_replicas for the surrogate", max_evaluations);
   p.check(std::isfinite(ei_xi) && ei_xi >= 0, "ei_xi", "must be >= 0", ei_xi);
@@ -69,11 +69,11 @@ bool OptimizerOptions::is_valid(std::string* error) const {
 }
 
 Algorithm resolve_algorithm(const OptimizerOptions& options) {
-  if (options.algorithm != Algorithm::auto_select) return options.algorithm;
+  if (options.algorithm != Algorithm::kAuto) return options.algorithm;
   // The CFD-DEM objective costs minutes and carries seed noise: the surrogate spends the
   // fewest evaluations there (docs/optimization.md, table). Past a few hundred points the GP's
   // O(n^3) refits outweigh cheap evaluations, and DIRECT-L is the robust global choice.
-  return options.max_evaluations <= 300 ? Algorithm::surrogate : Algorithm::gn_direct_l;
+  return options.max_evaluations <= 300 ? Algorithm::kSurrogate : Algorithm::kGnDirectL;
 }
 
 }  // namespace fracopt::optimize

@@ -56,7 +56,7 @@ std::string result_message(const detail::SlotResult& s) {
     return j.dump();
   }
   const auto& r = s.result;
-  j["status"] = r.status == EvaluationResult::Status::ok ? "ok" : "failed";
+  j["status"] = r.status == EvaluationResult::Status::kOk ? "ok" : "failed";
   j["pore_volume_ratio"] = r.pore_volume_ratio;
   j["placed_fraction"] = r.placed_fraction;
   j["wall_time_s"] = r.wall_time_s;
@@ -80,7 +80,7 @@ detail::SlotResult parse_result(const std::string& text, int rank) {
   }
   auto& r = s.result;
   r.status =
-      j.at("status") == "ok" ? EvaluationResult::Status::ok : EvaluationResult::Status::failed;
+      j.at("status") == "ok" ? EvaluationResult::Status::kOk : EvaluationResult::Status::kFailed;
   r.pore_volume_ratio = number(j, "pore_volume_ratio");
   r.placed_fraction = number(j, "placed_fraction");
   r.wall_time_s = number(j, "wall_time_s");

@@ -81,7 +81,7 @@ EvaluationResult run_one(const design::Design& design, const std::vector<std::st
       design::set_design_variable(d, names[k], req.x[k]);
     }
   } catch (const InputError& e) {
-    out.status = EvaluationResult::Status::failed;
+    out.status = EvaluationResult::Status::kFailed;
     out.diagnostic = e.what();
     return out;
   }
@@ -93,7 +93,7 @@ EvaluationResult run_one(const design::Design& design, const std::vector<std::st
   const sim::RunResult r = sim::run_simulation(scene, observer ? &*observer : nullptr);
   const io::Summary summary = io::make_summary(scene, r);
   if (observer) observer->finish(summary);
-  out.status = r.ok ? EvaluationResult::Status::ok : EvaluationResult::Status::failed;
+  out.status = r.ok ? EvaluationResult::Status::kOk : EvaluationResult::Status::kFailed;
   out.pore_volume_ratio = r.bank.pore_volume_ratio;
   out.placed_fraction = r.placed_fraction;
   out.wall_time_s = r.wall_time_s;

@@ -117,7 +117,7 @@ std::vector<EvaluationResult> SlotPool::evaluate(const std::vector<EvaluationReq
         const std::size_t i = it->second.index;
         it = running.erase(it);
         EvaluationResult r;
-        r.status = EvaluationResult::Status::failed;
+        r.status = EvaluationResult::Status::kFailed;
         std::ostringstream msg;
         msg << "timed out: still running after --eval-timeout " << timeout_s_
             << " s; abandoned (its slot takes new work once it ends, its result is dropped)";

@@ -64,7 +64,7 @@ io::EvaluationRecord make_record(std::uint64_t index, const EvaluationRequest& r
   r.x = req.x;
   r.fidelity = req.fidelity;
   r.seed = req.seed;
-  r.ok = res.status == EvaluationResult::Status::ok;
+  r.ok = res.status == EvaluationResult::Status::kOk;
   r.pore_volume_ratio = r.ok ? res.pore_volume_ratio : kNaN;
   r.placed_fraction = r.ok ? res.placed_fraction : kNaN;
   // A sweep has no penalty: the objective is what was measured, NaN where nothing was.

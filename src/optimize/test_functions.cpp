@@ -26,7 +26,7 @@ double TestFunction::true_value(const std::vector<double>& x) const {
   for (int i = 0; i < 4; ++i)
     z[i] = (x[i] - variables[i].lo) / (variables[i].hi - variables[i].lo) - kC[i];
   double g = 0;
-  if (kind == TestFunctionKind::multimodal) {
+  if (kind == TestFunctionKind::kMultimodal) {
     for (double zi : z)
       g += zi * zi + kRastriginA * (1.0 - std::cos(2.0 * std::numbers::pi * kRastriginNu * zi));
   } else {
@@ -60,7 +60,7 @@ double TestFunction::constrained_optimum_value(double min_placed) const {
   const double u0_max = 1.0 - min_placed;
   if (u0_max >= kC[0]) return optimum_value;
   const double z0 = u0_max - kC[0];
-  if (kind == TestFunctionKind::multimodal) {
+  if (kind == TestFunctionKind::kMultimodal) {
     // Separable: the other axes stay at c; axis 0 at its bound (the nearest maximum of the
     // 1-D term lies at the bound when the bound is within the central basin).
     return 1.0 -
@@ -73,16 +73,16 @@ double TestFunction::constrained_optimum_value(double min_placed) const {
 TestFunction make_test_function(TestFunctionKind kind, double noise_sigma) {
   TestFunction f;
   f.kind = kind;
-  f.name = kind == TestFunctionKind::smooth       ? "smooth"
-           : kind == TestFunctionKind::multimodal ? "multimodal"
-                                                  : "noisy";
+  f.name = kind == TestFunctionKind::kSmooth       ? "smooth"
+           : kind == TestFunctionKind::kMultimodal ? "multimodal"
+                                                   : "noisy";
   f.variables = {{"velocity_m_s", 0.20, 0.35},
                  {"viscosity_mPa_s", 10.0, 60.0},
                  {"concentration", 0.04, 0.08},
                  {"gap_s", 0.1, 1.0}};
   for (int i = 0; i < 4; ++i)
     f.optimum_x.push_back(f.variables[i].lo + kC[i] * (f.variables[i].hi - f.variables[i].lo));
-  f.noise_sigma = kind == TestFunctionKind::noisy ? noise_sigma : 0.0;
+  f.noise_sigma = kind == TestFunctionKind::kNoisy ? noise_sigma : 0.0;
   return f;
 }
 

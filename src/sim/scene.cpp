@@ -17,30 +17,6 @@ double youngs_from_shear(double shear_modulus, double poisson) {
   return 2.0 * shear_modulus * (1.0 + poisson);
 }
 
-physics::RollingModel rolling_model(design::RollingModel m) {
-  switch (m) {
-    case design::RollingModel::kCdt:
-      return physics::RollingModel::kCdt;
-    case design::RollingModel::kEpsd2:
-      return physics::RollingModel::kEpsd2;
-    case design::RollingModel::kNone:
-      return physics::RollingModel::kNone;
-  }
-  return physics::RollingModel::kNone;
-}
-
-physics::DragLaw drag_law(design::DragLaw d) {
-  switch (d) {
-    case design::DragLaw::kGidaspow:
-      return physics::DragLaw::gidaspow;
-    case design::DragLaw::kGidaspowBlend:
-      return physics::DragLaw::gidaspow_blend;
-    case design::DragLaw::kDiFelice:
-      return physics::DragLaw::di_felice;
-  }
-  return physics::DragLaw::gidaspow;
-}
-
 std::string fmt(double v) {
   std::ostringstream s;
   s.precision(3);
@@ -53,6 +29,12 @@ std::string fmt(double v) {
 constexpr double kMinImpactSpeed_m_s = 0.1;
 
 }  // namespace
+
+double free_fall_speed(const std::array<double, 3>& gravity, double height) {
+  const double g =
+      std::sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] + gravity[2] * gravity[2]);
+  return std::sqrt(2.0 * g * height);
+}
 
 Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed, int threads) {
   Scene s;
@@ -78,7 +60,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   const auto& cpw = d.contact.particle_wall;
   p.pp = {cpp.restitution, cpp.static_friction, cpp.rolling_friction};
   p.pw = {cpw.restitution, cpw.static_friction, cpw.rolling_friction};
-  p.rolling = rolling_model(d.contact.rolling_model);
+  p.rolling = d.contact.rolling_model;
   p.max_radius = r_max;
   p.dt_radius = r_min;
   p.threads =
@@ -111,7 +93,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   // √(2 g H); in fluid, particles settle at mm/s and the fastest impacts are slurry-borne, so
   // the bound is the fidelity's factor times the slurry velocity (docs/simulation.md).
   const bool dry = f.fluid_model == design::FluidModel::kNone;
-  const double fall_speed = std::sqrt(2.0 * 9.81 * d.slot.height_m);
+  const double fall_speed = free_fall_speed(p.gravity, d.slot.height_m);
   p.dt_impact_speed =
       dry ? fall_speed
           : std::max(f.impact_speed_factor * d.injection.velocity_m_s, kMinImpactSpeed_m_s);
@@ -169,8 +151,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
     s.fluid_role = FluidRole::kSolved;
   }
   cfd::FluidParams& fp = s.fluid;
-  fp.model = f.fluid_model == design::FluidModel::k3d ? cfd::FluidModel::three_d
-                                                      : cfd::FluidModel::depth_averaged;
+  fp.model = f.fluid_model;
   fp.length = d.slot.length_m;
   fp.height = d.slot.height_m;
   fp.width = d.slot.width_m;
@@ -182,7 +163,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   fp.inlet_y_max = inj.inlet.y_max_m;
   fp.inlet_velocity = inj.velocity_m_s;
   fp.gravity = p.gravity;
-  s.coupling.drag = drag_law(d.numerics.drag);
+  s.coupling.drag = d.numerics.drag;
   s.coupling.fluid_density = d.fluid.density_kg_m3;
   s.coupling.viscosity = d.fluid.viscosity_Pa_s;
 

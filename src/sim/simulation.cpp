@@ -114,7 +114,7 @@ class Loop {
     result_.dem_dt_s = system_.dt();
     result_.cfd_dt_s = scene.cfd_dt_s;
     result_.diagnostics = scene.notes;
-    const double fall = std::sqrt(2.0 * 9.81 * scene.dem.box[1]);
+    const double fall = free_fall_speed(scene.dem.gravity, scene.dem.box[1]);
     speed_limit_ = 50.0 * std::max({fall, scene.injector ? scene.injector->velocity : 0.0, 0.1});
   }
 

@@ -114,7 +114,7 @@ TEST_P(CouplingBothModels, DragMomentumBalancesEveryStep) {
   ExchangeFields fields;
   std::vector<double> eps;
   std::array<std::vector<double>, 3> impulse;
-  const int components = GetParam() == FluidModel::three_d ? 3 : 2;
+  const int components = GetParam() == FluidModel::k3d ? 3 : 2;
   for (int step = 0; step < 20; ++step) {
     coupling.void_fraction(c.arrays(), eps);
     fluid.set_void_fraction(eps);
@@ -175,7 +175,7 @@ TEST_P(CouplingBothModels, MomentumCorrectedSchemeConservesCumulatively) {
   ExchangeFields fields;
   std::vector<double> eps;
   std::array<std::vector<double>, 3> impulse, correction;
-  const int components = GetParam() == FluidModel::three_d ? 3 : 2;
+  const int components = GetParam() == FluidModel::k3d ? 3 : 2;
   std::array<double, 3> fluid_total{}, particle_total{}, scale{};
   for (int step = 0; step < 20; ++step) {
     coupling.void_fraction(c.arrays(), eps);
@@ -222,13 +222,13 @@ TEST_P(CouplingBothModels, MomentumCorrectedSchemeConservesCumulatively) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, CouplingBothModels,
-                         ::testing::Values(FluidModel::depth_averaged, FluidModel::three_d),
+                         ::testing::Values(FluidModel::kDepthAveraged, FluidModel::k3d),
                          [](const ::testing::TestParamInfo<FluidModel>& info) {
-                           return info.param == FluidModel::three_d ? "ThreeD" : "DepthAveraged";
+                           return info.param == FluidModel::k3d ? "ThreeD" : "DepthAveraged";
                          });
 
 TEST(Coupling, DepthAveragedProfileHasTheGapMean) {
-  FluidParams fp = small_slot(FluidModel::depth_averaged);
+  FluidParams fp = small_slot(FluidModel::kDepthAveraged);
   Fluid fluid(fp);
   Coupling coupling(fluid, {});
   const int n = 100000;
@@ -242,7 +242,7 @@ TEST(Coupling, DepthAveragedProfileHasTheGapMean) {
 }
 
 TEST(Coupling, SampleSeesHydrostaticPressureGradient) {
-  FluidParams fp = small_slot(FluidModel::three_d);
+  FluidParams fp = small_slot(FluidModel::k3d);
   fp.inlet_velocity = 0.0;
   Fluid fluid(fp);
   const FluidSample s = fluid.sample(0.01, 0.01, 0.0);

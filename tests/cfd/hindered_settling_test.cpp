@@ -51,7 +51,7 @@ double lattice_void_fraction(int n) {
       r.push_back(0.5 * kD);
     }
   }
-  Coupling coupling(fluid, {physics::DragLaw::gidaspow, 0.35, kRhoF, kMu});
+  Coupling coupling(fluid, {physics::DragLaw::kGidaspow, 0.35, kRhoF, kMu});
   std::vector<double> eps;
   coupling.void_fraction({x, y, z, zero, zero, zero, r}, eps);
   const double nominal = 1.0 - n * n * std::numbers::pi * kD * kD * kD / 6.0 / g.cell_volume();
@@ -77,14 +77,14 @@ double fitted_exponent(const std::vector<int>& lattice, physics::DragLaw law) {
 
 TEST(HinderedSettling, RichardsonZakiExponentGidaspow) {
   // 3×3 … 8×8 per 3×2×2 mm cell: ε from 0.975 to 0.82, Wen–Yu's branch; Re ≈ 0.01.
-  const double n = fitted_exponent({3, 4, 5, 6, 7, 8}, physics::DragLaw::gidaspow);
+  const double n = fitted_exponent({3, 4, 5, 6, 7, 8}, physics::DragLaw::kGidaspow);
   ::testing::Test::RecordProperty("rz_exponent", std::to_string(n));
   EXPECT_NEAR(n / 4.65, 1.0, 0.10);
 }
 
 TEST(HinderedSettling, RichardsonZakiExponentBlendAndDiFelice) {
-  const double nb = fitted_exponent({3, 4, 5, 6, 7}, physics::DragLaw::gidaspow_blend);
-  const double nd = fitted_exponent({3, 4, 5, 6, 7, 8}, physics::DragLaw::di_felice);
+  const double nb = fitted_exponent({3, 4, 5, 6, 7}, physics::DragLaw::kGidaspowBlend);
+  const double nd = fitted_exponent({3, 4, 5, 6, 7, 8}, physics::DragLaw::kDiFelice);
   ::testing::Test::RecordProperty("rz_exponent_blend", std::to_string(nb));
   ::testing::Test::RecordProperty("rz_exponent_di_felice", std::to_string(nd));
   EXPECT_NEAR(nb / 4.65, 1.0, 0.10);
@@ -94,12 +94,12 @@ TEST(HinderedSettling, RichardsonZakiExponentBlendAndDiFelice) {
 // A bank at ε ≈ 0.8 settles about 15 % faster just above the switch than just below it: the same
 // suspension, two velocities. The blend is continuous there.
 TEST(HinderedSettling, GidaspowJumpAtPointEight) {
-  const double below = hindered_speed(0.8 - 1e-6, physics::DragLaw::gidaspow);
-  const double above = hindered_speed(0.8 + 1e-6, physics::DragLaw::gidaspow);
+  const double below = hindered_speed(0.8 - 1e-6, physics::DragLaw::kGidaspow);
+  const double above = hindered_speed(0.8 + 1e-6, physics::DragLaw::kGidaspow);
   ::testing::Test::RecordProperty("gidaspow_speed_jump", std::to_string(above / below - 1.0));
   EXPECT_GT(above / below, 1.10);
-  const double bb = hindered_speed(0.8 - 1e-6, physics::DragLaw::gidaspow_blend);
-  const double ba = hindered_speed(0.8 + 1e-6, physics::DragLaw::gidaspow_blend);
+  const double bb = hindered_speed(0.8 - 1e-6, physics::DragLaw::kGidaspowBlend);
+  const double ba = hindered_speed(0.8 + 1e-6, physics::DragLaw::kGidaspowBlend);
   EXPECT_NEAR(ba / bb, 1.0, 1e-4);
 }
 

@@ -38,8 +38,8 @@ double floor_velocity(const Fluid& f, const Coupling& c, double y) {
 }
 
 TEST(NearWallSampling, DepthAveragedFloorGrainMatchesResolvedBrinkmanLayer) {
-  const Fluid coarse = steady(channel(FluidModel::depth_averaged, 0.002));
-  const Fluid fine = steady(channel(FluidModel::depth_averaged, 0.0001));
+  const Fluid coarse = steady(channel(FluidModel::kDepthAveraged, 0.002));
+  const Fluid fine = steady(channel(FluidModel::kDepthAveraged, 0.0001));
   const Coupling cc(coarse, {}), cf(fine, {});
   for (double y : {0.0002, 0.0005, 0.0008}) {
     const double resolved = floor_velocity(fine, cf, y);
@@ -59,7 +59,7 @@ TEST(NearWallSampling, DepthAveragedFloorGrainMatchesResolvedBrinkmanLayer) {
 }
 
 TEST(NearWallSampling, ThreeDFacesAndFloorAreLinearToTheWall) {
-  const Fluid f = steady(channel(FluidModel::three_d, 0.002));
+  const Fluid f = steady(channel(FluidModel::k3d, 0.002));
   const Coupling c(f, {});
   const FluidParams& fp = f.params();
   // Cell centres in z sit at ±w/4; a grain touching a face (centre 0.2 mm from it) is at

@@ -34,7 +34,7 @@ struct SettlingResult {
 };
 
 SettlingResult settle(double d, double rho_p, double mu, double duration,
-                      FluidModel model = FluidModel::depth_averaged) {
+                      FluidModel model = FluidModel::kDepthAveraged) {
   FluidParams fp;
   fp.model = model;
   fp.length = 0.03;
@@ -42,7 +42,7 @@ SettlingResult settle(double d, double rho_p, double mu, double duration,
   fp.viscosity = mu;
   fp.inlet_velocity = 0.0;
   Fluid fluid(fp);
-  Coupling coupling(fluid, {physics::DragLaw::gidaspow, 0.35, fp.density, mu});
+  Coupling coupling(fluid, {physics::DragLaw::kGidaspow, 0.35, fp.density, mu});
 
   std::vector<double> x{0.015}, y{0.025}, z{0.0}, vx{0.0}, vy{0.0}, vz{0.0}, r{0.5 * d};
   const double m = rho_p * std::numbers::pi * d * d * d / 6.0;
@@ -81,7 +81,7 @@ SettlingResult settle(double d, double rho_p, double mu, double duration,
 
 struct Case {
   double d, rho_p, mu, duration, re_lo, re_hi;
-  FluidModel model = FluidModel::depth_averaged;
+  FluidModel model = FluidModel::kDepthAveraged;
 };
 
 void check(const Case& c) {
@@ -102,7 +102,7 @@ TEST(Settling, StokesRegimeSixtyMilliPascalSeconds) {
 }
 
 TEST(Settling, StokesRegimeThreeDModel) {
-  check({4e-4, 2200.0, 0.06, 0.01, 0.005, 0.02, FluidModel::three_d});
+  check({4e-4, 2200.0, 0.06, 0.01, 0.005, 0.02, FluidModel::k3d});
 }
 
 TEST(Settling, ReynoldsPointOneTwentyMilliPascalSeconds) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "fracopt/cfd/fluid.hpp"
+#include "fracopt/design/errors.hpp"
 
 namespace fracopt::cfd {
 namespace {
@@ -30,7 +31,7 @@ double inlet_pressure(const Fluid& f, int j, int k) {
 
 TEST(DepthAveragedSlot, PressureDropIsHeleShaw) {
   const double mu = 0.02, U = 0.1;
-  FluidParams prm = slot(FluidModel::depth_averaged, mu, U);
+  FluidParams prm = slot(FluidModel::kDepthAveraged, mu, U);
   Fluid f(prm);
   run_to_steady(f, 5e-3, 60);
   const Grid& g = f.grid();
@@ -56,7 +57,7 @@ TEST(DepthAveragedSlot, PressureDropIsHeleShaw) {
 // solution, 12 μ U L / w² / (1 − tanh(κH/2)/(κH/2)), κ = √12 / w.
 TEST(DepthAveragedSlot, ResolvedSideWallLayersMatchBrinkman) {
   const double mu = 0.02, U = 0.1;
-  FluidParams prm = slot(FluidModel::depth_averaged, mu, U);
+  FluidParams prm = slot(FluidModel::kDepthAveraged, mu, U);
   prm.length = 0.06;
   prm.cell = {0.003, 0.00025, 0.001};
   Fluid f(prm);
@@ -73,7 +74,7 @@ TEST(DepthAveragedSlot, ResolvedSideWallLayersMatchBrinkman) {
 
 TEST(ThreeDSlot, RefinedPoiseuilleProfileAndPressureDrop) {
   const double mu = 0.02, U = 0.05;
-  FluidParams prm = slot(FluidModel::three_d, mu, U);
+  FluidParams prm = slot(FluidModel::k3d, mu, U);
   prm.length = 0.03;
   prm.height = 0.05;
   prm.cell = {0.003, 0.01, 0.002 / 16};
@@ -100,7 +101,7 @@ TEST(ThreeDSlot, RefinedPoiseuilleProfileAndPressureDrop) {
 // centre, so the discrete slot passes 1.5× the flow for a given gradient: dp/dx is 2/3 of exact.
 TEST(ThreeDSlot, PaperGridTwoCellsUnderestimatesPressureDrop) {
   const double mu = 0.02, U = 0.05;
-  FluidParams prm = slot(FluidModel::three_d, mu, U);
+  FluidParams prm = slot(FluidModel::k3d, mu, U);
   prm.length = 0.03;
   prm.height = 0.05;
   prm.cell = {0.003, 0.01, 0.001};
@@ -120,7 +121,7 @@ TEST(ThreeDSlot, PaperGridTwoCellsUnderestimatesPressureDrop) {
 // A partial inlet span (cut through a cell) and a rate change: the outlet passes exactly the
 // inlet's flux.
 TEST(DepthAveragedSlot, PartialInletSpanFluxIsExact) {
-  FluidParams prm = slot(FluidModel::depth_averaged, 0.02, 0.2);
+  FluidParams prm = slot(FluidModel::kDepthAveraged, 0.02, 0.2);
   prm.length = 0.03;
   prm.inlet_y_min = 0.0;
   prm.inlet_y_max = 0.025;  // 12.5 cells of 2 mm
@@ -134,11 +135,10 @@ TEST(DepthAveragedSlot, PartialInletSpanFluxIsExact) {
   EXPECT_NEAR(f.face_flux_x(f.grid().nx), 0.5 * expected, 1e-9 * expected);
 }
 
-TEST(FluidModelNames, RoundTrip) {
-  for (FluidModel m : {FluidModel::depth_averaged, FluidModel::three_d}) {
-    EXPECT_EQ(fluid_model_from_string(to_string(m)), m);
-  }
-  EXPECT_FALSE(fluid_model_from_string("2d").has_value());
+// The design's fluid model "none" is a dry scene: there is no fluid to build.
+TEST(FluidModelNone, IsRefused) {
+  FluidParams prm = slot(FluidModel::kNone, 0.02, 0.1);
+  EXPECT_THROW(Fluid{prm}, fracopt::InputError);
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ double run_bank(Scheme scheme, int steps, double dt_f, double* eps_bank) {
   fp.viscosity = 0.06;
   fp.inlet_velocity = 0.02;
   Fluid fluid(fp);
-  Coupling coupling(fluid, {physics::DragLaw::gidaspow, 0.35, fp.density, fp.viscosity});
+  Coupling coupling(fluid, {physics::DragLaw::kGidaspow, 0.35, fp.density, fp.viscosity});
   const Bank bank = packed_bank(fluid.grid());
   const ParticleArrays p = bank.arrays();
   std::vector<double> eps;

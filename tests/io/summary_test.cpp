@@ -16,7 +16,7 @@ namespace {
 Summary sample() {
   Summary s;
   s.design = "paper-base-case";
-  s.status = RunStatus::ok;
+  s.status = RunStatus::kOk;
   s.pore_volume_ratio = 0.31;
   s.bank.left_m = 0.003;
   s.bank.right_m = 0.27;
@@ -72,7 +72,7 @@ TEST(Summary, RoundTripsThroughJson) {
 
 TEST(Summary, NoBankWritesNullEdges) {
   Summary s = sample();
-  s.status = RunStatus::failed;
+  s.status = RunStatus::kFailed;
   s.bank.left_m.reset();
   s.bank.right_m.reset();
   s.bank.equilibrium_height_m.reset();
@@ -81,7 +81,7 @@ TEST(Summary, NoBankWritesNullEdges) {
   EXPECT_EQ(j["status"], "failed");
   const Summary b = summary_from_json(nlohmann::ordered_json::parse(j.dump()), "s.json");
   EXPECT_FALSE(b.bank.left_m.has_value());
-  EXPECT_EQ(b.status, RunStatus::failed);
+  EXPECT_EQ(b.status, RunStatus::kFailed);
 }
 
 TEST(Summary, RejectsWhatCannotBeWritten) {

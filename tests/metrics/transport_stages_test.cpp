@@ -31,8 +31,8 @@ Series paper_like(double noise_m = 0.0) {
 }
 
 TEST(TransportStages, NamesRoundTrip) {
-  for (auto st : {TransportStage::softening, TransportStage::height_growth,
-                  TransportStage::length_placement, TransportStage::equilibrium})
+  for (auto st : {TransportStage::kSoftening, TransportStage::kHeightGrowth,
+                  TransportStage::kLengthPlacement, TransportStage::kEquilibrium})
     EXPECT_EQ(transport_stage_from_string(to_string(st)), st);
   EXPECT_FALSE(transport_stage_from_string("paving").has_value());
 }
@@ -41,13 +41,13 @@ TEST(TransportStages, FindsAllFourOnAnExactCurve) {
   const Series s = paper_like();
   const StageDetection d = detect_transport_stages(s.t, s.h, s.l);
   ASSERT_EQ(d.stages.size(), 4u);
-  EXPECT_EQ(d.stages[0].stage, TransportStage::softening);
+  EXPECT_EQ(d.stages[0].stage, TransportStage::kSoftening);
   EXPECT_DOUBLE_EQ(d.stages[0].start_s, 0.0);
-  EXPECT_EQ(d.stages[1].stage, TransportStage::height_growth);
+  EXPECT_EQ(d.stages[1].stage, TransportStage::kHeightGrowth);
   EXPECT_NEAR(d.stages[1].start_s, 1.2, 1e-9);
-  EXPECT_EQ(d.stages[2].stage, TransportStage::length_placement);
+  EXPECT_EQ(d.stages[2].stage, TransportStage::kLengthPlacement);
   EXPECT_NEAR(d.stages[2].start_s, 2.5, 1e-9);
-  EXPECT_EQ(d.stages[3].stage, TransportStage::equilibrium);
+  EXPECT_EQ(d.stages[3].stage, TransportStage::kEquilibrium);
   // L within 5 % of 300 mm from t = 2.5 + 255/270 = 3.444 s: the next sample.
   EXPECT_NEAR(d.stages[3].start_s, 3.45, 1e-9);
   EXPECT_NEAR(d.slope2, 19e-3 / 1.3, 1e-9);
@@ -67,7 +67,7 @@ TEST(TransportStages, FlatBankHasOnlySoftening) {
   std::fill(s.h.begin(), s.h.end(), 1e-3);
   const StageDetection d = detect_transport_stages(s.t, s.h, s.l);
   ASSERT_EQ(d.stages.size(), 1u);
-  EXPECT_EQ(d.stages[0].stage, TransportStage::softening);
+  EXPECT_EQ(d.stages[0].stage, TransportStage::kSoftening);
   EXPECT_FALSE(d.diagnostics.empty());
 }
 

@@ -46,17 +46,17 @@ void expect_within_one_percent(const ft::TestFunction& f, const fo::RunSummary& 
 class Smooth : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Smooth, ReachesOnePercentOfTheMaximum) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
   const auto s = run(f, options_for(GetParam().algorithm, GetParam().budget));
   expect_within_one_percent(f, s, f.optimum_value, GetParam().budget);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     AllAlgorithms, Smooth,
-    ::testing::Values(Case{fo::Algorithm::gn_direct_l, 300}, Case{fo::Algorithm::gn_crs2_lm, 600},
-                      Case{fo::Algorithm::gn_isres, 2000}, Case{fo::Algorithm::g_mlsl_lds, 600},
-                      Case{fo::Algorithm::ln_bobyqa, 100}, Case{fo::Algorithm::ln_cobyla, 200},
-                      Case{fo::Algorithm::ln_sbplx, 300}, Case{fo::Algorithm::surrogate, 30}),
+    ::testing::Values(Case{fo::Algorithm::kGnDirectL, 300}, Case{fo::Algorithm::kGnCrs2Lm, 600},
+                      Case{fo::Algorithm::kGnIsres, 2000}, Case{fo::Algorithm::kGMlslLds, 600},
+                      Case{fo::Algorithm::kLnBobyqa, 100}, Case{fo::Algorithm::kLnCobyla, 200},
+                      Case{fo::Algorithm::kLnSbplx, 300}, Case{fo::Algorithm::kSurrogate, 30}),
     [](const auto& info) { return fo::to_string(info.param.algorithm); });
 
 // Local algorithms are not expected to escape the basin they start in: only the global ones and
@@ -64,30 +64,30 @@ INSTANTIATE_TEST_SUITE_P(
 class Multimodal : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Multimodal, FindsTheGlobalMaximum) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::multimodal);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kMultimodal);
   const auto s = run(f, options_for(GetParam().algorithm, GetParam().budget));
   expect_within_one_percent(f, s, f.optimum_value, GetParam().budget);
 }
 
 INSTANTIATE_TEST_SUITE_P(GlobalAlgorithms, Multimodal,
-                         ::testing::Values(Case{fo::Algorithm::gn_direct_l, 600},
-                                           Case{fo::Algorithm::gn_crs2_lm, 1500},
-                                           Case{fo::Algorithm::gn_isres, 20000},
-                                           Case{fo::Algorithm::g_mlsl_lds, 1500},
-                                           Case{fo::Algorithm::surrogate, 60}),
+                         ::testing::Values(Case{fo::Algorithm::kGnDirectL, 600},
+                                           Case{fo::Algorithm::kGnCrs2Lm, 1500},
+                                           Case{fo::Algorithm::kGnIsres, 20000},
+                                           Case{fo::Algorithm::kGMlslLds, 1500},
+                                           Case{fo::Algorithm::kSurrogate, 60}),
                          [](const auto& info) { return fo::to_string(info.param.algorithm); });
 
 TEST(Multimodal, LocalAlgorithmFromTheCentreStopsAtALocalMaximum) {
   // The test can fail: it pins that the multimodal function really has a trap at the centre.
-  const auto f = ft::make_test_function(ft::TestFunctionKind::multimodal);
-  const auto s = run(f, options_for(fo::Algorithm::ln_bobyqa, 300));
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kMultimodal);
+  const auto s = run(f, options_for(fo::Algorithm::kLnBobyqa, 300));
   ASSERT_TRUE(s.completed);
   EXPECT_LT(f.true_value(s.best_x), 0.98);
 }
 
 TEST(Noisy, SurrogateWithConfirmationReachesOnePercent) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::noisy);
-  auto o = options_for(fo::Algorithm::surrogate, 40);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kNoisy);
+  auto o = options_for(fo::Algorithm::kSurrogate, 40);
   o.ladder = {"screening", "standard"};
   o.confirm_candidates = 3;
   o.confirm_replicas = 4;
@@ -106,7 +106,7 @@ class Constrained : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Constrained, RespectsMinPlacedFraction) {
   // placed = 1 - u_0 >= 0.5 cuts off the unconstrained maximum at u_0 = 0.62.
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
   auto o = options_for(GetParam().algorithm, GetParam().budget);
   o.min_placed_fraction = 0.5;
   const auto s = run(f, o);
@@ -121,24 +121,24 @@ TEST_P(Constrained, RespectsMinPlacedFraction) {
 }
 
 INSTANTIATE_TEST_SUITE_P(NativeAndAuglag, Constrained,
-                         ::testing::Values(Case{fo::Algorithm::ln_cobyla, 300},
-                                           Case{fo::Algorithm::gn_isres, 3000},
-                                           Case{fo::Algorithm::ln_bobyqa, 600},
-                                           Case{fo::Algorithm::gn_direct_l, 2000},
-                                           Case{fo::Algorithm::surrogate, 40}),
+                         ::testing::Values(Case{fo::Algorithm::kLnCobyla, 300},
+                                           Case{fo::Algorithm::kGnIsres, 3000},
+                                           Case{fo::Algorithm::kLnBobyqa, 600},
+                                           Case{fo::Algorithm::kGnDirectL, 2000},
+                                           Case{fo::Algorithm::kSurrogate, 40}),
                          [](const auto& info) { return fo::to_string(info.param.algorithm); });
 
 TEST(Cache, RepeatedRequestsAreServedFromTheCache) {
   // A one-level ladder confirms at the screening fidelity: replica 0 of the confirmation is the
   // screening evaluation itself and must not run again.
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
   int calls = 0;
   auto eval = ft::make_evaluator(f);
   auto counting = [&](const fo::EvaluationRequest& r) {
     ++calls;
     return eval(r);
   };
-  auto o = options_for(fo::Algorithm::ln_bobyqa, 50);
+  auto o = options_for(fo::Algorithm::kLnBobyqa, 50);
   o.confirm_replicas = 3;
   o.confirm_candidates = 2;
   const auto s = fo::Optimizer(f.variables, o).run(counting);

@@ -44,7 +44,7 @@ fo::Evaluator failing(const ft::TestFunction& f) {
   return [inner = ft::make_evaluator(f)](const fo::EvaluationRequest& r) {
     if (r.seed % 4 == 1) {
       fo::EvaluationResult out;
-      out.status = fo::EvaluationResult::Status::failed;
+      out.status = fo::EvaluationResult::Status::kFailed;
       out.diagnostic = "synthetic failure";
       return out;
     }
@@ -62,7 +62,7 @@ struct Param {
 class Batched : public ::testing::TestWithParam<Param> {};
 
 TEST_P(Batched, MakesTheSerialRunsEvaluationsWithItsScores) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::noisy);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kNoisy);
   fo::OptimizerOptions o;
   o.algorithm = GetParam().algorithm;
   o.max_evaluations = GetParam().budget;
@@ -115,6 +115,6 @@ TEST_P(Batched, MakesTheSerialRunsEvaluationsWithItsScores) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LhsAndLadder, Batched,
-                         ::testing::Values(Param{fo::Algorithm::surrogate, 24},
-                                           Param{fo::Algorithm::ln_sbplx, 40}),
+                         ::testing::Values(Param{fo::Algorithm::kSurrogate, 24},
+                                           Param{fo::Algorithm::kLnSbplx, 40}),
                          [](const auto& info) { return fo::to_string(info.param.algorithm); });

@@ -33,7 +33,7 @@ fo::EvaluationResult flaky(const ft::TestFunction& f, const fo::EvaluationReques
   fo::EvaluationResult res = ft::make_evaluator(f)(r);
   if (u3 > 0.8) res.pore_volume_ratio = std::numeric_limits<double>::quiet_NaN();
   if (u0 < 0.2) {
-    res.status = fo::EvaluationResult::Status::failed;
+    res.status = fo::EvaluationResult::Status::kFailed;
     res.diagnostic = "overlap exceeded 5 % of the diameter";
   }
   return res;
@@ -42,9 +42,9 @@ fo::EvaluationResult flaky(const ft::TestFunction& f, const fo::EvaluationReques
 }  // namespace
 
 TEST(Failures, PenalisedRecordedAndTheRunGoesOn) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
-  for (auto a : {fo::Algorithm::gn_direct_l, fo::Algorithm::surrogate}) {
-    const int budget = a == fo::Algorithm::surrogate ? 40 : 400;
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
+  for (auto a : {fo::Algorithm::kGnDirectL, fo::Algorithm::kSurrogate}) {
+    const int budget = a == fo::Algorithm::kSurrogate ? 40 : 400;
     const auto s =
         fo::Optimizer(f.variables, options_for(a, budget)).run([&](const fo::EvaluationRequest& r) {
           return flaky(f, r);
@@ -81,9 +81,9 @@ TEST(Failures, PenalisedRecordedAndTheRunGoesOn) {
 }
 
 TEST(Failures, StopRunEndsTheRunWithoutAnOptimum) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
   int calls = 0;
-  const auto s = fo::Optimizer(f.variables, options_for(fo::Algorithm::ln_cobyla, 100))
+  const auto s = fo::Optimizer(f.variables, options_for(fo::Algorithm::kLnCobyla, 100))
                      .run([&](const fo::EvaluationRequest& r) {
                        if (++calls > 5) throw fo::StopRun("user interrupt");
                        return ft::make_evaluator(f)(r);
@@ -95,8 +95,8 @@ TEST(Failures, StopRunEndsTheRunWithoutAnOptimum) {
 }
 
 TEST(Failures, InputErrorFromTheEvaluatorPropagates) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
-  for (auto a : {fo::Algorithm::ln_bobyqa, fo::Algorithm::surrogate}) {
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
+  for (auto a : {fo::Algorithm::kLnBobyqa, fo::Algorithm::kSurrogate}) {
     fo::Optimizer opt(f.variables, options_for(a, 20));
     EXPECT_THROW(opt.run([](const fo::EvaluationRequest&) -> fo::EvaluationResult {
       throw fracopt::InputError("designs/x.json: /fluid/viscosity_mPa_s: must be > 0, got -3");
@@ -106,8 +106,8 @@ TEST(Failures, InputErrorFromTheEvaluatorPropagates) {
 }
 
 TEST(Failures, AllFailedRunCompletesAndSaysSo) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
-  const auto s = fo::Optimizer(f.variables, options_for(fo::Algorithm::surrogate, 12))
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
+  const auto s = fo::Optimizer(f.variables, options_for(fo::Algorithm::kSurrogate, 12))
                      .run([](const fo::EvaluationRequest&) -> fo::EvaluationResult {
                        throw std::runtime_error("no solver");
                      });

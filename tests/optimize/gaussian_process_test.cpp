@@ -45,7 +45,7 @@ TEST(GaussianProcess, LogMarginalLikelihoodMatchesHandComputation) {
   Eigen::VectorXd y(2);
   y << 1.0, -1.0;  // already standardised (mean 0, variance 1)
   fo::GaussianProcess gp;
-  gp.fit(x, y, fo::Kernel::squared_exponential);
+  gp.fit(x, y, fo::Kernel::kSquaredExponential);
   Eigen::VectorXd t(3);
   t << std::log(0.5), 0.0, std::log(0.1);
   const double k12 = std::exp(-0.5);
@@ -65,7 +65,7 @@ TEST(GaussianProcess, InterpolatesSmoothFunction) {
     x(i, 0) = pts[i][0], x(i, 1) = pts[i][1];
     y[i] = f(pts[i][0], pts[i][1]);
   }
-  for (auto k : {fo::Kernel::matern52, fo::Kernel::squared_exponential}) {
+  for (auto k : {fo::Kernel::kMatern52, fo::Kernel::kSquaredExponential}) {
     fo::GaussianProcess gp;
     gp.fit(x, y, k);
     double worst = 0;
@@ -91,7 +91,7 @@ TEST(GaussianProcess, LearnsTheNoiseLevel) {
     y[i] = std::sin(4 * pts[i][0]) + noise(g);
   }
   fo::GaussianProcess gp;
-  gp.fit(x, y, fo::Kernel::matern52);
+  gp.fit(x, y, fo::Kernel::kMatern52);
   EXPECT_GT(gp.noise_std_dev(), 0.07);
   EXPECT_LT(gp.noise_std_dev(), 0.14);
   Eigen::VectorXd v(1);

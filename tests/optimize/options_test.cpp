@@ -48,12 +48,12 @@ TEST(Options, EachBrokenRuleNamesFieldValueAndRule) {
   o.min_placed_fraction = 1.0;
   EXPECT_NE(problems(o).find("min_placed_fraction: must be in [0, 1), got 1"), std::string::npos);
   o = {};
-  o.mlsl_local_algorithm = fo::Algorithm::gn_direct_l;
+  o.mlsl_local_algorithm = fo::Algorithm::kGnDirectL;
   EXPECT_NE(problems(o).find("mlsl_local_algorithm: must be LN_BOBYQA, LN_COBYLA or LN_SBPLX, "
                              "got GN_DIRECT_L"),
             std::string::npos);
   o = {};
-  o.algorithm = fo::Algorithm::surrogate;
+  o.algorithm = fo::Algorithm::kSurrogate;
   o.initial_points = 10;
   o.max_evaluations = 10;
   EXPECT_NE(problems(o).find("max_evaluations: must exceed initial_points"), std::string::npos);
@@ -80,17 +80,17 @@ TEST(Options, AlgorithmNamesRoundTrip) {
   }
   EXPECT_FALSE(fo::algorithm_from_string("ln_bobyqa").has_value());
   EXPECT_FALSE(fo::algorithm_from_string("LN_NELDERMEAD").has_value());
-  EXPECT_EQ(fo::kernel_from_string("matern52"), fo::Kernel::matern52);
+  EXPECT_EQ(fo::kernel_from_string("matern52"), fo::Kernel::kMatern52);
   EXPECT_FALSE(fo::kernel_from_string("rbf").has_value());
 }
 
 TEST(Options, AutoPicksSurrogateForSmallBudgets) {
   fo::OptimizerOptions o;
-  EXPECT_EQ(fo::resolve_algorithm(o), fo::Algorithm::surrogate);
+  EXPECT_EQ(fo::resolve_algorithm(o), fo::Algorithm::kSurrogate);
   o.max_evaluations = 1000;
-  EXPECT_EQ(fo::resolve_algorithm(o), fo::Algorithm::gn_direct_l);
-  o.algorithm = fo::Algorithm::ln_sbplx;
-  EXPECT_EQ(fo::resolve_algorithm(o), fo::Algorithm::ln_sbplx);
+  EXPECT_EQ(fo::resolve_algorithm(o), fo::Algorithm::kGnDirectL);
+  o.algorithm = fo::Algorithm::kLnSbplx;
+  EXPECT_EQ(fo::resolve_algorithm(o), fo::Algorithm::kLnSbplx);
 }
 
 TEST(Variables, Validation) {

@@ -58,15 +58,15 @@ TEST(ParallelPool, AnEvaluationPastTheTimeoutFailsAndIsNotWaitedFor) {
     const auto r = pool->evaluate(requests({1.0, 2.0}), {});
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_EQ(r[0].status, fo::EvaluationResult::Status::ok);
-    EXPECT_EQ(r[1].status, fo::EvaluationResult::Status::failed);
+    EXPECT_EQ(r[0].status, fo::EvaluationResult::Status::kOk);
+    EXPECT_EQ(r[1].status, fo::EvaluationResult::Status::kFailed);
     EXPECT_NE(r[1].diagnostic.find("timed out"), std::string::npos) << r[1].diagnostic;
     EXPECT_DOUBLE_EQ(r[1].wall_time_s, 0.1);
     EXPECT_LT(wall, 1.0);  // not the 1.5 s of the slow evaluation
     // The one slot is busy until the abandoned evaluation ends; its result is then dropped and
     // the next request runs.
     const auto next = pool->evaluate(requests({3.0}), {});
-    EXPECT_EQ(next[0].status, fo::EvaluationResult::Status::ok);
+    EXPECT_EQ(next[0].status, fo::EvaluationResult::Status::kOk);
     EXPECT_DOUBLE_EQ(next[0].pore_volume_ratio, 3.0);
     EXPECT_EQ(finished.load(), 3);
   }
@@ -95,9 +95,9 @@ TEST(ParallelPool, InputErrorAndStopRunEndTheBatch) {
       },
       0.0);
   const auto r = throwing->evaluate(requests({1.0, 2.0}), {});
-  EXPECT_EQ(r[0].status, fo::EvaluationResult::Status::failed);
+  EXPECT_EQ(r[0].status, fo::EvaluationResult::Status::kFailed);
   EXPECT_NE(r[0].diagnostic.find("NaN in the pressure solve"), std::string::npos);
-  EXPECT_EQ(r[1].status, fo::EvaluationResult::Status::ok);
+  EXPECT_EQ(r[1].status, fo::EvaluationResult::Status::kOk);
 }
 
 }  // namespace

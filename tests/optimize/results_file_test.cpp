@@ -12,9 +12,9 @@ namespace fo = fracopt::optimize;
 namespace ft = fracopt::optimize::testing;
 
 TEST(ResultsFile, EvaluationsAndOptimumRoundTrip) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::noisy);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kNoisy);
   fo::OptimizerOptions o;
-  o.algorithm = fo::Algorithm::ln_bobyqa;
+  o.algorithm = fo::Algorithm::kLnBobyqa;
   o.max_evaluations = 30;
   o.confirm_candidates = 2;
   o.confirm_replicas = 3;
@@ -58,9 +58,9 @@ TEST(ResultsFile, EvaluationsAndOptimumRoundTrip) {
 }
 
 TEST(RunSummary, BriefReportNamesTheEssentials) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
   fo::OptimizerOptions o;
-  o.algorithm = fo::Algorithm::gn_direct_l;
+  o.algorithm = fo::Algorithm::kGnDirectL;
   o.max_evaluations = 50;
   const auto s = fo::Optimizer(f.variables, o).run(ft::make_evaluator(f));
   const std::string r = s.brief_report();

@@ -60,7 +60,7 @@ struct Param {
 class Resume : public ::testing::TestWithParam<Param> {};
 
 TEST_P(Resume, RepeatsNoEvaluationAndEndsAtTheSameAnswer) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::noisy);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kNoisy);
   const auto o = options_for(GetParam().algorithm, GetParam().budget);
   const fo::Optimizer opt(f.variables, o);
 
@@ -97,15 +97,15 @@ TEST_P(Resume, RepeatsNoEvaluationAndEndsAtTheSameAnswer) {
 
 INSTANTIATE_TEST_SUITE_P(
     EveryAlgorithm, Resume,
-    ::testing::Values(Param{fo::Algorithm::gn_direct_l, 120}, Param{fo::Algorithm::gn_crs2_lm, 120},
-                      Param{fo::Algorithm::gn_isres, 120}, Param{fo::Algorithm::g_mlsl_lds, 120},
-                      Param{fo::Algorithm::ln_bobyqa, 60}, Param{fo::Algorithm::ln_cobyla, 60},
-                      Param{fo::Algorithm::ln_sbplx, 60}, Param{fo::Algorithm::surrogate, 24}),
+    ::testing::Values(Param{fo::Algorithm::kGnDirectL, 120}, Param{fo::Algorithm::kGnCrs2Lm, 120},
+                      Param{fo::Algorithm::kGnIsres, 120}, Param{fo::Algorithm::kGMlslLds, 120},
+                      Param{fo::Algorithm::kLnBobyqa, 60}, Param{fo::Algorithm::kLnCobyla, 60},
+                      Param{fo::Algorithm::kLnSbplx, 60}, Param{fo::Algorithm::kSurrogate, 24}),
     [](const auto& info) { return fo::to_string(info.param.algorithm); });
 
 TEST(Resume, ConstrainedAuglagRunResumes) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
-  auto o = options_for(fo::Algorithm::ln_sbplx, 200);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
+  auto o = options_for(fo::Algorithm::kLnSbplx, 200);
   o.min_placed_fraction = 0.5;
   const fo::Optimizer opt(f.variables, o);
   Counting full{ft::make_evaluator(f)};
@@ -123,8 +123,8 @@ TEST(Resume, ConstrainedAuglagRunResumes) {
 TEST(Resume, SurvivesSigkillMidRun) {
   // A real kill: a child process runs the optimizer with a slow evaluator and is SIGKILLed once
   // its journal holds some records; the parent resumes from the journal.
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
-  const auto o = options_for(fo::Algorithm::ln_bobyqa, 60);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
+  const auto o = options_for(fo::Algorithm::kLnBobyqa, 60);
   const fo::Optimizer opt(f.variables, o);
   Counting full{ft::make_evaluator(f)};
   const auto reference = opt.run(std::ref(full));
@@ -167,9 +167,9 @@ TEST(Resume, SurvivesSigkillMidRun) {
 }
 
 TEST(Resume, JournalOfOtherVariablesIsRefused) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
   const std::string journal = temp_path("other.journal");
-  auto o = options_for(fo::Algorithm::ln_bobyqa, 10);
+  auto o = options_for(fo::Algorithm::kLnBobyqa, 10);
   fo::Optimizer(f.variables, o).run(ft::make_evaluator(f), {journal, false});
   std::vector<fo::Variable> two(f.variables.begin(), f.variables.begin() + 2);
   auto eval2 = [](const fo::EvaluationRequest&) { return fo::EvaluationResult{}; };
@@ -177,9 +177,9 @@ TEST(Resume, JournalOfOtherVariablesIsRefused) {
 }
 
 TEST(Resume, FreshRunKeepsTheOldJournalAside) {
-  const auto f = ft::make_test_function(ft::TestFunctionKind::smooth);
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kSmooth);
   const std::string journal = temp_path("fresh.journal");
-  auto o = options_for(fo::Algorithm::ln_bobyqa, 10);
+  auto o = options_for(fo::Algorithm::kLnBobyqa, 10);
   const fo::Optimizer opt(f.variables, o);
   opt.run(ft::make_evaluator(f), {journal, false});
   opt.run(ft::make_evaluator(f), {journal, false});

@@ -20,7 +20,7 @@ using namespace fracopt::optimize;
 EvaluationResult fake(const EvaluationRequest& r) {
   EvaluationResult out;
   if (r.x[0] == 0.5) {
-    out.status = EvaluationResult::Status::failed;
+    out.status = EvaluationResult::Status::kFailed;
     out.diagnostic = "unstable";
     return out;
   }

@@ -37,7 +37,7 @@ struct ParticleArrays {
 
 /// @brief Coupling settings.
 struct CouplingParams {
-  physics::DragLaw drag = physics::DragLaw::gidaspow;
+  physics::DragLaw drag = physics::DragLaw::kGidaspow;
   double void_fraction_floor = 0.35;  ///< ε_l is clamped up to this [-]
   double fluid_density = 1000.0;      ///< ρ_f [kg/m³]
   double viscosity = 0.02;            ///< μ [Pa s]

@@ -12,34 +12,21 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <string_view>
 #include <vector>
 
 #include "fracopt/cfd/grid.hpp"
+#include "fracopt/design/enums.hpp"
 
 namespace fracopt::cfd {
 
-/// @brief Which fluid model the scene asked for (`numerics.fluid_model`).
-enum class FluidModel {
-  depth_averaged,  ///< Hele-Shaw–Brinkman on x–y, gap-averaged velocity, one cell across w
-  three_d          ///< the paper's 3-D grid, no-slip on the fracture faces z = ±w/2
-};
-
-/// @brief The design-file spelling: "depth_averaged" or "3d".
-inline std::string_view to_string(FluidModel m) {
-  return m == FluidModel::three_d ? "3d" : "depth_averaged";
-}
-
-/// @brief Parse `numerics.fluid_model` ("none" is the sim's business); nullopt if unknown.
-inline std::optional<FluidModel> fluid_model_from_string(std::string_view name) {
-  if (name == "depth_averaged") return FluidModel::depth_averaged;
-  if (name == "3d") return FluidModel::three_d;
-  return std::nullopt;
-}
+/// @brief Which fluid model the scene asked for (`numerics.fluid_model`): kDepthAveraged,
+/// Hele-Shaw–Brinkman on x–y with the gap-averaged velocity and one cell across w, or k3d, the
+/// paper's 3-D grid with no-slip on the fracture faces z = ±w/2. kNone has no fluid to solve.
+using design::FluidModel;
 
 /// @brief Plain construction parameters, SI units.
 struct FluidParams {
-  FluidModel model = FluidModel::depth_averaged;
+  FluidModel model = FluidModel::kDepthAveraged;
   double length = 0.3;                              ///< slot length along x [m]
   double height = 0.06;                             ///< slot height along y [m]
   double width = 0.002;                             ///< fracture width (gap) along z [m]

@@ -18,7 +18,7 @@ namespace fracopt::io {
 inline constexpr std::string_view kSummarySchema = "fracopt.summary/1";
 
 /// @brief "ok" or "failed" (exit code 3, the diagnostics say why).
-enum class RunStatus { ok, failed };
+enum class RunStatus { kOk, kFailed };
 
 /// @brief The sandbank block. Edges and equilibrium height are null in the JSON when there is
 /// no bank (docs/results-file.md).
@@ -67,7 +67,7 @@ struct TimingSummary {
 /// @brief Every field of the summary JSON.
 struct Summary {
   std::string design;  ///< the design's name
-  RunStatus status = RunStatus::ok;
+  RunStatus status = RunStatus::kOk;
   double pore_volume_ratio = 0.0;  ///< C, eqs (15)–(16)
   BankSummary bank;
   ParticleCounts particles;

@@ -21,7 +21,7 @@
 namespace fracopt::metrics {
 
 /// @brief The stages in the order they occur; names as in the summary JSON (DESIGN.md §6).
-enum class TransportStage { softening, height_growth, length_placement, equilibrium };
+enum class TransportStage { kSoftening, kHeightGrowth, kLengthPlacement, kEquilibrium };
 
 /// @brief "softening", "height_growth", "length_placement" or "equilibrium".
 std::string_view to_string(TransportStage stage);

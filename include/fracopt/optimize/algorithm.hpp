@@ -8,17 +8,17 @@
 namespace fracopt::optimize {
 
 /// @brief A search algorithm: NLopt's global and local derivative-free ones, the Gaussian-process
-/// surrogate, or `auto_select` (resolved by resolve_algorithm(); see docs/optimization.md).
+/// surrogate, or `kAuto` (resolved by resolve_algorithm(); see docs/optimization.md).
 enum class Algorithm {
-  auto_select,  ///< "auto"
-  gn_direct_l,  ///< "GN_DIRECT_L": deterministic global, Lipschitzian rectangle division
-  gn_crs2_lm,   ///< "GN_CRS2_LM": controlled random search with local mutation
-  gn_isres,     ///< "GN_ISRES": evolution strategy, handles constraints natively
-  g_mlsl_lds,   ///< "G_MLSL_LDS": multi-level single linkage, Sobol starts + local optimizer
-  ln_bobyqa,    ///< "LN_BOBYQA": local, quadratic trust-region model
-  ln_cobyla,    ///< "LN_COBYLA": local, linear models, handles constraints natively
-  ln_sbplx,     ///< "LN_SBPLX": local, subspace Nelder-Mead
-  surrogate,    ///< "surrogate": Gaussian process + expected improvement (this module)
+  kAuto,       ///< "auto"
+  kGnDirectL,  ///< "GN_DIRECT_L": deterministic global, Lipschitzian rectangle division
+  kGnCrs2Lm,   ///< "GN_CRS2_LM": controlled random search with local mutation
+  kGnIsres,    ///< "GN_ISRES": evolution strategy, handles constraints natively
+  kGMlslLds,   ///< "G_MLSL_LDS": multi-level single linkage, Sobol starts + local optimizer
+  kLnBobyqa,   ///< "LN_BOBYQA": local, quadratic trust-region model
+  kLnCobyla,   ///< "LN_COBYLA": local, linear models, handles constraints natively
+  kLnSbplx,    ///< "LN_SBPLX": local, subspace Nelder-Mead
+  kSurrogate,  ///< "surrogate": Gaussian process + expected improvement (this module)
 };
 
 /// @brief The design-file name of an algorithm ("GN_DIRECT_L", "surrogate", "auto", ...).
@@ -39,8 +39,8 @@ bool supports_constraints(Algorithm a);
 
 /// @brief Kernel of the surrogate's Gaussian process.
 enum class Kernel {
-  matern52,             ///< "matern52": Matérn ν = 5/2, ARD length scales
-  squared_exponential,  ///< "squared_exponential": ARD squared exponential
+  kMatern52,            ///< "matern52": Matérn ν = 5/2, ARD length scales
+  kSquaredExponential,  ///< "squared_exponential": ARD squared exponential
 };
 
 std::string to_string(Kernel k);

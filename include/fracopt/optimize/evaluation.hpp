@@ -20,8 +20,8 @@ struct EvaluationRequest {
 
 /// @brief What one evaluation returns.
 struct EvaluationResult {
-  enum class Status { ok, failed };
-  Status status = Status::ok;
+  enum class Status { kOk, kFailed };
+  Status status = Status::kOk;
   double pore_volume_ratio = 0.0;  ///< objective to maximise, dimensionless
   double placed_fraction = 1.0;    ///< settled / injected particle volume, dimensionless
   double wall_time_s = 0.0;        ///< evaluator's own wall time, s (0: the driver times it)

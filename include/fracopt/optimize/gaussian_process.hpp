@@ -47,7 +47,7 @@ class GaussianProcess {
                 double s2) const;
   Eigen::MatrixXd gram(const Eigen::VectorXd& theta) const;
 
-  Kernel kernel_ = Kernel::matern52;
+  Kernel kernel_ = Kernel::kMatern52;
   Eigen::MatrixXd x_;
   Eigen::VectorXd y_;  // standardised
   double y_mean_ = 0.0, y_scale_ = 1.0;

@@ -13,10 +13,10 @@ namespace fracopt::optimize {
 /// @brief Every knob of a run. Defaults suit the CFD-DEM objective (tens of evaluations, noisy).
 /// Coordinates named "normalised" are the variable box mapped to [0, 1] per variable.
 struct OptimizerOptions {
-  /// Search algorithm; auto_select is resolved by resolve_algorithm().
-  Algorithm algorithm = Algorithm::auto_select;
+  /// Search algorithm; kAuto is resolved by resolve_algorithm().
+  Algorithm algorithm = Algorithm::kAuto;
   /// Local optimizer of G_MLSL_LDS; must be one of the LN_* algorithms.
-  Algorithm mlsl_local_algorithm = Algorithm::ln_bobyqa;
+  Algorithm mlsl_local_algorithm = Algorithm::kLnBobyqa;
   /// Screening budget: evaluator calls in the search phase (replays from the journal count,
   /// repeated requests served from the cache do not); >= 1, and for the surrogate
   /// > the number of initial points.
@@ -57,7 +57,7 @@ struct OptimizerOptions {
   /// max_evaluations / 2); else >= 2.
   int initial_points = 0;
   /// Surrogate: Gaussian-process kernel.
-  Kernel kernel = Kernel::matern52;
+  Kernel kernel = Kernel::kMatern52;
   /// Surrogate: expected-improvement margin xi in units of the objective's std-dev; >= 0
   /// (0, plain EI, measured best on the noisy and multimodal functions: docs/optimization.md).
   double ei_xi = 0.0;

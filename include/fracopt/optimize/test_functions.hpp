@@ -20,10 +20,10 @@
 
 namespace fracopt::optimize::testing {
 
-enum class TestFunctionKind { smooth, multimodal, noisy };
+enum class TestFunctionKind { kSmooth, kMultimodal, kNoisy };
 
 struct TestFunction {
-  TestFunctionKind kind = TestFunctionKind::smooth;
+  TestFunctionKind kind = TestFunctionKind::kSmooth;
   std::string name;
   std::vector<Variable> variables;
   std::vector<double> optimum_x;  ///< model units

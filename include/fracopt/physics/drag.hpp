@@ -20,34 +20,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <optional>
-#include <string_view>
+
+#include "fracopt/design/enums.hpp"
 
 namespace fracopt::physics {
 
-/// @brief Which drag closure; the design's `numerics.drag`.
-enum class DragLaw { gidaspow, gidaspow_blend, di_felice };
-
-/// @brief The design-file spelling of a drag law.
-inline std::string_view to_string(DragLaw law) {
-  switch (law) {
-    case DragLaw::gidaspow:
-      return "gidaspow";
-    case DragLaw::gidaspow_blend:
-      return "gidaspow_blend";
-    case DragLaw::di_felice:
-      return "di_felice";
-  }
-  return "gidaspow";
-}
-
-/// @brief Parse `numerics.drag`; nullopt for an unknown name (the caller reports it).
-inline std::optional<DragLaw> drag_law_from_string(std::string_view name) {
-  if (name == "gidaspow") return DragLaw::gidaspow;
-  if (name == "gidaspow_blend") return DragLaw::gidaspow_blend;
-  if (name == "di_felice") return DragLaw::di_felice;
-  return std::nullopt;
-}
+/// @brief Which drag closure: the design's own `numerics.drag` type.
+using design::DragLaw;
 
 /// @brief Local state one drag evaluation needs (SI units).
 struct DragInput {
@@ -110,13 +89,13 @@ inline double di_felice_beta_over_solid(const DragInput& in) {
 /// @brief β / (1 − ε_l) of the chosen law [kg/(m³ s)]; k = V_p times this.
 inline double drag_beta_over_solid(DragLaw law, const DragInput& in) {
   switch (law) {
-    case DragLaw::gidaspow:
+    case DragLaw::kGidaspow:
       return in.void_fraction < 0.8 ? ergun_beta_over_solid(in) : wen_yu_beta_over_solid(in);
-    case DragLaw::gidaspow_blend: {
+    case DragLaw::kGidaspowBlend: {
       const double psi = huilin_gidaspow_weight(in.void_fraction);
       return psi * ergun_beta_over_solid(in) + (1.0 - psi) * wen_yu_beta_over_solid(in);
     }
-    case DragLaw::di_felice:
+    case DragLaw::kDiFelice:
       return di_felice_beta_over_solid(in);
   }
   return 0.0;

@@ -12,10 +12,12 @@
 
 #include <cmath>
 
+#include "fracopt/design/enums.hpp"
+
 namespace fracopt::physics {
 
 /// @brief Rolling model selected by the design.
-enum class RollingModel { kNone, kCdt, kEpsd2 };
+using design::RollingModel;
 
 /// @brief cdt torque on i [N m] (j receives the opposite).
 /// @param wr        relative angular velocity ω_i − ω_j [rad/s]

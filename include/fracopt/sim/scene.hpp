@@ -5,6 +5,7 @@
 /// (DESIGN.md §1: no fluid solve in still fluid, no adhesion for uncoated sand, the
 /// depth-averaged fluid unless the scene asks for 3-D).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -57,6 +58,10 @@ struct Scene {
   /// Why each piece of physics is on or off, for the summary's diagnostics.
   std::vector<std::string> notes;
 };
+
+/// @brief Speed after a free fall through `height` [m] in `gravity` [m/s²]: √(2 |g| h) [m/s], the
+/// fastest a dry particle can hit the bottom of the slot.
+double free_fall_speed(const std::array<double, 3>& gravity, double height);
 
 /// @brief Assemble the scene of `design` at `fidelity`, with `seed` and `threads` (0: all cores).
 Scene make_scene(const design::Design& design, const Fidelity& fidelity, std::uint64_t seed,
