@@ -50,6 +50,11 @@ struct Fluid::Impl {
   Eigen::SimplicialLDLT<SpMat> pressure_solver;
   bool pattern_ready = false;
   std::vector<Triplet> triplets;
+
+  void project(const Grid& g, const std::vector<double>& eps, const std::vector<double>& eps_old,
+               double dt, std::vector<double>& pressure);
+  double residual_divergence(const Grid& g, const std::vector<double>& eps,
+                             const std::vector<double>& eps_old, double dt) const;
 };
 
 namespace {
@@ -188,125 +193,262 @@ double transfer_weight(int cell_face_other_unknown) {
   return cell_face_other_unknown >= 0 ? 0.5 : 1.0;
 }
 
+// What one step holds fixed: the fluid's constants and the cell geometry.
+struct StepConstants {
+  double dt = 0.0;
+  double mu = 0.0;
+  double rho = 0.0;
+  double vol_c = 0.0;     // cell volume
+  double friction = 0.0;  // the depth-averaged wall friction 12 μ / w², 0 in 3-D
+  bool three_d = false;
+  std::array<double, 3> h{};  // cell size
+  double outlet_pressure = 0.0;
+};
+
+// The particle exchange on the unknown faces of one component, volume-integrated [N].
+struct FaceExchange {
+  std::vector<double> src;          // Σ w (k v + f): the explicit source
+  std::vector<double> fexp;         // Σ w f: its explicit-force part
+  std::vector<double> share_minus;  // the minus cell's share of the face's transfer weight
+};
+
+// Exchange terms, cell to face, and ε and K on the faces of component a.
+FaceExchange exchange_on_faces(FaceSet& fs, int a, const ExchangeFields& ex,
+                               const std::vector<double>& eps, double vol_c) {
+  const int nu = static_cast<int>(fs.face.size());
+  const bool have_k = !ex.k.empty();
+  const bool have_kv = !ex.kv[a].empty();
+  const bool have_f = !ex.force[a].empty();
+  FaceExchange out{std::vector<double>(nu, 0.0), std::vector<double>(nu, 0.0),
+                   std::vector<double>(nu, 1.0)};
+  for (int r = 0; r < nu; ++r) {
+    const int c0 = fs.cell_minus[r], c1 = fs.cell_plus[r];
+    fs.eps[r] = c1 >= 0 ? 0.5 * (eps[c0] + eps[c1]) : eps[c0];
+    double kf = 0.0, kvf = 0.0, ff = 0.0;
+    std::array<double, 2> wside{0.0, 0.0};
+    const int f = fs.face[r];
+    for (int side = 0; side < 2; ++side) {
+      const int c = side == 0 ? c0 : c1;
+      if (c < 0) continue;
+      // The other face of cell c along this axis.
+      const int other_face =
+          side == 0 ? f - (a == 0 ? 1 : (a == 1 ? fs.shape[0] : fs.shape[0] * fs.shape[1]))
+                    : f + (a == 0 ? 1 : (a == 1 ? fs.shape[0] : fs.shape[0] * fs.shape[1]));
+      const double w = transfer_weight(fs.row[other_face]) * vol_c;
+      wside[side] = w;
+      if (have_k) kf += w * ex.k[c];
+      if (have_kv) kvf += w * ex.kv[a][c];
+      if (have_f) ff += w * ex.force[a][c];
+    }
+    const double vf = fs.volume[r];
+    fs.k[r] = kf / vf;
+    out.src[r] = kvf + ff;  // already volume-integrated [N]
+    out.fexp[r] = ff;
+    out.share_minus[r] = wside[0] / (wside[0] + wside[1]);
+  }
+  return out;
+}
+
+// Momentum matrix of component a: unsteady + drag + wall friction + diffusion, all implicit,
+// into `triplets`, its right-hand side and the current velocity as the solver's first guess.
+void assemble_momentum(FaceSet& fs, int a, const FaceExchange& x, const StepConstants& c,
+                       const std::vector<double>& pressure, std::vector<Triplet>& triplets,
+                       Eigen::VectorXd& rhs, Eigen::VectorXd& guess) {
+  const int nu = static_cast<int>(fs.face.size());
+  const double dt = c.dt, mu = c.mu, rho = c.rho;
+  const auto& h = c.h;
+  triplets.clear();
+  rhs.resize(nu);
+  guess.resize(nu);
+  for (int r = 0; r < nu; ++r) {
+    const int f = fs.face[r];
+    const double vf = fs.volume[r];
+    const double ef = fs.eps[r];
+    // The local part of the diagonal (no diffusion) is what the pressure correction sees:
+    // that is Chorin's incremental projection, stable at any dt; the full SIMPLE diagonal
+    // under-predicts the velocity response and lets the pressure overshoot.
+    double diag = rho * ef * vf / dt + fs.k[r] * vf + c.friction * ef * vf;
+    fs.diag[r] = diag;
+    double b = rho * ef * vf / dt * fs.value[f] + x.src[r];
+    // Pressure: −ε A (p+ − p−), the outlet's p+ fixed.
+    const double p_minus = pressure[fs.cell_minus[r]];
+    const double p_plus = fs.cell_plus[r] >= 0 ? pressure[fs.cell_plus[r]] : c.outlet_pressure;
+    b -= ef * fs.area[r] * (p_plus - p_minus);
+
+    std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
+                           f / (fs.shape[0] * fs.shape[1])};
+    for (int bdir = 0; bdir < 3; ++bdir) {
+      if (bdir == 2 && !c.three_d) continue;  // the faces' friction replaces z diffusion
+      double area = 1.0;
+      for (int e = 0; e < 3; ++e) {
+        if (e != bdir) area *= fs.extent[e][r];
+      }
+      for (int s = -1; s <= 1; s += 2) {
+        std::array<int, 3> nb = ijk;
+        nb[bdir] += s;
+        const bool inside = nb[bdir] >= 0 && nb[bdir] < fs.shape[bdir];
+        if (!inside) {
+          if (bdir == a) continue;  // the outlet face: zero gradient downstream
+          // Tangential wall (or inlet, v = w = 0) half a cell away; the outlet: zero gradient.
+          if (bdir == 0 && s > 0) continue;
+          diag += mu * ef * area / (0.5 * h[bdir]);
+          continue;
+        }
+        // The neighbouring face, one cell away (the outlet face's neighbours across the flow
+        // are outlet faces too): an unknown couples through the matrix, a fixed one moves to b.
+        const int fn = fs.index(nb[0], nb[1], nb[2]);
+        const int rn = fs.row[fn];
+        const double en = rn >= 0 ? fs.eps[rn] : ef;
+        const double coef = mu * 0.5 * (ef + en) * area / h[bdir];
+        diag += coef;
+        if (rn >= 0) {
+          triplets.emplace_back(r, rn, -coef);
+        } else {
+          b += coef * fs.value[fn];
+        }
+      }
+    }
+    triplets.emplace_back(r, r, diag);
+    rhs[r] = b;
+    guess[r] = fs.value[f];
+  }
+}
+
+// The new face velocities of component a, and the implicit exchange force they imply, into the
+// report's impulses and back onto the cells with the transfer weights (so the cell field sums
+// to the same force).
+void apply_momentum(FaceSet& fs, int a, const FaceExchange& x, const StepConstants& c,
+                    const Eigen::VectorXd& sol, FluidStepReport& report,
+                    std::vector<double>& implicit_exchange) {
+  for (int r = 0; r < static_cast<int>(fs.face.size()); ++r) {
+    const int f = fs.face[r];
+    fs.value[f] = sol[r];
+    const double vf = fs.volume[r];
+    const double kvf = x.src[r] - x.fexp[r];
+    const double implicit_force = kvf - fs.k[r] * vf * sol[r];
+    report.coupling_impulse[a] += (implicit_force + x.fexp[r]) * c.dt;
+    report.explicit_impulse[a] += x.fexp[r] * c.dt;
+    implicit_exchange[fs.cell_minus[r]] += x.share_minus[r] * implicit_force / c.vol_c;
+    if (fs.cell_plus[r] >= 0) {
+      implicit_exchange[fs.cell_plus[r]] += (1.0 - x.share_minus[r]) * implicit_force / c.vol_c;
+    }
+  }
+}
+
+// Visits every face of every component, Dirichlet ones included, with its neighbouring cells
+// (−1 outside the grid), unknown row (−1 for a fixed face), face ε, area and ε-weighted flux.
+template <class Visit>
+void for_each_face_flux(const std::array<FaceSet, 3>& faces, int components, const Grid& g,
+                        const std::vector<double>& eps, Visit&& visit) {
+  const auto& h = g.spacing;
+  for (int a = 0; a < components; ++a) {
+    const FaceSet& fs = faces[a];
+    for (int f = 0; f < static_cast<int>(fs.value.size()); ++f) {
+      std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
+                             f / (fs.shape[0] * fs.shape[1])};
+      const int along = ijk[a];
+      const int r = fs.row[f];
+      std::array<int, 3> cm = ijk;
+      cm[a] -= 1;
+      const int c_minus = along >= 1 ? g.index(cm[0], cm[1], cm[2]) : -1;
+      const int c_plus = along < g.count(a) ? g.index(ijk[0], ijk[1], ijk[2]) : -1;
+      double area = 1.0;
+      for (int b = 0; b < 3; ++b) {
+        if (b != a) area *= h[b];
+      }
+      const double ef = r >= 0 ? fs.eps[r] : eps[c_minus >= 0 ? c_minus : c_plus];
+      const double flux = ef * area * fs.value[f];
+      visit(fs, c_minus, c_plus, r, ef, area, flux);
+    }
+  }
+}
+
 }  // namespace
+
+// Pressure correction: Σ_f (ε A)²/a_P (δp_P − δp_nb) = −∇·(ε u*) − V ∂ε/∂t, then the face
+// velocities corrected by δp.
+void Fluid::Impl::project(const Grid& g, const std::vector<double>& eps,
+                          const std::vector<double>& eps_old, double dt,
+                          std::vector<double>& pressure) {
+  const int n = g.cells();
+  const double vol_c = g.cell_volume();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+  for (int c = 0; c < n; ++c) rhs[c] = -vol_c * (eps[c] - eps_old[c]) / dt;
+  triplets.clear();
+  for_each_face_flux(
+      faces, components, g, eps,
+      [&](const FaceSet& fs, int c_minus, int c_plus, int r, double ef, double area, double flux) {
+        if (c_minus >= 0) rhs[c_minus] -= flux;
+        if (c_plus >= 0) rhs[c_plus] += flux;
+        if (r < 0) return;
+        const double coef = (ef * area) * (ef * area) / fs.diag[r];
+        triplets.emplace_back(c_minus, c_minus, coef);
+        if (c_plus >= 0) {
+          triplets.emplace_back(c_plus, c_plus, coef);
+          triplets.emplace_back(c_minus, c_plus, -coef);
+          triplets.emplace_back(c_plus, c_minus, -coef);
+        }
+      });
+  pressure_matrix.resize(n, n);
+  pressure_matrix.setFromTriplets(triplets.begin(), triplets.end());
+  if (!pattern_ready) {
+    pressure_solver.analyzePattern(pressure_matrix);
+    pattern_ready = true;
+  }
+  pressure_solver.factorize(pressure_matrix);
+  const Eigen::VectorXd dp = pressure_solver.solve(rhs);
+  for (int c = 0; c < n; ++c) pressure[c] += dp[c];
+  for (int a = 0; a < components; ++a) {
+    FaceSet& fs = faces[a];
+    for (int r = 0; r < static_cast<int>(fs.face.size()); ++r) {
+      const double dplus = fs.cell_plus[r] >= 0 ? dp[fs.cell_plus[r]] : 0.0;
+      const double dminus = dp[fs.cell_minus[r]];
+      fs.value[fs.face[r]] -= fs.eps[r] * fs.area[r] / fs.diag[r] * (dplus - dminus);
+    }
+  }
+}
+
+// The largest |∇·(εu) + ∂ε/∂t| V left after the projection, for the report.
+double Fluid::Impl::residual_divergence(const Grid& g, const std::vector<double>& eps,
+                                        const std::vector<double>& eps_old, double dt) const {
+  const int n = g.cells();
+  const double vol_c = g.cell_volume();
+  std::vector<double> div(n, 0.0);
+  for (int c = 0; c < n; ++c) div[c] = vol_c * (eps[c] - eps_old[c]) / dt;
+  for_each_face_flux(
+      faces, components, g, eps,
+      [&](const FaceSet&, int c_minus, int c_plus, int, double, double, double flux) {
+        if (c_minus >= 0) div[c_minus] += flux;
+        if (c_plus >= 0) div[c_plus] -= flux;
+      });
+  double worst = 0.0;
+  for (double d : div) worst = std::max(worst, std::abs(d));
+  return worst;
+}
 
 FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
   check_positive(dt, "fluid time step");
   Impl& m = *impl_;
   const Grid& g = grid_;
-  const int n = g.cells();
-  const auto& h = g.spacing;
-  const double mu = params_.viscosity;
-  const double rho = params_.density;
-  const double vol_c = g.cell_volume();
-  const bool three_d = params_.model == FluidModel::k3d;
-  const double friction = three_d ? 0.0 : 12.0 * mu / (params_.width * params_.width);
-  const bool have_k = !ex.k.empty();
+  StepConstants c;
+  c.dt = dt;
+  c.mu = params_.viscosity;
+  c.rho = params_.density;
+  c.vol_c = g.cell_volume();
+  c.three_d = params_.model == FluidModel::k3d;
+  c.friction = c.three_d ? 0.0 : 12.0 * c.mu / (params_.width * params_.width);
+  c.h = g.spacing;
+  c.outlet_pressure = params_.outlet_pressure;
   FluidStepReport report;
-  for (auto& e : implicit_exchange_) e.assign(n, 0.0);
+  for (auto& e : implicit_exchange_) e.assign(g.cells(), 0.0);
 
+  // One implicit momentum solve per component (the predictor u*).
+  Eigen::VectorXd rhs, guess;
   for (int a = 0; a < m.components; ++a) {
     FaceSet& fs = m.faces[a];
+    const FaceExchange x = exchange_on_faces(fs, a, ex, eps_, c.vol_c);
+    assemble_momentum(fs, a, x, c, pressure_, m.triplets, rhs, guess);
     const int nu = static_cast<int>(fs.face.size());
-    const bool have_kv = !ex.kv[a].empty();
-    const bool have_f = !ex.force[a].empty();
-
-    // Exchange terms, cell to face, and ε on the face.
-    std::vector<double> src(nu, 0.0), fexp(nu, 0.0), share_minus(nu, 1.0);
-    for (int r = 0; r < nu; ++r) {
-      const int c0 = fs.cell_minus[r], c1 = fs.cell_plus[r];
-      fs.eps[r] = c1 >= 0 ? 0.5 * (eps_[c0] + eps_[c1]) : eps_[c0];
-      double kf = 0.0, kvf = 0.0, ff = 0.0;
-      std::array<double, 2> wside{0.0, 0.0};
-      const int f = fs.face[r];
-      for (int side = 0; side < 2; ++side) {
-        const int c = side == 0 ? c0 : c1;
-        if (c < 0) continue;
-        // The other face of cell c along this axis.
-        const int other_face =
-            side == 0 ? f - (a == 0 ? 1 : (a == 1 ? fs.shape[0] : fs.shape[0] * fs.shape[1]))
-                      : f + (a == 0 ? 1 : (a == 1 ? fs.shape[0] : fs.shape[0] * fs.shape[1]));
-        const double w = transfer_weight(fs.row[other_face]) * vol_c;
-        wside[side] = w;
-        if (have_k) kf += w * ex.k[c];
-        if (have_kv) kvf += w * ex.kv[a][c];
-        if (have_f) ff += w * ex.force[a][c];
-      }
-      const double vf = fs.volume[r];
-      fs.k[r] = kf / vf;
-      src[r] = kvf + ff;  // already volume-integrated [N]
-      fexp[r] = ff;
-      share_minus[r] = wside[0] / (wside[0] + wside[1]);
-    }
-
-    // Momentum matrix: unsteady + drag + wall friction + diffusion, all implicit.
-    m.triplets.clear();
-    Eigen::VectorXd rhs(nu), guess(nu);
-    for (int r = 0; r < nu; ++r) {
-      const int f = fs.face[r];
-      const double vf = fs.volume[r];
-      const double ef = fs.eps[r];
-      // The local part of the diagonal (no diffusion) is what the pressure correction sees:
-      // that is Chorin's incremental projection, stable at any dt; the full SIMPLE diagonal
-      // under-predicts the velocity response and lets the pressure overshoot.
-      double diag = rho * ef * vf / dt + fs.k[r] * vf + friction * ef * vf;
-      fs.diag[r] = diag;
-      double b = rho * ef * vf / dt * fs.value[f] + src[r];
-      // Pressure: −ε A (p+ − p−), the outlet's p+ fixed.
-      const double p_minus = pressure_[fs.cell_minus[r]];
-      const double p_plus =
-          fs.cell_plus[r] >= 0 ? pressure_[fs.cell_plus[r]] : params_.outlet_pressure;
-      b -= ef * fs.area[r] * (p_plus - p_minus);
-
-      std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
-                             f / (fs.shape[0] * fs.shape[1])};
-      for (int bdir = 0; bdir < 3; ++bdir) {
-        if (bdir == 2 && !three_d) continue;  // the faces' friction replaces z diffusion
-        double area = 1.0;
-        for (int c = 0; c < 3; ++c) {
-          if (c != bdir) area *= fs.extent[c][r];
-        }
-        for (int s = -1; s <= 1; s += 2) {
-          std::array<int, 3> nb = ijk;
-          nb[bdir] += s;
-          const bool inside = nb[bdir] >= 0 && nb[bdir] < fs.shape[bdir];
-          if (bdir == a) {
-            if (!inside) continue;  // the outlet face: zero gradient downstream
-            const int fn = fs.index(nb[0], nb[1], nb[2]);
-            const int rn = fs.row[fn];
-            const double en = rn >= 0 ? fs.eps[rn] : ef;
-            const double coef = mu * 0.5 * (ef + en) * area / h[bdir];
-            diag += coef;
-            if (rn >= 0) {
-              m.triplets.emplace_back(r, rn, -coef);
-            } else {
-              b += coef * fs.value[fn];
-            }
-          } else {
-            if (!inside) {
-              // Tangential wall (or inlet, v = w = 0) half a cell away; the outlet: zero gradient.
-              if (bdir == 0 && s > 0) continue;
-              diag += mu * ef * area / (0.5 * h[bdir]);
-              continue;
-            }
-            const int fn = fs.index(nb[0], nb[1], nb[2]);
-            const int rn = fs.row[fn];
-            const double en = rn >= 0 ? fs.eps[rn] : ef;
-            // Distance to the neighbour: the outlet face's neighbours are outlet faces too.
-            const double coef = mu * 0.5 * (ef + en) * area / h[bdir];
-            diag += coef;
-            if (rn >= 0) {
-              m.triplets.emplace_back(r, rn, -coef);
-            } else {
-              b += coef * fs.value[fn];
-            }
-          }
-        }
-      }
-      m.triplets.emplace_back(r, r, diag);
-      rhs[r] = b;
-      guess[r] = fs.value[f];
-    }
     SpMat A(nu, nu);
     A.setFromTriplets(m.triplets.begin(), m.triplets.end());
     Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper> cg;
@@ -314,91 +456,11 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
     cg.compute(A);
     const Eigen::VectorXd sol = cg.solveWithGuess(rhs, guess);
     report.momentum_iterations += static_cast<int>(cg.iterations());
-    for (int r = 0; r < nu; ++r) {
-      const int f = fs.face[r];
-      fs.value[f] = sol[r];
-      const double vf = fs.volume[r];
-      const double kvf = src[r] - fexp[r];
-      const double implicit_force = kvf - fs.k[r] * vf * sol[r];
-      report.coupling_impulse[a] += (implicit_force + fexp[r]) * dt;
-      report.explicit_impulse[a] += fexp[r] * dt;
-      // Back to the cells with the transfer weights, so the cell field sums to the same force.
-      implicit_exchange_[a][fs.cell_minus[r]] += share_minus[r] * implicit_force / vol_c;
-      if (fs.cell_plus[r] >= 0) {
-        implicit_exchange_[a][fs.cell_plus[r]] += (1.0 - share_minus[r]) * implicit_force / vol_c;
-      }
-    }
+    apply_momentum(fs, a, x, c, sol, report, implicit_exchange_[a]);
   }
 
-  // Visits every face of every component, Dirichlet ones included, with its neighbouring cells
-  // (−1 outside the grid), unknown row (−1 for a fixed face), face ε, area and ε-weighted flux.
-  const auto for_each_face_flux = [&](auto&& visit) {
-    for (int a = 0; a < m.components; ++a) {
-      const FaceSet& fs = m.faces[a];
-      for (int f = 0; f < static_cast<int>(fs.value.size()); ++f) {
-        std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
-                               f / (fs.shape[0] * fs.shape[1])};
-        const int along = ijk[a];
-        const int r = fs.row[f];
-        std::array<int, 3> cm = ijk;
-        cm[a] -= 1;
-        const int c_minus = along >= 1 ? g.index(cm[0], cm[1], cm[2]) : -1;
-        const int c_plus = along < g.count(a) ? g.index(ijk[0], ijk[1], ijk[2]) : -1;
-        double area = 1.0;
-        for (int b = 0; b < 3; ++b) {
-          if (b != a) area *= h[b];
-        }
-        const double ef = r >= 0 ? fs.eps[r] : eps_[c_minus >= 0 ? c_minus : c_plus];
-        const double flux = ef * area * fs.value[f];
-        visit(fs, c_minus, c_plus, r, ef, area, flux);
-      }
-    }
-  };
-
-  // Pressure correction: Σ_f (ε A)²/a_P (δp_P − δp_nb) = −∇·(ε u*) − V ∂ε/∂t.
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-  for (int c = 0; c < n; ++c) rhs[c] = -vol_c * (eps_[c] - eps_old_[c]) / dt;
-  m.triplets.clear();
-  for_each_face_flux(
-      [&](const FaceSet& fs, int c_minus, int c_plus, int r, double ef, double area, double flux) {
-        if (c_minus >= 0) rhs[c_minus] -= flux;
-        if (c_plus >= 0) rhs[c_plus] += flux;
-        if (r < 0) return;
-        const double coef = (ef * area) * (ef * area) / fs.diag[r];
-        m.triplets.emplace_back(c_minus, c_minus, coef);
-        if (c_plus >= 0) {
-          m.triplets.emplace_back(c_plus, c_plus, coef);
-          m.triplets.emplace_back(c_minus, c_plus, -coef);
-          m.triplets.emplace_back(c_plus, c_minus, -coef);
-        }
-      });
-  m.pressure_matrix.resize(n, n);
-  m.pressure_matrix.setFromTriplets(m.triplets.begin(), m.triplets.end());
-  if (!m.pattern_ready) {
-    m.pressure_solver.analyzePattern(m.pressure_matrix);
-    m.pattern_ready = true;
-  }
-  m.pressure_solver.factorize(m.pressure_matrix);
-  const Eigen::VectorXd dp = m.pressure_solver.solve(rhs);
-  for (int c = 0; c < n; ++c) pressure_[c] += dp[c];
-  for (int a = 0; a < m.components; ++a) {
-    FaceSet& fs = m.faces[a];
-    for (int r = 0; r < static_cast<int>(fs.face.size()); ++r) {
-      const double dplus = fs.cell_plus[r] >= 0 ? dp[fs.cell_plus[r]] : 0.0;
-      const double dminus = dp[fs.cell_minus[r]];
-      fs.value[fs.face[r]] -= fs.eps[r] * fs.area[r] / fs.diag[r] * (dplus - dminus);
-    }
-  }
-
-  // Residual divergence, for the report.
-  std::vector<double> div(n, 0.0);
-  for (int c = 0; c < n; ++c) div[c] = vol_c * (eps_[c] - eps_old_[c]) / dt;
-  for_each_face_flux(
-      [&](const FaceSet&, int c_minus, int c_plus, int, double, double, double flux) {
-        if (c_minus >= 0) div[c_minus] += flux;
-        if (c_plus >= 0) div[c_plus] -= flux;
-      });
-  for (double d : div) report.max_divergence = std::max(report.max_divergence, std::abs(d));
+  m.project(g, eps_, eps_old_, dt, pressure_);
+  report.max_divergence = m.residual_divergence(g, eps_, eps_old_, dt);
   eps_old_ = eps_;
   update_cell_fields();
   return report;
