@@ -11,7 +11,8 @@
 #include "fracopt/optimize/evaluation_pool.hpp"
 #include "fracopt/optimize/parallel.hpp"
 #include "fracopt/optimize/simulation_objective.hpp"
-#include "fracopt/optimize/sweep.hpp"
+#include "fracopt/optimize/sweep_plan.hpp"
+#include "fracopt/optimize/sweep_run.hpp"
 #include "fracopt/report/sweep_report.hpp"
 
 #include "commands.hpp"

@@ -11,6 +11,7 @@ fracopt_module(optimize
     gaussian_process.cpp
     latin_hypercube.cpp
     nlopt_search.cpp
+    objective.cpp
     optimizer.cpp
     options.cpp
     run_summary.cpp

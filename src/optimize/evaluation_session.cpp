@@ -105,6 +105,25 @@ double EvaluationSession::penalty() const {
                   worst_ok_ - options_.failure_margin * (best_ok_ - worst_ok_));
 }
 
+io::EvaluationRecord EvaluationSession::new_record(const EvaluationRequest& req,
+                                                   const EvaluationResult& res,
+                                                   const std::string& phase) {
+  io::EvaluationRecord rec;
+  rec.index = next_index_++;
+  rec.phase = phase;
+  rec.x = req.x;
+  rec.fidelity = req.fidelity;
+  rec.seed = req.seed;
+  rec.wall_time_s = res.wall_time_s;
+  rec.ok = res.status == EvaluationResult::Status::kOk;
+  rec.pore_volume_ratio = res.pore_volume_ratio;
+  rec.placed_fraction = res.placed_fraction;
+  rec.diagnostic = res.diagnostic;
+  rec.summary_json = res.summary_json;
+  rec.objective = rec.ok ? options_.objective.value(res) : penalty();
+  return rec;
+}
+
 const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<double>& x,
                                                             const std::string& fidelity,
                                                             std::uint64_t seed,
@@ -127,23 +146,12 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
     prefetched_.erase(pf);
     rec->phase = phase;
     // Scored now, as the serial run scores it; the journal holds the score at completion.
-    rec->objective = rec->ok ? rec->pore_volume_ratio : penalty();
+    rec->objective = rec->ok ? options_.objective.value(*rec) : penalty();
     ++new_;
   } else {
-    rec = std::make_unique<io::EvaluationRecord>();
-    rec->index = next_index_++;
-    rec->phase = phase;
-    rec->x = x;
-    rec->fidelity = fidelity;
-    rec->seed = seed;
-    const EvaluationResult res = evaluate_guarded(evaluate_, EvaluationRequest{x, fidelity, seed});
-    rec->wall_time_s = res.wall_time_s;
-    rec->ok = res.status == EvaluationResult::Status::kOk;
-    rec->pore_volume_ratio = res.pore_volume_ratio;
-    rec->placed_fraction = res.placed_fraction;
-    rec->diagnostic = res.diagnostic;
-    rec->summary_json = res.summary_json;
-    rec->objective = rec->ok ? res.pore_volume_ratio : penalty();
+    const EvaluationRequest req{x, fidelity, seed};
+    rec = std::make_unique<io::EvaluationRecord>(
+        new_record(req, evaluate_guarded(evaluate_, req), phase));
     if (journal_) journal_->append(*rec);
     ++new_;
   }
@@ -176,19 +184,7 @@ void EvaluationSession::prefetch(const std::vector<EvaluationRequest>& requests,
   }
   if (todo.empty()) return;
   pool_->evaluate(todo, [&](std::size_t i, const EvaluationResult& res) {
-    io::EvaluationRecord rec;
-    rec.index = next_index_++;
-    rec.phase = phase;
-    rec.x = todo[i].x;
-    rec.fidelity = todo[i].fidelity;
-    rec.seed = todo[i].seed;
-    rec.wall_time_s = res.wall_time_s;
-    rec.ok = res.status == EvaluationResult::Status::kOk;
-    rec.pore_volume_ratio = res.pore_volume_ratio;
-    rec.placed_fraction = res.placed_fraction;
-    rec.diagnostic = res.diagnostic;
-    rec.summary_json = res.summary_json;
-    rec.objective = rec.ok ? res.pore_volume_ratio : penalty();
+    io::EvaluationRecord rec = new_record(todo[i], res, phase);
     if (journal_) journal_->append(rec);
     prefetched_.emplace(Key{rec.x, rec.fidelity, rec.seed}, std::move(rec));
   });

@@ -89,6 +89,10 @@ class EvaluationSession {
                                            const std::string& fidelity, std::uint64_t seed,
                                            const std::string& phase);
   double penalty() const;
+  /// The record of an evaluation just finished, numbered next and scored as the serial run
+  /// scores it now.
+  io::EvaluationRecord new_record(const EvaluationRequest& req, const EvaluationResult& res,
+                                  const std::string& phase);
   PointValue summarise(std::vector<const io::EvaluationRecord*> recs) const;
 
   using Key = std::tuple<std::vector<double>, std::string, std::uint64_t>;

@@ -58,6 +58,7 @@ OptimizerOptions options_from_design(const design::Design& d) {
     throw InputError(d.source_name + ": /optimization/algorithm: unknown algorithm, got " +
                      opt.algorithm);
   }
+  o.objective = objective_of(d);
   o.algorithm = *alg;
   o.max_evaluations = opt.max_evaluations;
   o.ladder.clear();

@@ -7,7 +7,7 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/variables.hpp"
-#include "fracopt/optimize/sweep.hpp"
+#include "fracopt/optimize/sweep_plan.hpp"
 
 namespace fracopt::optimize {
 namespace {
@@ -183,6 +183,7 @@ SweepPlan make_sweep_plan(const design::Design& d, const SweepOverrides& o) {
                        ": unknown preset; the presets are screening, standard, reference");
   }
   if (!problems.empty()) throw InputError(problems);
+  plan.objective = objective_of(d);
   return plan;
 }
 

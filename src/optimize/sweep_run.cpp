@@ -1,5 +1,7 @@
 // Running a sweep: the journal (shared with the optimizer) decides what is left to run, the pool
 // runs it in one batch, the records come back in plan order with their statistics.
+#include "fracopt/optimize/sweep_run.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,7 +19,6 @@
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/journal_file.hpp"
 #include "fracopt/io/results_writer.hpp"
-#include "fracopt/optimize/sweep.hpp"
 #include "fracopt/optimize/variable.hpp"
 
 namespace fracopt::optimize {
@@ -57,7 +58,7 @@ std::map<Key, io::EvaluationRecord> read_sweep_journal(const std::string& path,
 }
 
 io::EvaluationRecord make_record(std::uint64_t index, const EvaluationRequest& req,
-                                 const EvaluationResult& res) {
+                                 const EvaluationResult& res, const Objective& objective) {
   io::EvaluationRecord r;
   r.index = index;
   r.phase = kPhase;
@@ -68,7 +69,7 @@ io::EvaluationRecord make_record(std::uint64_t index, const EvaluationRequest& r
   r.pore_volume_ratio = r.ok ? res.pore_volume_ratio : kNaN;
   r.placed_fraction = r.ok ? res.placed_fraction : kNaN;
   // A sweep has no penalty: the objective is what was measured, NaN where nothing was.
-  r.objective = r.pore_volume_ratio;
+  r.objective = r.ok ? objective.value(res) : kNaN;
   r.wall_time_s = res.wall_time_s;
   r.diagnostic = res.diagnostic;
   r.summary_json = res.summary_json;
@@ -196,7 +197,7 @@ SweepOutcome run_sweep(const SweepPlan& plan, EvaluationPool& pool, const RunFil
   try {
     pool.evaluate(todo, [&](std::size_t k, const EvaluationResult& res) {
       const std::size_t i = todo_index[k];
-      slots[i] = make_record(i, requests[i], res);
+      slots[i] = make_record(i, requests[i], res, plan.objective);
       if (journal) journal->append(*slots[i]);
       ++out.evaluations_new;
       ++done;

@@ -1,4 +1,4 @@
-foreach(name options gaussian_process algorithms resume failures results_file)
+foreach(name options gaussian_process algorithms resume failures results_file objective)
   fracopt_test(optimize_${name} SOURCES ${name}_test.cpp DEPS fracopt_optimize)
 endforeach()
 fracopt_test(optimize_cli_test SOURCES optimize_cli_test.cpp DEPS fracopt_io)

@@ -6,7 +6,7 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/load.hpp"
-#include "fracopt/optimize/sweep.hpp"
+#include "fracopt/optimize/sweep_plan.hpp"
 
 namespace {
 

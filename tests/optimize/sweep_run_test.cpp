@@ -9,7 +9,7 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/io/journal_file.hpp"
-#include "fracopt/optimize/sweep.hpp"
+#include "fracopt/optimize/sweep_run.hpp"
 
 namespace {
 

@@ -7,12 +7,15 @@
 #include <vector>
 
 #include "fracopt/optimize/algorithm.hpp"
+#include "fracopt/optimize/objective.hpp"
 
 namespace fracopt::optimize {
 
 /// @brief Every knob of a run. Defaults suit the CFD-DEM objective (tens of evaluations, noisy).
 /// Coordinates named "normalised" are the variable box mapped to [0, 1] per variable.
 struct OptimizerOptions {
+  /// What a successful evaluation scores (the design's optimization.objective).
+  Objective objective;
   /// Search algorithm; kAuto is resolved by resolve_algorithm().
   Algorithm algorithm = Algorithm::kAuto;
   /// Local optimizer of G_MLSL_LDS; must be one of the LN_* algorithms.
