@@ -7,7 +7,7 @@ add_executable(fracopt
   cmd_report.cpp
   cmd_bench.cpp
   bench_fidelity.cpp
-  results_extras.cpp)
+  command_args.cpp)
 target_link_libraries(fracopt PRIVATE fracopt_options cxxopts::cxxopts)
 # Link every module that exists; the CLI is the top of the dependency order.
 foreach(m IN LISTS FRACOPT_MODULES)

@@ -11,6 +11,7 @@
 #include "fracopt/design/load.hpp"
 
 #include "bench_fidelity.hpp"
+#include "command_args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -61,13 +62,9 @@ int cmd_bench(int argc, char** argv) {
      "holds for this design, seed and knobs (the reference included) is not run again")
     ("h,help", "show this help");
   // clang-format on
-  opts.parse_positional({"engine"});
-  opts.positional_help("ENGINE");
-  const auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << '\n';
-    return kOk;
-  }
+  const auto parsed = parse_command(opts, argc, argv, "engine", "ENGINE");
+  if (!parsed) return kOk;
+  const auto& args = *parsed;
   if (!args.count("engine"))
     throw InputError("fracopt bench: an engine is required (dem | fidelity)");
   const std::string engine = args["engine"].as<std::string>();

@@ -1,39 +1,25 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include <H5Cpp.h>
 #include <cxxopts.hpp>
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/load.hpp"
-#include "fracopt/io/hdf5_util.hpp"
+#include "fracopt/io/results_extras.hpp"
 #include "fracopt/optimize/evaluation.hpp"
 #include "fracopt/optimize/optimizer.hpp"
 #include "fracopt/optimize/parallel.hpp"
 #include "fracopt/optimize/simulation_objective.hpp"
+#include "fracopt/report/report.hpp"
 
+#include "command_args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "rank0_pool.hpp"
-#include "results_extras.hpp"
 
 namespace fracopt::cli {
-
-namespace {
-
-std::string describe_point(const std::vector<optimize::Variable>& vars,
-                           const std::vector<double>& x) {
-  std::ostringstream s;
-  s.precision(4);
-  for (std::size_t k = 0; k < vars.size() && k < x.size(); ++k) {
-    s << (k ? "  " : "") << vars[k].name << "=" << x[k];
-  }
-  return s.str();
-}
-
-}  // namespace
 
 int cmd_optimize(int argc, char** argv) {
   cxxopts::Options opts(argv[0],
@@ -54,15 +40,10 @@ int cmd_optimize(int argc, char** argv) {
     ("quiet", "no progress lines")
     ("h,help", "show this help");
   // clang-format on
-  opts.parse_positional({"design"});
-  opts.positional_help("DESIGN.json");
-  const auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << '\n';
-    return kOk;
-  }
-  if (!args.count("design")) throw InputError("fracopt optimize: a design file is required");
-  const design::Design d = design::load_design_file(args["design"].as<std::string>());
+  const auto parsed = parse_command(opts, argc, argv, "design", "DESIGN.json");
+  if (!parsed) return kOk;
+  const auto& args = *parsed;
+  const design::Design d = load_required_design(args, argv[0]);
   std::vector<std::string> notes;
   const auto vars = optimize::design_variables(d, &notes);
   auto options = optimize::options_from_design(d);
@@ -72,25 +53,13 @@ int cmd_optimize(int argc, char** argv) {
   if (args.count("confirm-replicas")) options.confirm_replicas = args["confirm-replicas"].as<int>();
   const int threads = args["threads"].as<int>();
 
-  std::string report_dir = args.count("report") ? args["report"].as<std::string>() : "";
-  std::string out = args.count("out")     ? args["out"].as<std::string>()
-                    : !report_dir.empty() ? report_dir + "/optimize.h5"
-                                          : d.name + ".opt.h5";
-  if (!report_dir.empty()) std::filesystem::create_directories(report_dir);
-  const auto parent = std::filesystem::absolute(out).parent_path();
-  if (!std::filesystem::is_directory(parent)) {
-    throw InputError("--out " + out + ": folder " + parent.string() + " does not exist");
-  }
-  const bool resume = args.count("resume") > 0;
-  const std::string journal = optimize::journal_path_for(out);
-  if (resume && !std::filesystem::exists(journal)) {
-    throw InputError("--resume: no journal " + journal + " to resume from");
-  }
+  const RunPaths paths = run_paths(args, "optimize.h5", d.name + ".opt.h5");
+  const std::string& out = paths.out;
+  const std::string& report_dir = paths.report_dir;
+  const optimize::RunFiles files = run_files(args, out);
 
   optimize::Optimizer optimizer(vars, options);  // validates: InputError lists every problem
-  const double timeout = args["eval-timeout"].as<double>();
-  if (!(timeout >= 0))
-    throw InputError("--eval-timeout: must be >= 0 s, got " + std::to_string(timeout));
+  const double timeout = eval_timeout(args);
   std::vector<std::string> names;
   for (const auto& v : vars) names.push_back(v.name);
   const auto simulate = optimize::make_simulation_evaluator(d, names, threads);
@@ -104,17 +73,18 @@ int cmd_optimize(int argc, char** argv) {
   const auto pool = make_rank0_pool(world, simulate, timeout);
   const bool quiet = args.count("quiet") > 0;
   for (const auto& n : notes) std::cerr << "fracopt optimize: " << n << '\n';
-  const auto summary = optimizer.run(*pool, {journal, resume}, [&](const optimize::Progress& p) {
+  const auto summary = optimizer.run(*pool, files, [&](const optimize::Progress& p) {
     if (quiet || !p.last) return;
     std::fprintf(stderr, "[%s %3d/%d] %s  →  C = %.4f  (%s, seed %llu, %.1f s%s)  best %.4f\n",
-                 p.phase.c_str(), p.evaluations, p.budget, describe_point(vars, p.last->x).c_str(),
+                 p.phase.c_str(), p.evaluations, p.budget, describe_point(names, p.last->x).c_str(),
                  p.last->objective, p.last->fidelity.c_str(),
                  static_cast<unsigned long long>(p.last->seed), p.last->wall_time_s,
                  p.last->ok ? "" : ", FAILED", p.best_value);
   });
   if (!summary.completed) {
     std::cerr << "fracopt optimize: stopped before the end (" << summary.termination
-              << "); the journal " << journal << " keeps every finished evaluation: rerun with "
+              << "); the journal " << files.journal_path
+              << " keeps every finished evaluation: rerun with "
               << "--resume\n";
     return world.finish(kOtherError);
   }
@@ -123,7 +93,8 @@ int cmd_optimize(int argc, char** argv) {
   // journalled one (checked).
   const std::filesystem::path optimum_run = out + ".optimum-run.h5";
   bool have_optimum_run = false;
-  if (const auto* rec = optimum_record(summary)) {
+  const io::EvaluationRecord* rec = summary.optimum_record();
+  if (rec) {
     if (!quiet)
       std::cerr << "fracopt optimize: re-running the optimum for its series and snapshots\n";
     const auto again = optimize::evaluate_with_results_file(
@@ -135,8 +106,10 @@ int cmd_optimize(int argc, char** argv) {
     }
   }
   optimize::write_results(out, summary, [&](H5::H5File& file) {
-    write_design_and_stage(file, d, summary);
-    if (have_optimum_run) copy_simulation_groups(optimum_run, file);
+    io::write_design_echo(file, d);
+    io::write_optimum_groups(file, d, summary.to_json().at("x"),
+                             rec ? &rec->summary_json : nullptr);
+    if (have_optimum_run) io::copy_simulation_groups(optimum_run, file);
   });
   if (have_optimum_run) {
     std::filesystem::remove(optimum_run);
@@ -144,7 +117,9 @@ int cmd_optimize(int argc, char** argv) {
   }
   std::cout << summary.brief_report() << "results: " << out << '\n';
   if (!report_dir.empty()) {
-    write_report_if_available(out, report_dir);
+    const auto written = report::write_report(out, report_dir);
+    for (const auto& w : written.warnings) std::cerr << "fracopt report: " << w << '\n';
+    std::cout << "report: " << written.html.string() << '\n';
   }
   return world.finish(kOk);
 }

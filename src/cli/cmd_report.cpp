@@ -5,6 +5,7 @@
 #include "fracopt/design/errors.hpp"
 #include "fracopt/report/report.hpp"
 
+#include "command_args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -20,13 +21,9 @@ int cmd_report(int argc, char** argv) {
     ("gnuplot", "gnuplot executable", cxxopts::value<std::string>()->default_value("gnuplot"))
     ("h,help", "show this help");
   // clang-format on
-  opts.parse_positional({"results"});
-  opts.positional_help("RESULTS.h5 --out DIR");
-  const auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << '\n';
-    return kOk;
-  }
+  const auto parsed = parse_command(opts, argc, argv, "results", "RESULTS.h5 --out DIR");
+  if (!parsed) return kOk;
+  const auto& args = *parsed;
   if (!args.count("results")) throw InputError(std::string(argv[0]) + ": missing RESULTS.h5");
   if (!args.count("out")) throw InputError(std::string(argv[0]) + ": missing --out DIR");
   report::ReportOptions options;

@@ -1,5 +1,4 @@
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -12,24 +11,12 @@
 #include "fracopt/sim/scene.hpp"
 #include "fracopt/sim/simulation.hpp"
 
+#include "command_args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "progress_line.hpp"
 
 namespace fracopt::cli {
-
-namespace {
-
-// Refuse an output path whose folder does not exist before any work is done.
-void check_output_path(const std::string& option, const std::string& path) {
-  const auto parent = std::filesystem::absolute(path).parent_path();
-  if (!std::filesystem::is_directory(parent)) {
-    throw InputError("--" + option + " " + path + ": folder " + parent.string() +
-                     " does not exist");
-  }
-}
-
-}  // namespace
 
 int cmd_simulate(int argc, char** argv) {
   cxxopts::Options opts(argv[0], "Run the coupled CFD-DEM evaluator on one design.");
@@ -44,16 +31,10 @@ int cmd_simulate(int argc, char** argv) {
     ("quiet", "no progress line")
     ("h,help", "show this help");
   // clang-format on
-  opts.parse_positional({"design"});
-  opts.positional_help("DESIGN.json");
-  const auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << '\n';
-    return kOk;
-  }
-  if (!args.count("design")) throw InputError("fracopt simulate: a design file is required");
-
-  design::Design d = design::load_design_file(args["design"].as<std::string>());
+  const auto parsed = parse_command(opts, argc, argv, "design", "DESIGN.json");
+  if (!parsed) return kOk;
+  const auto& args = *parsed;
+  const design::Design d = load_required_design(args, argv[0]);
   auto preset = d.numerics.fidelity;
   if (args.count("fidelity")) {
     const auto name = args["fidelity"].as<std::string>();
@@ -68,9 +49,9 @@ int cmd_simulate(int argc, char** argv) {
   const int threads = args.count("threads") ? args["threads"].as<int>() : 0;
   if (threads < 0) throw InputError("--threads: must be >= 0, got " + std::to_string(threads));
   std::optional<std::string> out, summary_path;
-  if (args.count("out")) check_output_path("out", *(out = args["out"].as<std::string>()));
+  if (args.count("out")) check_output_folder("out", *(out = args["out"].as<std::string>()));
   if (args.count("summary")) {
-    check_output_path("summary", *(summary_path = args["summary"].as<std::string>()));
+    check_output_folder("summary", *(summary_path = args["summary"].as<std::string>()));
   }
 
   const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, preset), seed, threads);

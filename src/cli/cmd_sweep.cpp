@@ -1,8 +1,6 @@
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include <cxxopts.hpp>
 
@@ -15,23 +13,12 @@
 #include "fracopt/optimize/sweep_run.hpp"
 #include "fracopt/report/sweep_report.hpp"
 
+#include "command_args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "rank0_pool.hpp"
 
 namespace fracopt::cli {
-
-namespace {
-
-std::string describe(const std::vector<std::string>& names, const std::vector<double>& x) {
-  std::ostringstream s;
-  s.precision(4);
-  for (std::size_t k = 0; k < names.size() && k < x.size(); ++k)
-    s << (k ? "  " : "") << names[k] << "=" << x[k];
-  return s.str();
-}
-
-}  // namespace
 
 int cmd_sweep(int argc, char** argv) {
   cxxopts::Options opts(argv[0],
@@ -54,15 +41,10 @@ int cmd_sweep(int argc, char** argv) {
     ("quiet", "no progress lines")
     ("h,help", "show this help");
   // clang-format on
-  opts.parse_positional({"design"});
-  opts.positional_help("DESIGN.json");
-  const auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << '\n';
-    return kOk;
-  }
-  if (!args.count("design")) throw InputError("fracopt sweep: a design file is required");
-  const design::Design d = design::load_design_file(args["design"].as<std::string>());
+  const auto parsed = parse_command(opts, argc, argv, "design", "DESIGN.json");
+  if (!parsed) return kOk;
+  const auto& args = *parsed;
+  const design::Design d = load_required_design(args, argv[0]);
 
   optimize::SweepOverrides over;
   if (args.count("vary")) {
@@ -84,28 +66,18 @@ int cmd_sweep(int argc, char** argv) {
     std::cout << "sweep plan: " << points.size() << " points x " << plan.seeds.size()
               << " seeds = " << points.size() * plan.seeds.size() << " evaluations at "
               << plan.fidelity << "\n";
-    for (const auto& x : points) std::cout << "  " << describe(plan.variable_names(), x) << '\n';
+    for (const auto& x : points)
+      std::cout << "  " << describe_point(plan.variable_names(), x) << '\n';
     return kOk;
   }
   const int threads = args["threads"].as<int>();
   if (threads < 0) throw InputError("--threads: must be >= 0, got " + std::to_string(threads));
 
-  const std::string report_dir = args.count("report") ? args["report"].as<std::string>() : "";
-  const std::string out = args.count("out")     ? args["out"].as<std::string>()
-                          : !report_dir.empty() ? report_dir + "/sweep.h5"
-                                                : d.name + ".sweep.h5";
-  if (!report_dir.empty()) std::filesystem::create_directories(report_dir);
-  const auto parent = std::filesystem::absolute(out).parent_path();
-  if (!std::filesystem::is_directory(parent))
-    throw InputError("--out " + out + ": folder " + parent.string() + " does not exist");
-  const bool resume = args.count("resume") > 0;
-  const std::string journal = optimize::journal_path_for(out);
-  if (resume && !std::filesystem::exists(journal))
-    throw InputError("--resume: no journal " + journal + " to resume from");
-
-  const double timeout = args["eval-timeout"].as<double>();
-  if (!(timeout >= 0))
-    throw InputError("--eval-timeout: must be >= 0 s, got " + std::to_string(timeout));
+  const RunPaths paths = run_paths(args, "sweep.h5", d.name + ".sweep.h5");
+  const std::string& out = paths.out;
+  const std::string& report_dir = paths.report_dir;
+  const optimize::RunFiles files = run_files(args, out);
+  const double timeout = eval_timeout(args);
 
   // Under mpirun every rank has parsed and checked the same input; from here rank 0 runs the
   // sweep and the others evaluate what it sends them.
@@ -123,18 +95,18 @@ int cmd_sweep(int argc, char** argv) {
                  plan.points().size(), plan.seeds.size(), plan.fidelity.c_str(), pool->slots());
   }
   const auto outcome =
-      optimize::run_sweep(plan, *pool, {journal, resume}, [&](const optimize::SweepProgress& p) {
+      optimize::run_sweep(plan, *pool, files, [&](const optimize::SweepProgress& p) {
         if (quiet || !p.last) return;
         const auto& r = *p.last;
         std::fprintf(stderr, "[sweep %3d/%d] %s  seed %llu  →  C = %.4f  (%.1f s%s)\n", p.done,
-                     p.total, describe(names, r.x).c_str(), static_cast<unsigned long long>(r.seed),
-                     r.pore_volume_ratio, r.wall_time_s,
+                     p.total, describe_point(names, r.x).c_str(),
+                     static_cast<unsigned long long>(r.seed), r.pore_volume_ratio, r.wall_time_s,
                      p.from_journal ? ", from the journal"
                      : r.ok         ? ""
                                     : ", FAILED");
       });
   if (!outcome.completed) {
-    std::cerr << "fracopt sweep: " << outcome.termination << "; the journal " << journal
+    std::cerr << "fracopt sweep: " << outcome.termination << "; the journal " << files.journal_path
               << " keeps every finished evaluation: rerun with --resume\n";
     return world.finish(kOtherError);
   }
@@ -144,7 +116,7 @@ int cmd_sweep(int argc, char** argv) {
             << outcome.evaluations_from_journal << " from the journal, "
             << outcome.evaluations_failed << " failed\n";
   for (const auto& p : outcome.points) {
-    std::printf("  %s  C = %.4f ± %.4f  (n = %d/%d)\n", describe(names, p.x).c_str(), p.mean,
+    std::printf("  %s  C = %.4f ± %.4f  (n = %d/%d)\n", describe_point(names, p.x).c_str(), p.mean,
                 std::isfinite(p.std_dev) ? p.std_dev : 0.0, p.n_ok, p.n);
   }
   std::cout << "results: " << out << '\n';

@@ -6,6 +6,7 @@
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/load.hpp"
 
+#include "command_args.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -22,13 +23,9 @@ int cmd_validate(int argc, char** argv) {
     ("describe", "print every design key with its default, unit and meaning")
     ("h,help", "show this help");
   // clang-format on
-  opts.parse_positional({"designs"});
-  opts.positional_help("DESIGN.json [DESIGN.json ...]");
-  const auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << '\n';
-    return kOk;
-  }
+  const auto parsed = parse_command(opts, argc, argv, "designs", "DESIGN.json [DESIGN.json ...]");
+  if (!parsed) return kOk;
+  const auto& args = *parsed;
   if (args.count("describe")) {
     std::cout << design::describe_keys();
     return kOk;

@@ -2,4 +2,4 @@
 # different issues share this module; every .cpp here joins it.
 file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 fracopt_module(io SOURCES ${io_sources}
-  DEPS fracopt_sim HDF5::HDF5 nlohmann_json::nlohmann_json)
+  DEPS fracopt_sim fracopt_field HDF5::HDF5 nlohmann_json::nlohmann_json)

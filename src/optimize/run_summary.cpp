@@ -14,6 +14,13 @@ nlohmann::json named(const std::vector<Variable>& vars, const std::vector<double
 
 }  // namespace
 
+const io::EvaluationRecord* RunSummary::optimum_record() const {
+  for (const auto& r : records) {
+    if (r.ok && r.fidelity == best_fidelity && r.x == best_x && !r.summary_json.empty()) return &r;
+  }
+  return nullptr;
+}
+
 std::string RunSummary::brief_report() const {
   std::ostringstream o;
   o << "algorithm " << algorithm << ": " << termination << " [" << nlopt_result << "]\n";

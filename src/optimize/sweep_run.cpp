@@ -18,7 +18,7 @@
 #include "fracopt/io/evaluation_table.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/journal_file.hpp"
-#include "fracopt/io/results_writer.hpp"
+#include "fracopt/io/results_extras.hpp"
 #include "fracopt/optimize/variable.hpp"
 
 namespace fracopt::optimize {
@@ -231,10 +231,7 @@ void write_sweep_results(const std::string& path, const design::Design& d, const
   const std::string tmp = io::partial_path(path).string();
   {
     H5::H5File file(tmp, H5F_ACC_TRUNC);
-    io::h5::write_string_attribute(file, "schema", std::string(io::kResultsSchema));
-    H5::Group g = file.createGroup("/design");
-    io::h5::write_string_attribute(g, "json", d.source_json);
-    io::h5::write_string_attribute(g, "schema", std::string(design::kSchema));
+    io::write_design_echo(file, d);
     io::write_evaluation_table(file, table);
     H5::Group s = file.createGroup("/sweep");
     io::h5::write_string_attribute(s, "json", sweep_json(plan, outcome.points).dump());

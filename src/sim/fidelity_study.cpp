@@ -1,5 +1,13 @@
 #include "fracopt/sim/fidelity_study.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "fracopt/design/errors.hpp"
+#include "fracopt/sim/scene.hpp"
+#include "fracopt/sim/simulation.hpp"
+
 namespace fracopt::sim {
 
 std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
@@ -37,6 +45,53 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
     v.push_back({"reference+3d_fluid", "the paper's 3-D fluid grid instead of depth-averaged", f});
   }
   return v;
+}
+
+std::vector<FidelityVariant> select_variants(const std::vector<FidelityVariant>& variants,
+                                             const std::vector<std::string>& only) {
+  if (only.empty()) return variants;
+  std::vector<FidelityVariant> kept;
+  for (const auto& v : variants) {
+    if (v.name == "reference" || std::find(only.begin(), only.end(), v.name) != only.end())
+      kept.push_back(v);
+  }
+  for (const auto& name : only) {
+    const bool known = std::any_of(variants.begin(), variants.end(),
+                                   [&](const auto& v) { return v.name == name; });
+    if (!known) throw InputError("fracopt bench fidelity: --only: no variant named " + name);
+  }
+  return kept;
+}
+
+FidelityMeasurement measure_variant(const design::Design& design, const FidelityVariant& variant,
+                                    std::uint64_t seed, int threads) {
+  const Scene sc = make_scene(design, variant.fidelity, seed, threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunResult r = run_simulation(sc, nullptr);
+  FidelityMeasurement m;
+  m.variant = variant;
+  m.seed = seed;
+  m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  m.ok = r.ok;
+  m.failure = r.failure;
+  m.c = r.bank.pore_volume_ratio;
+  m.placed = r.placed_fraction;
+  m.injected = r.injected;
+  m.settled = r.settled;
+  m.exited_fraction = r.injected ? static_cast<double>(r.exited) / r.injected : 0.0;
+  m.clusters = r.clusters.count;
+  m.largest = r.clusters.largest;
+  m.dem_dt_s = r.dem_dt_s;
+  return m;
+}
+
+std::optional<double> seed_scatter(const std::vector<std::pair<std::uint64_t, double>>& ref_c) {
+  std::optional<double> scatter;
+  for (const auto& a : ref_c)
+    for (const auto& b : ref_c)
+      if (a.first < b.first)
+        scatter = std::max(scatter.value_or(0.0), std::fabs(a.second - b.second));
+  return scatter;
 }
 
 }  // namespace fracopt::sim

@@ -22,7 +22,7 @@ struct EvaluationRequest {
 struct EvaluationResult {
   enum class Status { kOk, kFailed };
   Status status = Status::kOk;
-  double pore_volume_ratio = 0.0;  ///< objective to maximise, dimensionless
+  double pore_volume_ratio = 0.0;  ///< C of the sandbank, dimensionless (objective.hpp scores it)
   double placed_fraction = 1.0;    ///< settled / injected particle volume, dimensionless
   double wall_time_s = 0.0;        ///< evaluator's own wall time, s (0: the driver times it)
   std::string diagnostic;          ///< why it failed; free text

@@ -68,6 +68,9 @@ struct RunSummary {
   /// @brief The `/optimum` JSON: best point by name with mean, std-dev, replicas, fidelity,
   /// candidates, counts, termination, NLopt result, failure policy.
   nlohmann::json to_json() const;
+  /// @brief The confirmed optimum's replica: the first successful record at the best point and
+  /// the confirming fidelity that carries its summary; null when the run confirmed nothing.
+  const io::EvaluationRecord* optimum_record() const;
 };
 
 }  // namespace fracopt::optimize

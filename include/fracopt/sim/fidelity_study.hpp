@@ -4,7 +4,11 @@
 /// presets and each of `standard`'s and `screening`'s knobs applied alone to `reference`, so
 /// the chart shows what every knob costs in accuracy and buys in time.
 
+#include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fracopt/design/design.hpp"
@@ -24,5 +28,36 @@ struct FidelityVariant {
 /// steps of `standard` and `screening`, the softened contacts of `screening`, the 3-D fluid.
 /// The design's numerics overrides apply to every variant as make_fidelity applies them.
 std::vector<FidelityVariant> fidelity_variants(const design::Design& design);
+
+/// @brief The variants named in `only`, and `reference` (the baseline always runs); every
+/// variant when `only` is empty. Order as in `variants`.
+/// @throws fracopt::InputError for a name that is not a variant.
+std::vector<FidelityVariant> select_variants(const std::vector<FidelityVariant>& variants,
+                                             const std::vector<std::string>& only);
+
+/// @brief What one variant measured on one seed of the scene.
+struct FidelityMeasurement {
+  FidelityVariant variant;
+  std::uint64_t seed = 0;
+  bool ok = false;
+  std::string failure;           ///< why the run failed; empty when ok
+  double c = 0.0;                ///< pore volume ratio [-]
+  double placed = 0.0;           ///< placed fraction [-]
+  double exited_fraction = 0.0;  ///< exited / injected [-]
+  double wall_s = 0.0;           ///< wall time of the run [s]
+  double dem_dt_s = 0.0;         ///< the DEM step it chose [s]
+  std::size_t clusters = 0, largest = 0;
+  std::uint64_t injected = 0, settled = 0;
+};
+
+/// @brief Run `variant` of `design` with `seed` on `threads` OpenMP threads (0: all), timed.
+FidelityMeasurement measure_variant(const design::Design& design, const FidelityVariant& variant,
+                                    std::uint64_t seed, int threads);
+
+/// @brief The noise floor: how far the reference itself moves from seed to seed, the largest
+/// |ΔC| between two of its seeds; nullopt with fewer than two. A variant's error below it cannot
+/// be told from a change of seed.
+std::optional<double> seed_scatter(
+    const std::vector<std::pair<std::uint64_t, double>>& reference_c);
 
 }  // namespace fracopt::sim
