@@ -40,10 +40,9 @@ int cmd_optimize(int argc, char** argv) {
     ("quiet", "no progress lines")
     ("h,help", "show this help");
   // clang-format on
-  const auto parsed = parse_command(opts, argc, argv, "design", "DESIGN.json");
+  const auto parsed = parse_design_command(opts, argc, argv);
   if (!parsed) return kOk;
-  const auto& args = *parsed;
-  const design::Design d = load_required_design(args, argv[0]);
+  const auto& [args, d] = *parsed;
   std::vector<std::string> notes;
   const auto vars = optimize::design_variables(d, &notes);
   auto options = optimize::options_from_design(d);

@@ -31,10 +31,9 @@ int cmd_simulate(int argc, char** argv) {
     ("quiet", "no progress line")
     ("h,help", "show this help");
   // clang-format on
-  const auto parsed = parse_command(opts, argc, argv, "design", "DESIGN.json");
+  const auto parsed = parse_design_command(opts, argc, argv);
   if (!parsed) return kOk;
-  const auto& args = *parsed;
-  const design::Design d = load_required_design(args, argv[0]);
+  const auto& [args, d] = *parsed;
   auto preset = d.numerics.fidelity;
   if (args.count("fidelity")) {
     const auto name = args["fidelity"].as<std::string>();

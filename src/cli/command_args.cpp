@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/load.hpp"
@@ -22,9 +23,13 @@ std::optional<cxxopts::ParseResult> parse_command(cxxopts::Options& opts, int ar
   return args;
 }
 
-design::Design load_required_design(const cxxopts::ParseResult& args, const std::string& command) {
-  if (!args.count("design")) throw InputError(command + ": a design file is required");
-  return design::load_design_file(args["design"].as<std::string>());
+std::optional<DesignCommand> parse_design_command(cxxopts::Options& opts, int argc, char** argv) {
+  auto args = parse_command(opts, argc, argv, "design", "DESIGN.json");
+  if (!args) return std::nullopt;
+  if (!args->count("design"))
+    throw InputError(std::string(argv[0]) + ": a design file is required");
+  design::Design d = design::load_design_file((*args)["design"].as<std::string>());
+  return DesignCommand{std::move(*args), std::move(d)};
 }
 
 void check_output_folder(const std::string& option, const std::string& path) {

@@ -20,9 +20,15 @@ std::optional<cxxopts::ParseResult> parse_command(cxxopts::Options& opts, int ar
                                                   const std::string& positional,
                                                   const std::string& positional_help);
 
-/// The design named by the "design" argument, loaded and validated.
+/// A command's arguments and the design file its "design" argument names.
+struct DesignCommand {
+  cxxopts::ParseResult args;
+  design::Design design;
+};
+/// parse_command for a command run on one design (the positional argument), which it loads and
+/// validates; nullopt after printing the help.
 /// @throws fracopt::InputError "<command>: a design file is required" without one.
-design::Design load_required_design(const cxxopts::ParseResult& args, const std::string& command);
+std::optional<DesignCommand> parse_design_command(cxxopts::Options& opts, int argc, char** argv);
 
 /// Refuses an output path whose folder does not exist, before any work is done.
 /// @throws fracopt::InputError naming the option, the path and the folder.
