@@ -1,7 +1,3 @@
-// GCC 12 -O3 reports a false -Warray-bounds inside libstdc++'s red-black tree for nlohmann::json
-// objects (GCC PR 107138); it must be silenced before the first include to reach that header.
-#pragma GCC diagnostic ignored "-Warray-bounds"
-
 #include "fracopt/optimize/run_summary.hpp"
 
 #include <cstdio>
@@ -17,6 +13,13 @@ nlohmann::json named(const std::vector<Variable>& vars, const std::vector<double
 }
 
 }  // namespace
+
+const io::EvaluationRecord* RunSummary::optimum_record() const {
+  for (const auto& r : records) {
+    if (r.ok && r.fidelity == best_fidelity && r.x == best_x && !r.summary_json.empty()) return &r;
+  }
+  return nullptr;
+}
 
 std::string RunSummary::brief_report() const {
   std::ostringstream o;

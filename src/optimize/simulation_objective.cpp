@@ -58,6 +58,7 @@ OptimizerOptions options_from_design(const design::Design& d) {
     throw InputError(d.source_name + ": /optimization/algorithm: unknown algorithm, got " +
                      opt.algorithm);
   }
+  o.objective = objective_of(d);
   o.algorithm = *alg;
   o.max_evaluations = opt.max_evaluations;
   o.ladder.clear();
@@ -81,7 +82,7 @@ EvaluationResult run_one(const design::Design& design, const std::vector<std::st
       design::set_design_variable(d, names[k], req.x[k]);
     }
   } catch (const InputError& e) {
-    out.status = EvaluationResult::Status::failed;
+    out.status = EvaluationResult::Status::kFailed;
     out.diagnostic = e.what();
     return out;
   }
@@ -93,7 +94,7 @@ EvaluationResult run_one(const design::Design& design, const std::vector<std::st
   const sim::RunResult r = sim::run_simulation(scene, observer ? &*observer : nullptr);
   const io::Summary summary = io::make_summary(scene, r);
   if (observer) observer->finish(summary);
-  out.status = r.ok ? EvaluationResult::Status::ok : EvaluationResult::Status::failed;
+  out.status = r.ok ? EvaluationResult::Status::kOk : EvaluationResult::Status::kFailed;
   out.pore_volume_ratio = r.bank.pore_volume_ratio;
   out.placed_fraction = r.placed_fraction;
   out.wall_time_s = r.wall_time_s;

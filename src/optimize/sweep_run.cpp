@@ -1,9 +1,7 @@
-// GCC 12 -O3 reports a false -Warray-bounds inside libstdc++'s red-black tree for nlohmann::json
-// objects (GCC PR 107138); it must be silenced before the first include to reach that header.
-#pragma GCC diagnostic ignored "-Warray-bounds"
-
 // Running a sweep: the journal (shared with the optimizer) decides what is left to run, the pool
 // runs it in one batch, the records come back in plan order with their statistics.
+#include "fracopt/optimize/sweep_run.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,8 +18,7 @@
 #include "fracopt/io/evaluation_table.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/journal_file.hpp"
-#include "fracopt/io/results_writer.hpp"
-#include "fracopt/optimize/sweep.hpp"
+#include "fracopt/io/results_extras.hpp"
 #include "fracopt/optimize/variable.hpp"
 
 namespace fracopt::optimize {
@@ -61,18 +58,18 @@ std::map<Key, io::EvaluationRecord> read_sweep_journal(const std::string& path,
 }
 
 io::EvaluationRecord make_record(std::uint64_t index, const EvaluationRequest& req,
-                                 const EvaluationResult& res) {
+                                 const EvaluationResult& res, const Objective& objective) {
   io::EvaluationRecord r;
   r.index = index;
   r.phase = kPhase;
   r.x = req.x;
   r.fidelity = req.fidelity;
   r.seed = req.seed;
-  r.ok = res.status == EvaluationResult::Status::ok;
+  r.ok = res.status == EvaluationResult::Status::kOk;
   r.pore_volume_ratio = r.ok ? res.pore_volume_ratio : kNaN;
   r.placed_fraction = r.ok ? res.placed_fraction : kNaN;
   // A sweep has no penalty: the objective is what was measured, NaN where nothing was.
-  r.objective = r.pore_volume_ratio;
+  r.objective = r.ok ? objective.value(res) : kNaN;
   r.wall_time_s = res.wall_time_s;
   r.diagnostic = res.diagnostic;
   r.summary_json = res.summary_json;
@@ -200,7 +197,7 @@ SweepOutcome run_sweep(const SweepPlan& plan, EvaluationPool& pool, const RunFil
   try {
     pool.evaluate(todo, [&](std::size_t k, const EvaluationResult& res) {
       const std::size_t i = todo_index[k];
-      slots[i] = make_record(i, requests[i], res);
+      slots[i] = make_record(i, requests[i], res, plan.objective);
       if (journal) journal->append(*slots[i]);
       ++out.evaluations_new;
       ++done;
@@ -234,10 +231,7 @@ void write_sweep_results(const std::string& path, const design::Design& d, const
   const std::string tmp = io::partial_path(path).string();
   {
     H5::H5File file(tmp, H5F_ACC_TRUNC);
-    io::h5::write_string_attribute(file, "schema", std::string(io::kResultsSchema));
-    H5::Group g = file.createGroup("/design");
-    io::h5::write_string_attribute(g, "json", d.source_json);
-    io::h5::write_string_attribute(g, "schema", std::string(design::kSchema));
+    io::write_design_echo(file, d);
     io::write_evaluation_table(file, table);
     H5::Group s = file.createGroup("/sweep");
     io::h5::write_string_attribute(s, "json", sweep_json(plan, outcome.points).dump());

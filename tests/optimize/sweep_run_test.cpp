@@ -9,7 +9,7 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/io/journal_file.hpp"
-#include "fracopt/optimize/sweep.hpp"
+#include "fracopt/optimize/sweep_run.hpp"
 
 namespace {
 
@@ -20,7 +20,7 @@ using namespace fracopt::optimize;
 EvaluationResult fake(const EvaluationRequest& r) {
   EvaluationResult out;
   if (r.x[0] == 0.5) {
-    out.status = EvaluationResult::Status::failed;
+    out.status = EvaluationResult::Status::kFailed;
     out.diagnostic = "unstable";
     return out;
   }
