@@ -10,6 +10,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "fracopt/design/json_text.hpp"
 #include "fracopt/design/load.hpp"
 
 #include "cross_rules.hpp"
@@ -22,59 +23,8 @@ using detail::Issue;
 using detail::Key;
 using nlohmann::json;
 
-// 1-based line and column (in characters, not bytes) of a 0-based byte offset.
-std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  std::size_t line = 1, col = 1;
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
-      ++col;
-    }
-  }
-  return {line, col};
-}
-
 std::string at(const std::string& source, std::string_view text, std::size_t offset) {
-  const auto [line, col] = line_column(text, offset);
-  return source + ":" + std::to_string(line) + ":" + std::to_string(col);
-}
-
-// The byte offset of the first malformed UTF-8 sequence, if any (RFC 3629: no overlongs, no
-// surrogates, nothing above U+10FFFF).
-std::optional<std::size_t> first_invalid_utf8(std::string_view s) {
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    std::size_t n = 0;
-    unsigned lo = 0x80, hi = 0xBF;
-    if (c < 0x80) {
-      ++i;
-      continue;
-    } else if (c >= 0xC2 && c <= 0xDF) {
-      n = 1;
-    } else if (c >= 0xE0 && c <= 0xEF) {
-      n = 2;
-      if (c == 0xE0) lo = 0xA0;
-      if (c == 0xED) hi = 0x9F;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-      n = 3;
-      if (c == 0xF0) lo = 0x90;
-      if (c == 0xF4) hi = 0x8F;
-    } else {
-      return i;
-    }
-    for (std::size_t k = 1; k <= n; ++k) {
-      if (i + k >= s.size()) return i;
-      const auto b = static_cast<unsigned char>(s[i + k]);
-      const unsigned l = k == 1 ? lo : 0x80, h = k == 1 ? hi : 0xBF;
-      if (b < l || b > h) return i;
-    }
-    i += n + 1;
-  }
-  return std::nullopt;
+  return text_position(source, text, offset);
 }
 
 std::string escape_pointer_token(const std::string& s) {
@@ -169,13 +119,6 @@ std::string hint_for_syntax(std::string_view text, std::size_t offset) {
   }
   if (start < text.size() && text[start] == '\'') return " (JSON strings use double quotes)";
   return "";
-}
-
-// "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error while
-// parsing value - invalid literal; last read: 'N'" -> "syntax error while parsing value - ..."
-std::string parse_error_text(const std::string& what) {
-  const auto colon = what.find(": ");
-  return colon == std::string::npos ? what : what.substr(colon + 2);
 }
 
 std::vector<std::string> prefix_all(const std::string& source, const std::vector<Issue>& issues) {
@@ -306,14 +249,9 @@ json parse_json(std::string_view text, const std::string& source, std::vector<Is
     throw InputError(source + ": the file is empty; a design is a JSON object");
   }
   DuplicateFinder finder(duplicates);
-  try {
-    return json::parse(text.begin(), text.end(), std::ref(finder), /*allow_exceptions=*/true,
-                       /*ignore_comments=*/false);
-  } catch (const json::parse_error& e) {
-    const std::size_t offset = e.byte ? e.byte - 1 : 0;
-    throw InputError(at(source, text, offset) + ": " + parse_error_text(e.what()) +
-                     hint_for_syntax(text, offset));
-  }
+  return parse_json_checked<json>(text, source, std::ref(finder), [&](std::size_t offset) {
+    return hint_for_syntax(text, offset);
+  });
 }
 
 }  // namespace

@@ -13,16 +13,28 @@
 #include <unistd.h>
 
 #include "fracopt/design/errors.hpp"
+#include "fracopt/design/json_text.hpp"
 
 namespace fracopt::io {
 namespace {
 
 std::string read_all(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a directory, expected a journal file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the journal");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A short description of what stood where a header was expected.
+std::string found(const nlohmann::json& j) {
+  if (!j.is_object()) return j.type_name();
+  if (!j.contains("schema")) return "an object without \"schema\"";
+  const std::string s = j["schema"].dump();
+  return "schema " + (s.size() > 60 ? s.substr(0, 60) + "..." : s);
 }
 
 }  // namespace
@@ -43,17 +55,17 @@ JournalContents read_journal(const std::string& path) {
     pos = nl + 1;
     ++line_no;
     if (line.empty()) continue;
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(path + ": line " + std::to_string(line_no) + ": not JSON (" + e.what() +
-                       ")");
+    const std::string where = path + ":" + std::to_string(line_no);
+    if (auto bad = design::first_invalid_utf8(line)) {
+      throw InputError(design::text_position(path, line, *bad, line_no) +
+                       ": invalid UTF-8; expected a JSON object on one line");
     }
+    const nlohmann::json j =
+        design::parse_json_checked<nlohmann::json>(line, path, nullptr, {}, line_no);
     if (line_no == 1) {
       if (!j.is_object() || !j.contains("schema") || j["schema"] != kJournalSchema) {
-        throw InputError(path + ": line 1: expected a header with schema \"" +
-                         std::string(kJournalSchema) + "\", found " + j.dump().substr(0, 80));
+        throw InputError(where + ": expected a header object with \"schema\": \"" +
+                         std::string(kJournalSchema) + "\", found " + found(j));
       }
       out.header = std::move(j);
       continue;
@@ -61,8 +73,9 @@ JournalContents read_journal(const std::string& path) {
     try {
       out.records.push_back(evaluation_record_from_json(j));
     } catch (const nlohmann::json::exception& e) {
-      throw InputError(path + ": line " + std::to_string(line_no) + ": not an evaluation record (" +
-                       e.what() + ")");
+      // JSON_DIAGNOSTICS puts the pointer of the bad member in the message: "(/x/0) type ...".
+      throw InputError(
+          where + ": expected an evaluation record: " + design::detail::json_error_text(e.what()));
     }
   }
   if (out.header.is_null()) throw InputError(path + ": empty journal (no header line)");

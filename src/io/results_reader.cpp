@@ -9,6 +9,7 @@
 #include <H5Cpp.h>
 
 #include "fracopt/design/errors.hpp"
+#include "fracopt/design/json_text.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/results_writer.hpp"
 
@@ -81,7 +82,8 @@ std::string ResultsReader::read_design_schema() const {
 Summary ResultsReader::read_summary() const {
   return guarded(name_, "/summary attribute \"json\"", [&] {
     const auto text = h5::read_string_attribute(state_->file.openGroup("/summary"), "json");
-    return summary_from_json(nlohmann::ordered_json::parse(text), name_ + ":/summary");
+    return summary_from_json(design::parse_ordered_json_text(text, name_ + ":/summary"),
+                             name_ + ":/summary");
   });
 }
 

@@ -5,12 +5,14 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "fracopt/design/errors.hpp"
+#include "fracopt/design/json_text.hpp"
 #include "fracopt/io/atomic_file.hpp"
 
 namespace fracopt::io {
@@ -291,17 +293,16 @@ void write_summary_file(const std::filesystem::path& path, const Summary& summar
 }
 
 Summary read_summary_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path.string() + ": is a directory, expected a summary JSON file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open the summary file");
   std::stringstream text;
   text << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    throw InputError(path.string() + ": not JSON: " + e.what());
-  }
-  return summary_from_json(j, path.string());
+  if (in.bad()) throw InputError(path.string() + ": cannot read the summary file (I/O error)");
+  return summary_from_json(design::parse_ordered_json_text(text.str(), path.string()),
+                           path.string());
 }
 
 }  // namespace fracopt::io

@@ -38,8 +38,9 @@ def delp(d, pointer):
         d = d[p]
     del d[parts[-1]]
 
-def linecol(text, needle):
-    i = text.index(needle)
+def linecol(text, needle, after=0):
+    """line:column of `needle` in `text`, or of the character `after` characters past it."""
+    i = text.index(needle) + after
     return f"{text.count(chr(10), 0, i) + 1}:{i - (text.rfind(chr(10), 0, i) + 1) + 1}"
 
 os.makedirs(here, exist_ok=True)
@@ -104,6 +105,22 @@ write("array-not-object", "[1, 2, 3]\n", "/", "a design must be a JSON object, g
 raw = good.replace('"name": "bad-case"', '"name": "bad-case", "description": "Longmaxi \xff"').encode("latin-1")
 t = raw.decode("latin-1")
 write("invalid-utf8", None, linecol(t, "\xff"), "invalid UTF-8 (byte 0xFF)", binary=raw)
+# Text the JSON library reads badly on its own: overflow without a position, unbounded depth.
+t = good.replace('"viscosity_mPa_s": 20', '"viscosity_mPa_s": 1e400')
+write("number-overflow", t, linecol(t, "1e400"), "number 1e400 overflows a double")
+t = good.replace('"velocity_m_s": 0.27', '"velocity_m_s": -' + "9" * 400)
+write("long-integer-overflow", t, linecol(t, "-999"), "overflows a double")
+t = good.replace('"name": "bad-case"', '"name": "bad-case", "notes": ' + "[" * 100 + "]" * 100)
+# The root object is level 1: the 64th "[" opens level 65.
+write("nested-too-deep", t, linecol(t, "[", after=63), "nested deeper than 64")
+# Cut after an opening brace: the parser meets the end one past the last character.
+t = good[: good.index('"injection"') + len('"injection": {')]
+write("truncated", t, linecol(t + " ", '"injection": {', after=len('"injection": {')), "unexpected end of input")
+t = good.replace('"name": "bad-case"', '"name": "bad\tcase"')
+write("control-character", t, linecol(t, "\t"), "control character U+0009")
+t = good.replace('"name": "bad-case"', '"name": "bad-case", "description": "\\ud800"')
+# The parser stops at the quote after the escape: it needs the low half first.
+write("lone-surrogate", t, linecol(t, '\\ud800"', after=6), "surrogate U+D800..U+DBFF must be followed by")
 
 with open(os.path.join(here, "expected.tsv"), "w") as f:
     f.write("# file\twhere (JSON pointer, line:column, or empty)\tfragment of the one message\n")

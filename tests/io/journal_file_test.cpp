@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <unistd.h>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -87,6 +88,54 @@ TEST(Journal, TornLastLineIsIgnoredAndCutBeforeAppending) {
   EXPECT_FALSE(j.torn_tail);
   ASSERT_EQ(j.records.size(), 3u);
   EXPECT_EQ(j.records[2].index, 2u);
+}
+
+// A damaged line names the file, its line and column (or the record's pointer), and what a
+// journal line should be.
+TEST(Journal, DamagedLinesNameLineColumnAndWhatWasExpected) {
+  const std::string header = R"({"schema":"fracopt.journal/1"})";
+  const std::string good = fi::to_json(record(0)).dump();
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    t.replace(t.find(from), from.size(), to);
+    return header + "\n" + t + "\n";
+  };
+  struct Case {
+    const char* name;
+    std::string text, where, fragment;
+  };
+  const std::vector<Case> cases = {
+      {"overflow", with("12.5", "1e999"), ":2:", "number 1e999 overflows a double"},
+      {"syntax", header + "\n{\"index\": 1,,}\n", ":2:13: ", "syntax error"},
+      {"deep", header + "\n" + std::string(80, '[') + std::string(80, ']') + "\n",
+       ":2:65: ", "nested deeper than 64"},
+      {"utf8", header + "\n\"\xFF\"\n", ":2:2: ", "invalid UTF-8"},
+      {"header",
+       R"({"schema":"fracopt.summary/1"})"
+       "\n",
+       ":1: ", "expected a header object with \"schema\": \"fracopt.journal/1\""},
+      {"record-type", with("\"index\":0", "\"index\":\"zero\""),
+       ":2: ", "expected an evaluation record: (/index)"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string p = temp_path(std::string(c.name) + ".journal");
+    std::ofstream(p, std::ios::binary) << c.text;
+    try {
+      fi::read_journal(p);
+      ADD_FAILURE() << "accepted";
+    } catch (const fracopt::InputError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind(p + c.where, 0), 0u) << m;
+      EXPECT_NE(m.find(c.fragment), std::string::npos) << m;
+    }
+  }
+  try {
+    fi::read_journal(temp_path(""));
+    ADD_FAILURE() << "read a directory";
+  } catch (const fracopt::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Journal, BadFilesAreInputErrors) {

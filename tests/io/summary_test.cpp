@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -150,6 +151,55 @@ TEST(Summary, FileIsWrittenThroughATemporaryName) {
   std::ofstream(dir / "bad.json") << "{ not json";
   EXPECT_THROW(read_summary_file(dir / "bad.json"), InputError);
   EXPECT_THROW(read_summary_file(dir / "missing.json"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+// Each class of damaged summary file names the file, a line:column or pointer, and what was
+// expected: never the JSON library's bare exception.
+TEST(Summary, DamagedFilesNameThePlaceAndWhatWasExpected) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("fracopt_summary_bad_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string good = to_json(sample()).dump(2) + "\n";
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  struct Case {
+    const char* name;
+    std::string text, where, fragment;
+  };
+  const std::vector<Case> cases = {
+      {"overflow", replaced("812.5", "8e400"), ":43:18: ", "number 8e400 overflows a double"},
+      {"truncated", good.substr(0, good.find("\"bank\": {") + 9), ":", "unexpected end of input"},
+      {"nan", replaced("812.5", "NaN"), ":43:18: ", "syntax error"},
+      {"deep", replaced("812.5", std::string(100, '[') + std::string(100, ']')),
+       ":43:81: ", "nested deeper than 64"},
+      {"utf8", replaced("paper-base-case", "paper\xC3("), ":3:", "invalid UTF-8"},
+      {"empty", "", ": ", "the file is empty"},
+      {"wrong-type", replaced("812.5", "\"812.5\""),
+       ": /wall_time_s: ", "expected a number, found string"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const auto path = dir / (std::string(c.name) + ".json");
+    std::ofstream(path, std::ios::binary) << c.text;
+    try {
+      read_summary_file(path);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind(path.string() + c.where, 0), 0u) << m;
+      EXPECT_NE(m.find(c.fragment), std::string::npos) << m;
+    }
+  }
+  try {
+    read_summary_file(dir);
+    ADD_FAILURE() << "read a directory";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -86,6 +88,50 @@ TEST_F(SimulateCli, BadDesignExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(summary));
   EXPECT_FALSE(fs::exists(dir_ / "o.h5.partial"));
+}
+
+// Text the JSON library rejects without a position of its own (an overflowing number) or not
+// at all (unbounded nesting), and files that are not files: exit 2 from both validate and
+// simulate, with file, line:column and what was expected; nothing written.
+TEST_F(SimulateCli, MalformedDesignTextExitsTwoWithItsPosition) {
+  std::ifstream in(design_);
+  std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  struct Case {
+    const char* name;
+    std::string text, fragment;
+  };
+  const std::vector<Case> cases = {
+      {"overflow", with("\"viscosity_mPa_s\": 20", "\"viscosity_mPa_s\": 1e400"),
+       ":6:32: number 1e400 overflows a double"},
+      {"deep",
+       with("\"threads\": 1", "\"threads\": " + std::string(70, '[') + "1" + std::string(70, ']')),
+       ": nested deeper than 64"},
+      {"truncated", good.substr(0, good.find("\"injection\"")), ": syntax error"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path bad = dir_ / (std::string(c.name) + ".json");
+    std::ofstream(bad, std::ios::binary) << c.text;
+    const fs::path out = dir_ / "o.h5";
+    for (const std::string& args :
+         {" validate " + bad.string(), " simulate " + bad.string() + " --out " + out.string()}) {
+      SCOPED_TRACE(args);
+      std::string text;
+      EXPECT_EQ(fracopt::testing::run_command(exe_ + args + " 2>&1", &text), 2);
+      EXPECT_NE(text.find(bad.string() + ":"), std::string::npos) << text;
+      EXPECT_NE(text.find(c.fragment), std::string::npos) << text;
+      EXPECT_FALSE(fs::exists(out));
+      EXPECT_FALSE(fs::exists(dir_ / "o.h5.partial"));
+    }
+  }
+  std::string text;
+  EXPECT_EQ(fracopt::testing::run_command(exe_ + " simulate " + dir_.string() + " 2>&1", &text), 2);
+  EXPECT_NE(text.find("is a directory"), std::string::npos) << text;
 }
 
 TEST_F(SimulateCli, UnstableRunExitsThreeWithAFailedSummary) {
