@@ -116,7 +116,7 @@ int cmd_optimize(int argc, char** argv) {
     std::cerr << "fracopt optimize: stopped before the end (" << summary.termination
               << "); the journal " << journal << " keeps every finished evaluation: rerun with "
               << "--resume\n";
-    return world.finish(kOtherError);
+    return world.finish(stop_requested() ? interrupted_exit_code() : kOtherError);
   }
   // The optimum's replica again, with its series and snapshots, for the report's sandbank and
   // C(t): one more evaluation at the confirming fidelity, deterministic, so it reproduces the

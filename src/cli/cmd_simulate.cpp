@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "progress_line.hpp"
+#include "stop_signal.hpp"
 
 namespace fracopt::cli {
 
@@ -76,6 +77,7 @@ int cmd_simulate(int argc, char** argv) {
   const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, preset), seed, threads);
   std::optional<io::ResultsObserver> results;
   if (out) results.emplace(*out, d);
+  install_stop_handler();  // the run ends at its next step; what it reached is written below
   ProgressLine line(args.count("quiet") == 0);
   const sim::RunResult r = sim::run_simulation(scene, results ? &*results : nullptr,
                                                [&](const sim::Progress& p) { line.show(p); });
@@ -88,6 +90,12 @@ int cmd_simulate(int argc, char** argv) {
   if (!r.ok) {
     std::cerr << "fracopt simulate: simulation failed: " << r.failure << '\n';
     return kSimulationFailed;
+  }
+  if (r.interrupted) {
+    std::cerr << "fracopt simulate: interrupted at t = " << r.end_time_s << " s of "
+              << scene.duration_s << " s; the summary" << (out ? " and results file" : "")
+              << " hold what was reached (status \"interrupted\")\n";
+    return interrupted_exit_code();
   }
   return kOk;
 }

@@ -135,7 +135,7 @@ int cmd_sweep(int argc, char** argv) {
   if (!outcome.completed) {
     std::cerr << "fracopt sweep: " << outcome.termination << "; the journal " << journal
               << " keeps every finished evaluation: rerun with --resume\n";
-    return world.finish(kOtherError);
+    return world.finish(stop_requested() ? interrupted_exit_code() : kOtherError);
   }
   optimize::write_sweep_results(out, d, plan, outcome);
   std::cout << "sweep: " << outcome.points.size()

@@ -8,6 +8,10 @@ enum ExitCode : int {
   kOtherError = 1,
   kBadInput = 2,
   kSimulationFailed = 3,
+  /// SIGINT / SIGTERM ended the run: 128 + the signal, as a shell reports a process the signal
+  /// killed, so scripts that already test for that see the same code.
+  kInterruptedBySigint = 130,
+  kInterruptedBySigterm = 143,
 };
 
 }  // namespace fracopt::cli

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "stop_signal.hpp"
 
 namespace {
 
@@ -39,7 +40,8 @@ void print_usage(std::ostream& os) {
   for (const auto& s : kSubcommands) {
     os << "  " << s.name << std::string(10 - std::strlen(s.name), ' ') << s.summary << '\n';
   }
-  os << "\nexit codes: 0 success, 1 other error, 2 bad input, 3 simulation failed\n";
+  os << "\nexit codes: 0 success, 1 other error, 2 bad input, 3 simulation failed, 130/143 "
+        "interrupted by SIGINT/SIGTERM\n";
 }
 
 }  // namespace
@@ -76,7 +78,8 @@ int main(int argc, char** argv) {
       return kOtherError;
     } catch (const std::exception& e) {
       std::cerr << prog << ": error: " << e.what() << '\n';
-      return kOtherError;
+      // A signal may surface as any error from a run cut short; its exit code says so.
+      return stop_requested() ? interrupted_exit_code() : kOtherError;
     }
   }
   std::cerr << "fracopt: unknown command '" << first << "'\n\n";

@@ -10,7 +10,7 @@ namespace fracopt::io {
 Summary make_summary(const sim::Scene& scene, const sim::RunResult& r) {
   Summary s;
   s.design = scene.name;
-  s.status = r.ok ? RunStatus::ok : RunStatus::failed;
+  s.status = !r.ok ? RunStatus::failed : r.interrupted ? RunStatus::interrupted : RunStatus::ok;
   s.pore_volume_ratio = r.bank.pore_volume_ratio;
   if (r.bank.has_bank) {
     s.bank.left_m = r.bank.left_m;

@@ -125,7 +125,15 @@ class Checker {
 }  // namespace
 
 std::string_view to_string(RunStatus status) {
-  return status == RunStatus::ok ? "ok" : "failed";
+  switch (status) {
+    case RunStatus::ok:
+      return "ok";
+    case RunStatus::failed:
+      return "failed";
+    case RunStatus::interrupted:
+      return "interrupted";
+  }
+  return "failed";
 }
 
 nlohmann::ordered_json to_json(const Summary& s) {
@@ -205,10 +213,14 @@ Summary summary_from_json(const nlohmann::ordered_json& j, const std::string& so
   if (!c.ok()) c.raise();
   s.design = c.string(j["design"], "/design");
   const auto status = c.string(j["status"], "/status");
-  if (status == "ok" || status == "failed")
-    s.status = status == "ok" ? RunStatus::ok : RunStatus::failed;
+  if (status == "ok")
+    s.status = RunStatus::ok;
+  else if (status == "failed")
+    s.status = RunStatus::failed;
+  else if (status == "interrupted")
+    s.status = RunStatus::interrupted;
   else
-    c.error("/status", "must be \"ok\" or \"failed\", got \"" + status + "\"");
+    c.error("/status", "must be \"ok\", \"failed\" or \"interrupted\", got \"" + status + "\"");
   s.pore_volume_ratio = c.number(j["pore_volume_ratio"], "/pore_volume_ratio");
 
   const json& b = j["bank"];

@@ -12,6 +12,7 @@
 #include "fracopt/sim/fidelity.hpp"
 #include "fracopt/sim/scene.hpp"
 #include "fracopt/sim/simulation.hpp"
+#include "fracopt/sim/stop.hpp"
 
 namespace fracopt::optimize {
 
@@ -91,6 +92,12 @@ EvaluationResult run_one(const design::Design& design, const std::vector<std::st
   std::optional<io::ResultsObserver> observer;
   if (results_path) observer.emplace(*results_path, d);
   const sim::RunResult r = sim::run_simulation(scene, observer ? &*observer : nullptr);
+  // A run a signal cut short is no evaluation of this point: the journal must not record it
+  // (a resumed run evaluates the point again), and its results file stays <path>.partial.
+  if (r.interrupted) {
+    throw StopRun("interrupted by signal " + std::to_string(sim::stop_signal().load()) +
+                  " during an evaluation; that evaluation is not journalled");
+  }
   const io::Summary summary = io::make_summary(scene, r);
   if (observer) observer->finish(summary);
   out.status = r.ok ? EvaluationResult::Status::ok : EvaluationResult::Status::failed;

@@ -11,6 +11,7 @@
 #include "fracopt/cfd/fluid.hpp"
 #include "fracopt/dem/system.hpp"
 #include "fracopt/metrics/settle_tracker.hpp"
+#include "fracopt/sim/stop.hpp"
 
 namespace fracopt::sim {
 
@@ -137,6 +138,12 @@ class Loop {
         observe(next_series, next_snapshot);
       }
       PhaseTimer timer(timing.other_s);
+      if (const int sig = stop_signal().load(); sig != 0) {
+        result_.interrupted = true;
+        result_.diagnostics.push_back("interrupted by signal " + std::to_string(sig) +
+                                      at_time(system_.time()));
+        break;
+      }
       if (steady()) {
         result_.diagnostics.push_back("stopped early: bank steady" + at_time(system_.time()));
         break;

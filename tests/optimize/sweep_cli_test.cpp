@@ -3,10 +3,13 @@
 // journal repeating nothing, and bad input (exit 2, nothing written).
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -18,6 +21,7 @@
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/journal_file.hpp"
 
+#include "../common/child_process.hpp"
 #include "../common/run_command.hpp"
 
 namespace {
@@ -172,6 +176,50 @@ TEST_F(SweepCli, RunsWritesTheReportAndResumesWithoutRepeating) {
 
 // An evaluation past --eval-timeout is recorded failed and the sweep goes on; the last one is
 // still running when the file is written, and the process ends without waiting for it.
+// SIGTERM during the second evaluation: that evaluation ends at its next step and is not
+// journalled (the journal holds only the finished first one), the run exits 143 without a
+// results file, and --resume then evaluates the interrupted point again.
+TEST_F(SweepCli, SignalStopsTheEvaluationInFlightAndJournalsNothingFalse) {
+  std::ifstream in(design_);
+  auto d = nlohmann::json::parse(in);
+  d["injection"]["schedule"]["duration_s"] = 0.15;
+  const fs::path design = dir_ / "sweep.json", out = dir_ / "sweep.h5", log = dir_ / "log.txt";
+  std::ofstream(design) << d.dump();
+  const std::string journal = out.string() + ".journal";
+  const auto journal_lines = [&] {
+    std::ifstream j(journal);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(j, l);) lines.push_back(l);
+    return lines;
+  };
+  const pid_t pid = fracopt::testing::spawn_child(
+      {exe_, "sweep", design.string(), "--quiet", "--threads", "1", "--out", out.string()},
+      log.string());
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(fracopt::testing::wait_until([&] { return journal_lines().size() >= 2; },
+                                           std::chrono::seconds(120)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the second one is under way
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(fracopt::testing::wait_child(pid), 143);
+  const auto lines = journal_lines();
+  ASSERT_EQ(lines.size(), 2u) << "only the finished evaluation is journalled";
+  const auto rec = nlohmann::json::parse(lines[1]);
+  EXPECT_EQ(rec.at("status"), "ok");
+  EXPECT_EQ(nlohmann::json::parse(rec.at("summary_json").get<std::string>()).at("status"), "ok");
+  EXPECT_FALSE(fs::exists(out));
+  std::ifstream lin(log);
+  const std::string text((std::istreambuf_iterator<char>(lin)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("not journalled"), std::string::npos) << text;
+
+  std::string resumed;
+  ASSERT_EQ(run(exe_ + " sweep " + design.string() + " --quiet --threads 1 --resume --out " +
+                    out.string(),
+                &resumed),
+            0)
+      << resumed;
+  EXPECT_EQ(journal_lines().size(), 5u);  // the header and all four evaluations, once each
+}
+
 TEST_F(SweepCli, EvaluationsPastTheTimeoutAreRecordedFailed) {
   const fs::path out = dir_ / "t.h5";
   std::string text;

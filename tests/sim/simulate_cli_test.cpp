@@ -1,10 +1,13 @@
 // End-to-end check of `fracopt simulate`: exit code, the summary JSON contract (DESIGN.md §6), the
 // results file and its sidecar.
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -12,6 +15,7 @@
 
 #include "fracopt/io/results_reader.hpp"
 
+#include "../common/child_process.hpp"
 #include "../common/run_command.hpp"
 
 namespace {
@@ -132,6 +136,53 @@ TEST_F(SimulateCli, MalformedDesignTextExitsTwoWithItsPosition) {
   std::string text;
   EXPECT_EQ(fracopt::testing::run_command(exe_ + " simulate " + dir_.string() + " 2>&1", &text), 2);
   EXPECT_NE(text.find("is a directory"), std::string::npos) << text;
+}
+
+// SIGINT and SIGTERM end the run at its next step: exit 128 + the signal, a summary with status
+// "interrupted", and the results file renamed into place, complete up to where the run got.
+TEST_F(SimulateCli, SignalEndsTheRunWithWhatItReached) {
+  std::ifstream in(design_);
+  auto d = nlohmann::json::parse(in);
+  d["injection"]["schedule"]["duration_s"] = 5.0;  // minutes of wall time: only a signal ends it
+  const fs::path design = dir_ / "long.json";
+  std::ofstream(design) << d.dump();
+  for (const int sig : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(sig);
+    const fs::path out = dir_ / "run.h5", summary = dir_ / "s.json", log = dir_ / "log.txt";
+    fs::remove(out);
+    fs::remove(summary);
+    const pid_t pid =
+        fracopt::testing::spawn_child({exe_, "simulate", design.string(), "--quiet", "--out",
+                                       out.string(), "--summary", summary.string()},
+                                      log.string());
+    ASSERT_GT(pid, 0);
+    // The run is under way once the results file exists under its temporary name.
+    ASSERT_TRUE(fracopt::testing::wait_until([&] { return fs::exists(dir_ / "run.h5.partial"); },
+                                             std::chrono::seconds(60)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ::kill(pid, sig);
+    EXPECT_EQ(fracopt::testing::wait_child(pid), 128 + sig);
+    std::ifstream lin(log);
+    const std::string text((std::istreambuf_iterator<char>(lin)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("interrupted at t = "), std::string::npos) << text;
+
+    std::ifstream sin(summary);
+    const auto j = nlohmann::json::parse(sin);
+    EXPECT_EQ(j.at("status"), "interrupted");
+    bool named = false;
+    for (const auto& msg : j.at("diagnostics"))
+      named = named ||
+              msg.get<std::string>().rfind("interrupted by signal " + std::to_string(sig), 0) == 0;
+    EXPECT_TRUE(named) << j.at("diagnostics").dump();
+    EXPECT_GT(j.at("steps").at("cfd").get<int>(), 0);
+
+    EXPECT_FALSE(fs::exists(dir_ / "run.h5.partial"));
+    fracopt::io::ResultsReader r(out);
+    EXPECT_EQ(r.read_summary().status, fracopt::io::RunStatus::interrupted);
+    const auto series = r.read_series();
+    ASSERT_FALSE(series.time_s.empty());
+    EXPECT_LT(series.time_s.back(), 5.0);
+  }
 }
 
 TEST_F(SimulateCli, UnstableRunExitsThreeWithAFailedSummary) {

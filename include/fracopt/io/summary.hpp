@@ -17,8 +17,9 @@ namespace fracopt::io {
 /// @brief The summary schema this code writes and the only one it reads.
 inline constexpr std::string_view kSummarySchema = "fracopt.summary/1";
 
-/// @brief "ok" or "failed" (exit code 3, the diagnostics say why).
-enum class RunStatus { ok, failed };
+/// @brief "ok"; "failed" (exit code 3, the diagnostics say why); "interrupted" (SIGINT or
+/// SIGTERM ended the run early: exit code 130 or 143, the summary describes what was reached).
+enum class RunStatus { ok, failed, interrupted };
 
 /// @brief The sandbank block. Edges and equilibrium height are null in the JSON when there is
 /// no bank (docs/results-file.md).
@@ -80,7 +81,7 @@ struct Summary {
   std::optional<TimingSummary> timing;  ///< written only when set
 };
 
-/// @brief "ok" / "failed".
+/// @brief "ok" / "failed" / "interrupted".
 std::string_view to_string(RunStatus status);
 
 /// @brief The summary as JSON, keys in the order of DESIGN.md §6. Throws std::invalid_argument

@@ -85,6 +85,9 @@ struct PhaseTimes {
 struct RunResult {
   bool ok = true;
   std::string failure;  ///< what failed and when (empty when ok)
+  /// true: sim::stop_signal() ended the run before its duration; what exists is consistent
+  /// (the last full step), but it is not the run the design asked for.
+  bool interrupted = false;
   double end_time_s = 0.0;
   metrics::Sandbank bank;
   metrics::ClusterStats clusters;  ///< adhesive clusters of ≥ 2 particles at the end
@@ -101,7 +104,8 @@ struct RunResult {
   std::vector<std::string> diagnostics;
 };
 
-/// @brief Run the scene to its duration (or until it fails or, with steady_stop, is steady).
+/// @brief Run the scene to its duration (or until it fails, or, with steady_stop, is steady, or
+/// sim::stop_signal() is set: then it ends after the fluid step in flight, `interrupted`).
 /// @param observer  may be null
 /// @param progress  may be empty; called about once per wall-clock second
 RunResult run_simulation(const Scene& scene, Observer* observer,
