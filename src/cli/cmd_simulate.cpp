@@ -1,7 +1,11 @@
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <unistd.h>
 
 #include <cxxopts.hpp>
 
@@ -21,13 +25,23 @@ namespace fracopt::cli {
 
 namespace {
 
-// Refuse an output path whose folder does not exist before any work is done.
+// Refuse an output path whose folder does not exist, or refuses a new file, before any work is
+// done: a file is created there and removed (access() would say yes to root on a read-only
+// mount).
 void check_output_path(const std::string& option, const std::string& path) {
   const auto parent = std::filesystem::absolute(path).parent_path();
   if (!std::filesystem::is_directory(parent)) {
     throw InputError("--" + option + " " + path + ": folder " + parent.string() +
                      " does not exist");
   }
+  std::string probe = (parent / ".fracopt-write-test-XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) {
+    throw InputError("--" + option + " " + path + ": folder " + parent.string() +
+                     " is not writable (" + std::strerror(errno) + ")");
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 }  // namespace

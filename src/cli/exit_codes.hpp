@@ -8,6 +8,8 @@ enum ExitCode : int {
   kOtherError = 1,
   kBadInput = 2,
   kSimulationFailed = 3,
+  /// An output could not be written (fracopt::OutputError): disk full, file too large, locked.
+  kOutputFailed = 4,
   /// SIGINT / SIGTERM ended the run: 128 + the signal, as a shell reports a process the signal
   /// killed, so scripts that already test for that see the same code.
   kInterruptedBySigint = 130,

@@ -1,4 +1,5 @@
 // fracopt: the command-line front end. The only place that parses argv or prints to the terminal.
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -73,6 +74,14 @@ int main(int argc, char** argv) {
     } catch (const cxxopts::exceptions::exception& e) {
       std::cerr << prog << ": " << e.what() << '\n';
       return kBadInput;
+    } catch (const fracopt::OutputError& e) {
+      std::cerr << prog << ": cannot write: " << e.what() << '\n';
+      // After a failed write HDF5 keeps objects it could not close, and its exit handler
+      // (H5close) crashes on them, which would turn this exit code into a SIGSEGV: leave
+      // without running exit handlers. Every output of ours is closed or removed by now.
+      std::cout.flush();
+      std::cerr.flush();
+      std::_Exit(kOutputFailed);
     } catch (const fracopt::NotImplemented& e) {
       std::cerr << prog << ": not built yet: " << e.what() << '\n';
       return kOtherError;

@@ -1,8 +1,13 @@
 #include "fracopt/io/atomic_file.hpp"
 
-#include <fstream>
-#include <stdexcept>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
 #include <system_error>
+#include <unistd.h>
+
+#include "fracopt/design/errors.hpp"
 
 namespace fracopt::io {
 
@@ -14,18 +19,28 @@ std::filesystem::path partial_path(const std::filesystem::path& path) {
 
 void write_text_atomically(const std::filesystem::path& path, std::string_view text) {
   const auto tmp = partial_path(path);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) throw std::runtime_error(tmp.string() + ": write failed");
+  // On any failure the partial file goes: a full disk is not left fuller.
+  const auto fail = [&](const std::string& what) {
+    const std::string reason = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw OutputError(what + reason);
+  };
+  errno = 0;
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) fail(tmp.string() + ": cannot open for writing");
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() &&
+                       std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+  const int write_errno = errno;
+  if (std::fclose(f) != 0 || !written) {
+    if (!written) errno = write_errno;
+    fail(tmp.string() + ": write failed");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot rename the finished file into place");
+    errno = ec.value();
+    fail(path.string() + ": cannot rename the finished file into place");
   }
 }
 

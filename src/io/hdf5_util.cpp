@@ -40,6 +40,8 @@ void write_any(H5::Group& group, const std::string& name, std::span<const hsize_
   H5::DataSet ds = group.createDataSet(name, file_type, space);
   if (count > 0) ds.write(data.data(), mem_type);
   write_string_attribute(ds, "units", units);
+  // Closing flushes the data; a failure there (a full disk) must throw, which ~DataSet cannot.
+  ds.close();
 }
 
 template <class T>

@@ -84,7 +84,7 @@ JournalContents read_journal(const std::string& path) {
 
 JournalWriter JournalWriter::create(const std::string& path, nlohmann::json header) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error(path + ": cannot create the journal: " + std::strerror(errno));
+  if (!f) throw OutputError(path + ": cannot create the journal: " + std::strerror(errno));
   header["schema"] = kJournalSchema;
   JournalWriter w(path, f);
   w.write_line(header.dump());
@@ -97,8 +97,7 @@ JournalWriter JournalWriter::append_to(const std::string& path) {
   const std::size_t keep = last_nl == std::string::npos ? 0 : last_nl + 1;
   if (keep != text.size()) std::filesystem::resize_file(path, keep);
   std::FILE* f = std::fopen(path.c_str(), "ab");
-  if (!f)
-    throw std::runtime_error(path + ": cannot append to the journal: " + std::strerror(errno));
+  if (!f) throw OutputError(path + ": cannot append to the journal: " + std::strerror(errno));
   return JournalWriter(path, f);
 }
 
@@ -131,7 +130,7 @@ void JournalWriter::write_line(const std::string& line) {
   const std::string buf = line + '\n';
   if (std::fwrite(buf.data(), 1, buf.size(), file_) != buf.size() || std::fflush(file_) != 0 ||
       ::fsync(::fileno(file_)) != 0) {
-    throw std::runtime_error(path_ + ": cannot write the journal: " + std::strerror(errno));
+    throw OutputError(path_ + ": cannot write the journal: " + std::strerror(errno));
   }
 }
 

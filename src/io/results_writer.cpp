@@ -1,8 +1,12 @@
 #include "fracopt/io/results_writer.hpp"
 
 #include <array>
+#include <cerrno>
+#include <fcntl.h>
 #include <stdexcept>
+#include <sys/file.h>
 #include <system_error>
+#include <unistd.h>
 
 #include <H5Cpp.h>
 
@@ -46,6 +50,23 @@ void append(H5::DataSet& ds, hsize_t row, const T& value, const H5::PredType& me
   ds.write(&value, mem_type, mem_space, file_space);
 }
 
+// HDF5 opens a file it creates with O_TRUNC and only then takes its lock, so a second run with
+// the same --out would empty the first one's file before failing. Test the lock first, on a
+// descriptor that truncates nothing; the window between this and HDF5's own lock is a run
+// starting within microseconds of another.
+void refuse_if_locked(const std::filesystem::path& file) {
+  const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return;  // HDF5 will say why it cannot create it
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  if (!held) ::flock(fd, LOCK_UN);
+  ::close(fd);
+  if (held) {
+    throw std::runtime_error(file.string() +
+                             ": another process is writing it (it holds the file's lock); "
+                             "give this run another --out");
+  }
+}
+
 void check_length(std::size_t got, std::size_t want, const char* what) {
   if (got != want)
     throw std::invalid_argument(std::string("ResultsWriter::write_snapshot: ") + what + " has " +
@@ -77,6 +98,7 @@ ResultsWriter::ResultsWriter(std::filesystem::path path, const std::string& desi
     : path_(std::move(path)), state_(std::make_unique<State>()) {
   H5::Exception::dontPrint();  // errors travel as exceptions, never to the terminal
   const auto tmp = partial_path(path_);
+  refuse_if_locked(tmp);
   try {
     State& s = *state_;
     s.grid = grid;
@@ -210,7 +232,20 @@ void ResultsWriter::close() {
         "ResultsWriter::close: write_summary first (a results file always has one)");
   const auto xmf = xdmf_path_for(path_);
   const std::string doc = xdmf_document(path_.filename().string(), state_->grid, state_->written);
-  state_->file.close();
+  // Every object is closed before the file, and the file flushed: H5File::close() with objects
+  // still open only defers the real close to the last one, whose destructor swallows a failed
+  // write (a full disk), and the truncated file would be renamed into place as finished.
+  try {
+    State& s = *state_;
+    for (auto& c : s.columns) c.close();
+    s.series.close();
+    s.snapshots.close();
+    s.file.flush(H5F_SCOPE_GLOBAL);
+    s.file.close();
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(partial_path(path_).string() +
+                             ": cannot write the results file: " + e.getDetailMsg());
+  }
   state_.reset();
   std::error_code ec;
   std::filesystem::rename(partial_path(path_), path_, ec);

@@ -1,8 +1,15 @@
 #include "fracopt/io/simulation_output.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
+#include <system_error>
 
+#include <H5Cpp.h>
+
+#include "fracopt/design/errors.hpp"
 #include "fracopt/design/variables.hpp"
+#include "fracopt/io/atomic_file.hpp"
 #include "fracopt/metrics/transport_stages.hpp"
 
 namespace fracopt::io {
@@ -44,6 +51,44 @@ Summary make_summary(const sim::Scene& scene, const sim::RunResult& r) {
   return s;
 }
 
+namespace {
+
+// The reason the system gave, when the failed call left one: HDF5's own messages ("H5Dwrite
+// failed") do not say that the disk is full.
+std::string system_reason() {
+  return errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : std::string();
+}
+
+// Runs one write of the results file. On failure the half-written <path>.partial is removed (a
+// full disk is not left fuller, and no reader mistakes it for a run) unless it was never ours
+// (`created` false: creating it failed, perhaps because another process holds it), and the
+// failure becomes an OutputError naming the file and the reason.
+template <class F>
+void write_or_fail(const std::filesystem::path& path, std::unique_ptr<ResultsWriter>& writer,
+                   bool created, const char* what, F&& f) {
+  errno = 0;
+  std::string detail;
+  try {
+    f();
+    return;
+  } catch (const H5::Exception& e) {
+    detail = e.getDetailMsg();
+  } catch (const std::runtime_error& e) {
+    detail = e.what();
+  }
+  const std::string reason = system_reason();
+  writer.reset();
+  if (created) {
+    std::error_code ec;
+    std::filesystem::remove(partial_path(path), ec);
+  }
+  const std::string file = partial_path(path).string();
+  throw OutputError((detail.rfind(file, 0) == 0 ? detail : file + ": " + what + ": " + detail) +
+                    reason + (created ? "; the partial file was removed" : ""));
+}
+
+}  // namespace
+
 ResultsObserver::ResultsObserver(std::filesystem::path path, const design::Design& design)
     : path_(std::move(path)), design_json_(design::design_json_with_variables(design).dump()) {}
 
@@ -57,29 +102,33 @@ void ResultsObserver::on_start(const cfd::Grid* grid) {
     g.origin_m = grid->origin;
     g.spacing_m = grid->spacing;
   }
-  writer_ = std::make_unique<ResultsWriter>(path_, design_json_, std::string(design::kSchema), g);
+  write_or_fail(path_, writer_, false, "cannot create the results file", [&] {
+    writer_ = std::make_unique<ResultsWriter>(path_, design_json_, std::string(design::kSchema), g);
+  });
 }
 
 void ResultsObserver::on_series(const sim::SeriesPoint& p) {
-  writer_->append_series(
-      {p.time_s, p.injected, p.settled, p.exited, p.bank_height_m, p.pore_volume_ratio});
+  write_or_fail(path_, writer_, true, "cannot write the series", [&] {
+    writer_->append_series(
+        {p.time_s, p.injected, p.settled, p.exited, p.bank_height_m, p.pore_volume_ratio});
+  });
 }
 
 void ResultsObserver::on_snapshot(const sim::SnapshotView& s) {
   const ParticleSnapshotView particles{s.x,  s.y,      s.z,     s.vx,     s.vy,
                                        s.vz, s.radius, s.age_s, s.cluster};
-  if (s.has_fluid) {
-    const FluidSnapshotView fluid{s.ux, s.uy, s.uz, s.pressure, s.void_fraction};
-    writer_->write_snapshot(s.time_s, particles, &fluid);
-  } else {
-    writer_->write_snapshot(s.time_s, particles, nullptr);
-  }
+  const FluidSnapshotView fluid{s.ux, s.uy, s.uz, s.pressure, s.void_fraction};
+  write_or_fail(path_, writer_, true, "cannot write a snapshot", [&] {
+    writer_->write_snapshot(s.time_s, particles, s.has_fluid ? &fluid : nullptr);
+  });
 }
 
 void ResultsObserver::finish(const Summary& summary) {
   if (!writer_) throw std::logic_error("ResultsObserver::finish before the run started");
-  writer_->write_summary(summary);
-  writer_->close();
+  write_or_fail(path_, writer_, true, "cannot finish the results file", [&] {
+    writer_->write_summary(summary);
+    writer_->close();
+  });
 }
 
 }  // namespace fracopt::io

@@ -7,7 +7,9 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <sys/stat.h>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -183,6 +185,86 @@ TEST_F(SimulateCli, SignalEndsTheRunWithWhatItReached) {
     ASSERT_FALSE(series.time_s.empty());
     EXPECT_LT(series.time_s.back(), 5.0);
   }
+}
+
+// A folder that refuses new files is refused before any work, like a missing one (exit 2). As
+// root a mode-0555 folder is writable, so the test then uses /sys, read-only in a container.
+TEST_F(SimulateCli, UnwritableOutputFolderIsExitTwoBeforeAnyWork) {
+  fs::path folder = dir_ / "read-only";
+  if (::geteuid() == 0) {
+    folder = "/sys";
+    if (::access("/sys", W_OK) == 0 && ::mkdir("/sys/fracopt-probe", 0755) == 0) {
+      ::rmdir("/sys/fracopt-probe");
+      GTEST_SKIP() << "running as root with a writable /sys: no unwritable folder to test";
+    }
+  } else {
+    fs::create_directories(folder);
+    fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec);
+  }
+  for (const char* option : {" --out ", " --summary "}) {
+    std::string text;
+    EXPECT_EQ(
+        fracopt::testing::run_command(
+            exe_ + " simulate " + design_ + option + (folder / "x.out").string() + " 2>&1", &text),
+        2)
+        << text;
+    EXPECT_NE(text.find("is not writable"), std::string::npos) << text;
+  }
+  if (folder != "/sys") fs::permissions(folder, fs::perms::owner_all);
+}
+
+// A file-size limit that the results file passes mid-run (RLIMIT_FSIZE with SIGXFSZ ignored, so
+// writes fail with EFBIG as on a full disk): exit 4 naming the file and the reason, the partial
+// file removed, nothing under the final names. At every limit, from the first write to the last.
+TEST_F(SimulateCli, FileSizeLimitMidRunIsExitFourWithNothingLeft) {
+  for (const int limit : {2000, 60000, 100000}) {
+    SCOPED_TRACE(limit);
+    const fs::path out = dir_ / "run.h5", summary = dir_ / "s.json";
+    std::string text;
+    const int rc = fracopt::testing::run_command(
+        "trap '' XFSZ; exec prlimit --fsize=" + std::to_string(limit) + " " + exe_ + " simulate " +
+            design_ + " --quiet --out " + out.string() + " --summary " + summary.string() +
+            " 2>&1 >/dev/null",
+        &text);
+    EXPECT_EQ(rc, 4) << text;
+    EXPECT_NE(text.find("run.h5.partial"), std::string::npos) << text;
+    EXPECT_NE(text.find("File too large"), std::string::npos) << text;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(dir_ / "run.h5.partial"));
+    EXPECT_FALSE(fs::exists(dir_ / "run.xmf"));
+    EXPECT_FALSE(fs::exists(summary));
+  }
+}
+
+// A second run with the same --out while the first is writing: refused (exit 4) without touching
+// the first one's file, which then finishes intact.
+TEST_F(SimulateCli, ResultsFileHeldByAnotherRunIsExitFourAndLeftAlone) {
+  std::ifstream in(design_);
+  auto d = nlohmann::json::parse(in);
+  d["injection"]["schedule"]["duration_s"] = 5.0;
+  const fs::path design = dir_ / "long.json", out = dir_ / "run.h5", log = dir_ / "log.txt";
+  std::ofstream(design) << d.dump();
+  const pid_t first = fracopt::testing::spawn_child(
+      {exe_, "simulate", design.string(), "--quiet", "--out", out.string()}, log.string());
+  ASSERT_GT(first, 0);
+  const fs::path partial = dir_ / "run.h5.partial";
+  ASSERT_TRUE(
+      fracopt::testing::wait_until([&] { return fs::exists(partial); }, std::chrono::seconds(60)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto size_before = fs::file_size(partial);
+  std::string text;
+  EXPECT_EQ(fracopt::testing::run_command(
+                exe_ + " simulate " + design.string() + " --quiet --out " + out.string() + " 2>&1",
+                &text),
+            4);
+  EXPECT_NE(text.find("another process is writing it"), std::string::npos) << text;
+  EXPECT_GE(fs::file_size(partial), size_before) << "the first run's file was truncated";
+  ::kill(first, SIGTERM);
+  EXPECT_EQ(fracopt::testing::wait_child(first), 143);
+  fracopt::io::ResultsReader r(out);
+  EXPECT_EQ(r.read_summary().status, fracopt::io::RunStatus::interrupted);
+  EXPECT_GE(r.snapshot_count(), 1u);
+  EXPECT_FALSE(r.read_series().time_s.empty());
 }
 
 TEST_F(SimulateCli, UnstableRunExitsThreeWithAFailedSummary) {

@@ -30,6 +30,14 @@ class InputError : public std::runtime_error {
   std::vector<std::string> messages_;
 };
 
+/// @brief An output that could not be written (exit code 4): the folder refuses it, the disk is
+/// full, the file is too large for the limits or locked by another process. The message names
+/// the file and the reason; nothing incomplete is left under the final name.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// @brief A feature whose engine is not built yet (exit code 1). Never faked.
 class NotImplemented : public std::runtime_error {
  public:

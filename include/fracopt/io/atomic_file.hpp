@@ -11,8 +11,9 @@ namespace fracopt::io {
 /// in the same folder (same file system, so the rename is atomic). A crash leaves it behind.
 std::filesystem::path partial_path(const std::filesystem::path& path);
 
-/// @brief Write `text` to `<path>.partial`, flush it, and rename it onto `path`. Throws
-/// std::runtime_error naming the file if it cannot be written or renamed.
+/// @brief Write `text` to `<path>.partial`, flush and fsync it, and rename it onto `path`.
+/// Throws fracopt::OutputError naming the file and the system's reason (ENOSPC, EFBIG, EACCES)
+/// if it cannot be written or renamed; the partial file is removed then.
 void write_text_atomically(const std::filesystem::path& path, std::string_view text);
 
 }  // namespace fracopt::io
