@@ -14,6 +14,7 @@ option(FRACOPT_BUILD_BENCH "Build the benchmark programs" ON)
 option(FRACOPT_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 option(FRACOPT_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(FRACOPT_MPI "Distribute evaluations with MPI" OFF)
+option(FRACOPT_FUZZ "Build only the libFuzzer targets (clang; tests/fuzz, docs/robustness.md)" OFF)
 
 find_package(NLopt REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -28,6 +29,12 @@ endif()
 
 include(cmake/FracoptModule.cmake)
 
+if(FRACOPT_FUZZ)
+  # The readers under test and the design module, nothing else: see tests/fuzz/CMakeLists.txt.
+  add_subdirectory(src/design)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(src)
 if(FRACOPT_BUILD_TESTS)
   enable_testing()

@@ -11,6 +11,7 @@
 #include "fracopt/design/errors.hpp"
 #include "fracopt/io/atomic_file.hpp"
 #include "fracopt/io/hdf5_util.hpp"
+#include "fracopt/io/optimize_results_reader.hpp"
 #include "fracopt/io/results_reader.hpp"
 #include "fracopt/io/results_writer.hpp"
 
@@ -240,6 +241,39 @@ TEST_F(ResultsFile, ReaderNamesWhatIsWrongWithAFile) {
     h5::write_string_attribute(g, "json", R"({"schema": "fracopt.summary/2"})");
   }
   EXPECT_NE(input_error(good).find("fracopt.summary/2"), std::string::npos);
+}
+
+// Inputs the fuzzer found (tests/fuzz/hdf5-inputs/): damaged files on which HDF5 itself
+// misbehaves must still end in an InputError from every reader, never another exception.
+TEST_F(ResultsFile, DamagedAttributeHeaderIsInputError) {
+  const fs::path file =
+      fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/attribute-name-overread.h5";
+  ASSERT_TRUE(fs::exists(file));
+  EXPECT_THROW(read_optimize_results(file), InputError);
+  EXPECT_THROW(
+      {
+        const ResultsReader r(file);
+        r.read_design_json();
+        r.read_summary();
+        r.read_series();
+      },
+      InputError);
+}
+
+// A summary stored in the results file is read like a summary file: its text's defects are
+// reported at "<file>:/summary:<line>:<column>".
+TEST_F(ResultsFile, StoredSummaryTextDefectsHaveAPosition) {
+  const auto good = dir_ / "good.h5";
+  write_sample(good);
+  {
+    H5::H5File f(std::string(good), H5F_ACC_RDWR);
+    H5::Group g = f.openGroup("/summary");
+    h5::write_string_attribute(g, "json", R"({"schema": "fracopt.summary/1", "x": 1e999})");
+  }
+  const auto e = input_error(good);
+  EXPECT_NE(e.find(good.string() + ":/summary:1:38: number 1e999 overflows a double"),
+            std::string::npos)
+      << e;
 }
 
 }  // namespace
