@@ -18,12 +18,25 @@ void write_array_attribute(H5::H5Object& object, const std::string& name, std::s
   object.createAttribute(name, type, space).write(type, v.data());
 }
 
+// A damaged header can claim any extent; allocating it would end the reader with bad_alloc (or
+// worse) instead of naming the damage. What the file stores bounds what can be read.
+void check_claimed_size(std::size_t count, std::size_t value_size, hsize_t stored,
+                        const std::string& name) {
+  if (count > 0 && count > stored / value_size) {
+    throw H5::DataSetIException(name, "claims " + std::to_string(count) +
+                                          " values but the file holds " + std::to_string(stored) +
+                                          " bytes for it");
+  }
+}
+
 template <class T>
 std::vector<T> read_array_attribute(const H5::H5Object& object, const std::string& name,
                                     const H5::PredType& type) {
   const H5::Attribute a = object.openAttribute(name);
   const H5::DataSpace space = a.getSpace();
-  std::vector<T> out(static_cast<std::size_t>(space.getSimpleExtentNpoints()));
+  const auto n = static_cast<std::size_t>(space.getSimpleExtentNpoints());
+  check_claimed_size(n, sizeof(T), a.getStorageSize(), name);
+  std::vector<T> out(n);
   if (!out.empty()) a.read(type, out.data());
   return out;
 }
@@ -51,7 +64,9 @@ std::vector<T> read_any(const H5::Group& group, const std::string& name, std::ve
   const H5::DataSpace space = ds.getSpace();
   std::vector<hsize_t> d(static_cast<std::size_t>(space.getSimpleExtentNdims()));
   space.getSimpleExtentDims(d.data());
-  std::vector<T> out(static_cast<std::size_t>(space.getSimpleExtentNpoints()));
+  const auto n = static_cast<std::size_t>(space.getSimpleExtentNpoints());
+  check_claimed_size(n, sizeof(T), ds.getStorageSize(), name);
+  std::vector<T> out(n);
   if (!out.empty()) ds.read(out.data(), mem_type);
   if (dims) *dims = std::move(d);
   return out;

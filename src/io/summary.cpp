@@ -205,8 +205,12 @@ Summary summary_from_json(const nlohmann::ordered_json& j, const std::string& so
     c.raise();
   }
   // "timing" is optional: checked on its own below, and skipped here by a copy without it.
-  json required = j;
-  required.erase("timing");
+  // Copied key by key, not erased: ordered_json::erase of a key before others shifts them
+  // without fixing their parent pointers (nlohmann 3.11 with JSON_DIAGNOSTICS), which trips its
+  // assertions in a debug build when a file puts "timing" anywhere but last.
+  json required = json::object();
+  for (const auto& [key, value] : j.items())
+    if (key != "timing") required[key] = value;
   c.object(required, "",
            {"schema", "design", "status", "pore_volume_ratio", "bank", "particles", "stages",
             "fidelity", "wall_time_s", "steps", "diagnostics"});

@@ -260,6 +260,20 @@ TEST_F(ResultsFile, DamagedAttributeHeaderIsInputError) {
       InputError);
 }
 
+// Found by fuzz_results: a snapshot dataset whose damaged header claims 2^47 values used to end
+// the reader with bad_alloc (exit 1).
+TEST_F(ResultsFile, DatasetClaimingMoreThanTheFileHoldsIsInputError) {
+  const fs::path file = fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/huge-dataspace.h5";
+  EXPECT_THROW(
+      {
+        const ResultsReader r(file);
+        for (std::size_t k = 0; k < r.snapshot_count(); ++k) r.read_snapshot(k);
+        r.read_series();
+        r.read_grid();
+      },
+      InputError);
+}
+
 // A summary stored in the results file is read like a summary file: its text's defects are
 // reported at "<file>:/summary:<line>:<column>".
 TEST_F(ResultsFile, StoredSummaryTextDefectsHaveAPosition) {

@@ -132,11 +132,25 @@ TEST(Summary, OtherSchemaNamesBothVersions) {
   ASSERT_EQ(e.size(), 1u);
   EXPECT_NE(e[0].find("fracopt.summary/1"), std::string::npos);
   EXPECT_NE(e[0].find("fracopt.summary/2"), std::string::npos);
-  j.erase("schema");
-  EXPECT_EQ(errors_of(j).size(), 1u);
+  // Without a key, copied key by key: ordered_json::erase breaks parent pointers (nlohmann 3.11
+  // with JSON_DIAGNOSTICS), which the debug build's assertions catch.
+  const auto without = [](const nlohmann::ordered_json& from, const std::string& name) {
+    auto out = nlohmann::ordered_json::object();
+    for (const auto& [key, value] : from.items())
+      if (key != name) out[key] = value;
+    return out;
+  };
+  EXPECT_EQ(errors_of(without(j, "schema")).size(), 1u);
   j = nlohmann::ordered_json::parse(to_json(sample()).dump());
-  j.erase("bank");
-  EXPECT_EQ(errors_of(j), (std::vector<std::string>{"s.json: /bank: missing"}));
+  EXPECT_EQ(errors_of(without(j, "bank")), (std::vector<std::string>{"s.json: /bank: missing"}));
+  // "timing" first: the reader must not trip over it either.
+  auto timed = to_json(sample());
+  timed["timing"] = nlohmann::ordered_json::object();
+  auto first = nlohmann::ordered_json::object();
+  first["timing"] = timed["timing"];
+  for (const auto& [key, value] : timed.items())
+    if (key != "timing") first[key] = value;
+  EXPECT_FALSE(errors_of(first).empty());  // an empty timing object lacks its keys
 }
 
 TEST(Summary, FileIsWrittenThroughATemporaryName) {
