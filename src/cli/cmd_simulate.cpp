@@ -1,6 +1,11 @@
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <optional>
+#include <unistd.h>
 
 #include <cxxopts.hpp>
 
@@ -15,8 +20,32 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "progress_line.hpp"
+#include "stop_signal.hpp"
 
 namespace fracopt::cli {
+
+namespace {
+
+// Refuse an output path whose folder does not exist, or refuses a new file, before any work is
+// done: a file is created there and removed (access() would say yes to root on a read-only
+// mount).
+void check_output_path(const std::string& option, const std::string& path) {
+  const auto parent = std::filesystem::absolute(path).parent_path();
+  if (!std::filesystem::is_directory(parent)) {
+    throw InputError("--" + option + " " + path + ": folder " + parent.string() +
+                     " does not exist");
+  }
+  std::string probe = (parent / ".fracopt-write-test-XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) {
+    throw InputError("--" + option + " " + path + ": folder " + parent.string() +
+                     " is not writable (" + std::strerror(errno) + ")");
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+}  // namespace
 
 int cmd_simulate(int argc, char** argv) {
   cxxopts::Options opts(argv[0], "Run the coupled CFD-DEM evaluator on one design.");
@@ -48,14 +77,15 @@ int cmd_simulate(int argc, char** argv) {
   const int threads = args.count("threads") ? args["threads"].as<int>() : 0;
   if (threads < 0) throw InputError("--threads: must be >= 0, got " + std::to_string(threads));
   std::optional<std::string> out, summary_path;
-  if (args.count("out")) check_output_folder("out", *(out = args["out"].as<std::string>()));
+  if (args.count("out")) check_output_path("out", *(out = args["out"].as<std::string>()));
   if (args.count("summary")) {
-    check_output_folder("summary", *(summary_path = args["summary"].as<std::string>()));
+    check_output_path("summary", *(summary_path = args["summary"].as<std::string>()));
   }
 
   const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, preset), seed, threads);
   std::optional<io::ResultsObserver> results;
   if (out) results.emplace(*out, d);
+  install_stop_handler();  // the run ends at its next step; what it reached is written below
   ProgressLine line(args.count("quiet") == 0);
   const sim::RunResult r = sim::run_simulation(scene, results ? &*results : nullptr,
                                                [&](const sim::Progress& p) { line.show(p); });
@@ -68,6 +98,12 @@ int cmd_simulate(int argc, char** argv) {
   if (!r.ok) {
     std::cerr << "fracopt simulate: simulation failed: " << r.failure << '\n';
     return kSimulationFailed;
+  }
+  if (r.interrupted) {
+    std::cerr << "fracopt simulate: interrupted at t = " << r.end_time_s << " s of "
+              << scene.duration_s << " s; the summary" << (out ? " and results file" : "")
+              << " hold what was reached (status \"interrupted\")\n";
+    return interrupted_exit_code();
   }
   return kOk;
 }

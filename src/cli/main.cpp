@@ -1,4 +1,5 @@
 // fracopt: the command-line front end. The only place that parses argv or prints to the terminal.
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -10,6 +11,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "stop_signal.hpp"
 
 namespace {
 
@@ -39,7 +41,8 @@ void print_usage(std::ostream& os) {
   for (const auto& s : kSubcommands) {
     os << "  " << s.name << std::string(10 - std::strlen(s.name), ' ') << s.summary << '\n';
   }
-  os << "\nexit codes: 0 success, 1 other error, 2 bad input, 3 simulation failed\n";
+  os << "\nexit codes: 0 success, 1 other error, 2 bad input, 3 simulation failed, 130/143 "
+        "interrupted by SIGINT/SIGTERM\n";
 }
 
 }  // namespace
@@ -71,12 +74,21 @@ int main(int argc, char** argv) {
     } catch (const cxxopts::exceptions::exception& e) {
       std::cerr << prog << ": " << e.what() << '\n';
       return kBadInput;
+    } catch (const fracopt::OutputError& e) {
+      std::cerr << prog << ": cannot write: " << e.what() << '\n';
+      // After a failed write HDF5 keeps objects it could not close, and its exit handler
+      // (H5close) crashes on them, which would turn this exit code into a SIGSEGV: leave
+      // without running exit handlers. Every output of ours is closed or removed by now.
+      std::cout.flush();
+      std::cerr.flush();
+      std::_Exit(kOutputFailed);
     } catch (const fracopt::NotImplemented& e) {
       std::cerr << prog << ": not built yet: " << e.what() << '\n';
       return kOtherError;
     } catch (const std::exception& e) {
       std::cerr << prog << ": error: " << e.what() << '\n';
-      return kOtherError;
+      // A signal may surface as any error from a run cut short; its exit code says so.
+      return stop_requested() ? interrupted_exit_code() : kOtherError;
     }
   }
   std::cerr << "fracopt: unknown command '" << first << "'\n\n";

@@ -2,12 +2,14 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "fracopt/design/errors.hpp"
+#include "fracopt/design/json_text.hpp"
 #include "fracopt/io/atomic_file.hpp"
 
 namespace fracopt::io {
@@ -120,7 +122,15 @@ class Checker {
 }  // namespace
 
 std::string_view to_string(RunStatus status) {
-  return status == RunStatus::kOk ? "ok" : "failed";
+  switch (status) {
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kFailed:
+      return "failed";
+    case RunStatus::kInterrupted:
+      return "interrupted";
+  }
+  return "failed";
 }
 
 nlohmann::ordered_json to_json(const Summary& s) {
@@ -192,18 +202,26 @@ Summary summary_from_json(const nlohmann::ordered_json& j, const std::string& so
     c.raise();
   }
   // "timing" is optional: checked on its own below, and skipped here by a copy without it.
-  json required = j;
-  required.erase("timing");
+  // Copied key by key, not erased: ordered_json::erase of a key before others shifts them
+  // without fixing their parent pointers (nlohmann 3.11 with JSON_DIAGNOSTICS), which trips its
+  // assertions in a debug build when a file puts "timing" anywhere but last.
+  json required = json::object();
+  for (const auto& [key, value] : j.items())
+    if (key != "timing") required[key] = value;
   c.object(required, "",
            {"schema", "design", "status", "pore_volume_ratio", "bank", "particles", "stages",
             "fidelity", "wall_time_s", "steps", "diagnostics"});
   if (!c.ok()) c.raise();
   s.design = c.string(j["design"], "/design");
   const auto status = c.string(j["status"], "/status");
-  if (status == "ok" || status == "failed")
-    s.status = status == "ok" ? RunStatus::kOk : RunStatus::kFailed;
+  if (status == "ok")
+    s.status = RunStatus::kOk;
+  else if (status == "failed")
+    s.status = RunStatus::kFailed;
+  else if (status == "interrupted")
+    s.status = RunStatus::kInterrupted;
   else
-    c.error("/status", "must be \"ok\" or \"failed\", got \"" + status + "\"");
+    c.error("/status", "must be \"ok\", \"failed\" or \"interrupted\", got \"" + status + "\"");
   s.pore_volume_ratio = c.number(j["pore_volume_ratio"], "/pore_volume_ratio");
 
   const json& b = j["bank"];
@@ -288,17 +306,16 @@ void write_summary_file(const std::filesystem::path& path, const Summary& summar
 }
 
 Summary read_summary_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path.string() + ": is a directory, expected a summary JSON file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open the summary file");
   std::stringstream text;
   text << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    throw InputError(path.string() + ": not JSON: " + e.what());
-  }
-  return summary_from_json(j, path.string());
+  if (in.bad()) throw InputError(path.string() + ": cannot read the summary file (I/O error)");
+  return summary_from_json(design::parse_ordered_json_text(text.str(), path.string()),
+                           path.string());
 }
 
 }  // namespace fracopt::io

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -129,11 +130,25 @@ TEST(Summary, OtherSchemaNamesBothVersions) {
   ASSERT_EQ(e.size(), 1u);
   EXPECT_NE(e[0].find("fracopt.summary/1"), std::string::npos);
   EXPECT_NE(e[0].find("fracopt.summary/2"), std::string::npos);
-  j.erase("schema");
-  EXPECT_EQ(errors_of(j).size(), 1u);
+  // Without a key, copied key by key: ordered_json::erase breaks parent pointers (nlohmann 3.11
+  // with JSON_DIAGNOSTICS), which the debug build's assertions catch.
+  const auto without = [](const nlohmann::ordered_json& from, const std::string& name) {
+    auto out = nlohmann::ordered_json::object();
+    for (const auto& [key, value] : from.items())
+      if (key != name) out[key] = value;
+    return out;
+  };
+  EXPECT_EQ(errors_of(without(j, "schema")).size(), 1u);
   j = nlohmann::ordered_json::parse(to_json(sample()).dump());
-  j.erase("bank");
-  EXPECT_EQ(errors_of(j), (std::vector<std::string>{"s.json: /bank: missing"}));
+  EXPECT_EQ(errors_of(without(j, "bank")), (std::vector<std::string>{"s.json: /bank: missing"}));
+  // "timing" first: the reader must not trip over it either.
+  auto timed = to_json(sample());
+  timed["timing"] = nlohmann::ordered_json::object();
+  auto first = nlohmann::ordered_json::object();
+  first["timing"] = timed["timing"];
+  for (const auto& [key, value] : timed.items())
+    if (key != "timing") first[key] = value;
+  EXPECT_FALSE(errors_of(first).empty());  // an empty timing object lacks its keys
 }
 
 TEST(Summary, FileIsWrittenThroughATemporaryName) {
@@ -148,6 +163,55 @@ TEST(Summary, FileIsWrittenThroughATemporaryName) {
   std::ofstream(dir / "bad.json") << "{ not json";
   EXPECT_THROW(read_summary_file(dir / "bad.json"), InputError);
   EXPECT_THROW(read_summary_file(dir / "missing.json"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+// Each class of damaged summary file names the file, a line:column or pointer, and what was
+// expected: never the JSON library's bare exception.
+TEST(Summary, DamagedFilesNameThePlaceAndWhatWasExpected) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("fracopt_summary_bad_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string good = to_json(sample()).dump(2) + "\n";
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  struct Case {
+    const char* name;
+    std::string text, where, fragment;
+  };
+  const std::vector<Case> cases = {
+      {"overflow", replaced("812.5", "8e400"), ":43:18: ", "number 8e400 overflows a double"},
+      {"truncated", good.substr(0, good.find("\"bank\": {") + 9), ":", "unexpected end of input"},
+      {"nan", replaced("812.5", "NaN"), ":43:18: ", "syntax error"},
+      {"deep", replaced("812.5", std::string(100, '[') + std::string(100, ']')),
+       ":43:81: ", "nested deeper than 64"},
+      {"utf8", replaced("paper-base-case", "paper\xC3("), ":3:", "invalid UTF-8"},
+      {"empty", "", ": ", "the file is empty"},
+      {"wrong-type", replaced("812.5", "\"812.5\""),
+       ": /wall_time_s: ", "expected a number, found string"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const auto path = dir / (std::string(c.name) + ".json");
+    std::ofstream(path, std::ios::binary) << c.text;
+    try {
+      read_summary_file(path);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind(path.string() + c.where, 0), 0u) << m;
+      EXPECT_NE(m.find(c.fragment), std::string::npos) << m;
+    }
+  }
+  try {
+    read_summary_file(dir);
+    ADD_FAILURE() << "read a directory";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 
