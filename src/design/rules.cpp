@@ -84,6 +84,10 @@ bool is_integral(const json& v) {
   if (v.is_number_integer()) return true;
   if (!v.is_number_float()) return false;
   const double x = v.get<double>();
+  // Only a value a long long holds can be cast to one (a larger one is undefined behaviour: the
+  // design fuzzer found 3.1e64); beyond that range no integer key accepts it anyway.
+  constexpr double kTwo63 = 9223372036854775808.0;
+  if (!(x > -kTwo63 && x < kTwo63)) return false;
   return x == static_cast<double>(static_cast<long long>(x));
 }
 

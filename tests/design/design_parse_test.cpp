@@ -71,6 +71,18 @@ TEST(DesignParse, FileUnitsConvertToSI) {
   EXPECT_EQ(d.stage->time_scaling, TimeScaling::kLength);
 }
 
+// The design fuzzer's find: an integer key given a float beyond long long's range was cast to
+// long long (undefined behaviour; the sanitizer leg runs this). It is an error like any other.
+TEST(DesignParse, HugeFloatForAnIntegerKeyIsAnErrorNotACast) {
+  for (const char* value : {"3.0666e64", "-1e19", "9.3e18"}) {
+    std::string text = kMinimal;
+    text.insert(text.rfind('}'), std::string(", \"numerics\": {\"seed\": ") + value + "}");
+    const auto e = errors_of(text);
+    ASSERT_EQ(e.size(), 1u) << value;
+    EXPECT_NE(e[0].find("/numerics/seed"), std::string::npos) << e[0];
+  }
+}
+
 TEST(DesignParse, ManyDefectsAreAllReportedAtOnce) {
   const std::string text = R"({
     "schema": "fracopt.design/1", "name": "many",
