@@ -30,11 +30,8 @@ namespace {
 // done: a file is created there and removed (access() would say yes to root on a read-only
 // mount).
 void check_output_path(const std::string& option, const std::string& path) {
+  check_output_folder(option, path);
   const auto parent = std::filesystem::absolute(path).parent_path();
-  if (!std::filesystem::is_directory(parent)) {
-    throw InputError("--" + option + " " + path + ": folder " + parent.string() +
-                     " does not exist");
-  }
   std::string probe = (parent / ".fracopt-write-test-XXXXXX").string();
   const int fd = ::mkstemp(probe.data());
   if (fd < 0) {

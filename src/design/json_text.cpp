@@ -155,19 +155,24 @@ template nlohmann::ordered_json parse_json_checked<nlohmann::ordered_json>(
     std::string_view, const std::string&, nlohmann::ordered_json::parser_callback_t,
     const std::function<std::string(std::size_t)>&, std::size_t);
 
-namespace {
-template <class Json>
-Json parse_any(std::string_view text, const std::string& source) {
+void check_json_text(std::string_view text, const std::string& source, std::string_view utf8_hint,
+                     std::string_view empty_hint) {
   if (auto bad = first_invalid_utf8(text)) {
     char byte[8];
     std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[*bad]));
-    throw InputError(text_position(source, text, *bad) + ": invalid UTF-8 (byte " + byte +
-                     "); expected UTF-8 text");
+    throw InputError(text_position(source, text, *bad) + ": invalid UTF-8 (byte " + byte + "); " +
+                     std::string(utf8_hint));
   }
   if (std::all_of(text.begin(), text.end(),
                   [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; })) {
-    throw InputError(source + ": the file is empty; expected a JSON object");
+    throw InputError(source + ": the file is empty; " + std::string(empty_hint));
   }
+}
+
+namespace {
+template <class Json>
+Json parse_any(std::string_view text, const std::string& source) {
+  check_json_text(text, source, "expected UTF-8 text", "expected a JSON object");
   return parse_json_checked<Json>(text, source, nullptr);
 }
 }  // namespace

@@ -23,10 +23,6 @@ using detail::Issue;
 using detail::Key;
 using nlohmann::json;
 
-std::string at(const std::string& source, std::string_view text, std::size_t offset) {
-  return text_position(source, text, offset);
-}
-
 std::string escape_pointer_token(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -238,16 +234,7 @@ const json* lookup(const json& root, const std::string& pointer, bool& parent_br
 }
 
 json parse_json(std::string_view text, const std::string& source, std::vector<Issue>& duplicates) {
-  if (auto bad = first_invalid_utf8(text)) {
-    char byte[8];
-    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[*bad]));
-    throw InputError(at(source, text, *bad) + ": invalid UTF-8 (byte " + byte +
-                     "); save the file as UTF-8");
-  }
-  if (std::all_of(text.begin(), text.end(),
-                  [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; })) {
-    throw InputError(source + ": the file is empty; a design is a JSON object");
-  }
+  check_json_text(text, source, "save the file as UTF-8", "a design is a JSON object");
   DuplicateFinder finder(duplicates);
   return parse_json_checked<json>(text, source, std::ref(finder), [&](std::size_t offset) {
     return hint_for_syntax(text, offset);

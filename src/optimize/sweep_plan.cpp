@@ -1,5 +1,7 @@
 // The sweep's plan: --vary and --seeds parsing, the design's sweep block, every value checked
 // against the design before anything runs (nothing is written for bad input).
+#include "fracopt/optimize/sweep_plan.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -7,7 +9,6 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/variables.hpp"
-#include "fracopt/optimize/sweep_plan.hpp"
 
 namespace fracopt::optimize {
 namespace {

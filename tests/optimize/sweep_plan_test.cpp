@@ -1,4 +1,6 @@
 // The sweep's plan: --vary parsing, the full factorial and its order, and bad input named.
+#include "fracopt/optimize/sweep_plan.hpp"
+
 #include <functional>
 #include <string>
 
@@ -6,7 +8,6 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/load.hpp"
-#include "fracopt/optimize/sweep_plan.hpp"
 
 namespace {
 

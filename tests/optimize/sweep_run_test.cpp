@@ -1,5 +1,7 @@
 // The sweep engine on a cheap deterministic evaluator: statistics, plan order, failures,
 // the journal and --resume repeating nothing.
+#include "fracopt/optimize/sweep_run.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,7 +11,6 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/io/journal_file.hpp"
-#include "fracopt/optimize/sweep_run.hpp"
 
 namespace {
 

@@ -46,6 +46,12 @@ std::optional<JsonTextDefect> first_limit_defect(std::string_view text);
 
 /// @brief Parse JSON text, checking UTF-8, emptiness, syntax, depth and number range.
 /// @throws fracopt::InputError with one message `<source>:<line>:<column>: <what>`.
+/// @brief Throws InputError for text that is not UTF-8 (at the first bad byte, "...; " +
+/// utf8_hint) or holds only white space ("...: the file is empty; " + empty_hint): the checks
+/// before any JSON parse, with the caller's advice.
+void check_json_text(std::string_view text, const std::string& source, std::string_view utf8_hint,
+                     std::string_view empty_hint);
+
 nlohmann::json parse_json_text(std::string_view text, const std::string& source);
 /// @brief As parse_json_text, keeping the order of object keys.
 nlohmann::ordered_json parse_ordered_json_text(std::string_view text, const std::string& source);
