@@ -293,8 +293,8 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       for (int c = 0; c < nh; ++c) has |= pt.h[c][e] != 0.0;
       nb_live_[off + e] = has ? 1 : 0;
     }
-    // Each particle's share of a step's work, for the thread blocks below.
-    for (std::uint32_t i = a0; i < a1; ++i) {
+    // Each particle's share of a step's work, for the thread blocks below (one thread: one block).
+    for (std::uint32_t i = a0; p_.threads > 1 && i < a1; ++i) {
       std::uint32_t touching = 0;
       for (std::uint32_t k = nb_start_[i]; k < nb_start_[i + 1]; ++k) touching += nb_live_[k];
       work_[i + 1] =
