@@ -87,7 +87,7 @@ void Coupling::particle_terms(const Fluid& fluid, const ParticleArrays& p,
   out.void_fraction.resize(np);
   for (int a = 0; a < 3; ++a) {
     out.fluid_velocity[a].resize(np);
-    out.pressure_force[a].resize(np);
+    out.fluid_force[a].resize(np);
   }
   for (std::size_t i = 0; i < np; ++i) {
     const FluidSample s = fluid.sample(p.x[i], p.y[i], p.z[i]);
@@ -97,10 +97,12 @@ void Coupling::particle_terms(const Fluid& fluid, const ParticleArrays& p,
     const std::array<double, 3> v{p.vx[i], p.vy[i], p.vz[i]};
     const double r = p.radius[i];
     const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const std::array<double, 3> f =
+        physics::fluid_force(params_.fluid_force, vp, s.pressure_gradient, s.viscous_divergence);
     double slip2 = 0.0;
     for (int a = 0; a < 3; ++a) {
       out.fluid_velocity[a][i] = u[a];
-      out.pressure_force[a][i] = -vp * s.pressure_gradient[a];
+      out.fluid_force[a][i] = f[a];
       slip2 += (u[a] - v[a]) * (u[a] - v[a]);
     }
     const double eps = std::max(s.void_fraction, params_.void_fraction_floor);

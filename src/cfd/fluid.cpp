@@ -50,6 +50,7 @@ struct Fluid::Impl {
   Eigen::SimplicialLDLT<SpMat> pressure_solver;
   bool pattern_ready = false;
   std::vector<Triplet> triplets;
+  std::array<std::vector<double>, 3> face_viscous;  // ∇·τ per unknown face, update_cell_fields
 
   void project(const Grid& g, const std::vector<double>& eps, const std::vector<double>& eps_old,
                double dt, std::vector<double>& pressure);
@@ -101,6 +102,7 @@ Fluid::Fluid(const FluidParams& params) : params_(params), impl_(std::make_uniqu
   for (int a = 0; a < 3; ++a) {
     cell_velocity_[a].assign(n, 0.0);
     cell_gradient_[a].assign(n, 0.0);
+    cell_viscous_[a].assign(n, 0.0);
     implicit_exchange_[a].assign(n, 0.0);
   }
 
@@ -249,9 +251,45 @@ FaceExchange exchange_on_faces(FaceSet& fs, int a, const ExchangeFields& ex,
   return out;
 }
 
-// Momentum matrix of component a: unsteady + drag + wall friction + diffusion, all implicit,
-// into `triplets`, its right-hand side and the current velocity as the solver's first guess.
-void assemble_momentum(FaceSet& fs, int a, const FaceExchange& x, const StepConstants& c,
+// The diffusion stencil of unknown face r of component a, shared by the momentum matrix and the
+// viscous stress divergence the particles see. `link(fn, rn, area, dist)` for each neighbouring
+// face fn one cell away (its unknown row rn, −1 when fixed; the outlet face's neighbours across
+// the flow are outlet faces too), `wall(area, dist)` for a tangential no-slip wall (or the inlet,
+// v = w = 0) half a cell away. The outlet is zero gradient, and in the depth-averaged model the
+// fracture faces' friction replaces z diffusion.
+template <class Link, class Wall>
+void diffusion_links(const FaceSet& fs, int r, const std::array<double, 3>& h, bool three_d,
+                     Link&& link, Wall&& wall) {
+  const int a = fs.axis;
+  const int f = fs.face[r];
+  const std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
+                               f / (fs.shape[0] * fs.shape[1])};
+  for (int bdir = 0; bdir < 3; ++bdir) {
+    if (bdir == 2 && !three_d) continue;
+    double area = 1.0;
+    for (int e = 0; e < 3; ++e) {
+      if (e != bdir) area *= fs.extent[e][r];
+    }
+    for (int s = -1; s <= 1; s += 2) {
+      std::array<int, 3> nb = ijk;
+      nb[bdir] += s;
+      const bool inside = nb[bdir] >= 0 && nb[bdir] < fs.shape[bdir];
+      if (!inside) {
+        if (bdir == a) continue;           // the outlet face: zero gradient downstream
+        if (bdir == 0 && s > 0) continue;  // the outlet: zero gradient
+        wall(area, 0.5 * h[bdir]);
+        continue;
+      }
+      const int fn = fs.index(nb[0], nb[1], nb[2]);
+      link(fn, fs.row[fn], area, h[bdir]);
+    }
+  }
+}
+
+// Momentum matrix of one component (fs.axis): unsteady + drag + wall friction + diffusion, all
+// implicit, into `triplets`, its right-hand side and the current velocity as the solver's first
+// guess.
+void assemble_momentum(FaceSet& fs, const FaceExchange& x, const StepConstants& c,
                        const std::vector<double>& pressure, std::vector<Triplet>& triplets,
                        Eigen::VectorXd& rhs, Eigen::VectorXd& guess) {
   const int nu = static_cast<int>(fs.face.size());
@@ -275,39 +313,20 @@ void assemble_momentum(FaceSet& fs, int a, const FaceExchange& x, const StepCons
     const double p_plus = fs.cell_plus[r] >= 0 ? pressure[fs.cell_plus[r]] : c.outlet_pressure;
     b -= ef * fs.area[r] * (p_plus - p_minus);
 
-    std::array<int, 3> ijk{f % fs.shape[0], (f / fs.shape[0]) % fs.shape[1],
-                           f / (fs.shape[0] * fs.shape[1])};
-    for (int bdir = 0; bdir < 3; ++bdir) {
-      if (bdir == 2 && !c.three_d) continue;  // the faces' friction replaces z diffusion
-      double area = 1.0;
-      for (int e = 0; e < 3; ++e) {
-        if (e != bdir) area *= fs.extent[e][r];
-      }
-      for (int s = -1; s <= 1; s += 2) {
-        std::array<int, 3> nb = ijk;
-        nb[bdir] += s;
-        const bool inside = nb[bdir] >= 0 && nb[bdir] < fs.shape[bdir];
-        if (!inside) {
-          if (bdir == a) continue;  // the outlet face: zero gradient downstream
-          // Tangential wall (or inlet, v = w = 0) half a cell away; the outlet: zero gradient.
-          if (bdir == 0 && s > 0) continue;
-          diag += mu * ef * area / (0.5 * h[bdir]);
-          continue;
-        }
-        // The neighbouring face, one cell away (the outlet face's neighbours across the flow
-        // are outlet faces too): an unknown couples through the matrix, a fixed one moves to b.
-        const int fn = fs.index(nb[0], nb[1], nb[2]);
-        const int rn = fs.row[fn];
-        const double en = rn >= 0 ? fs.eps[rn] : ef;
-        const double coef = mu * 0.5 * (ef + en) * area / h[bdir];
-        diag += coef;
-        if (rn >= 0) {
-          triplets.emplace_back(r, rn, -coef);
-        } else {
-          b += coef * fs.value[fn];
-        }
-      }
-    }
+    diffusion_links(
+        fs, r, h, c.three_d,
+        [&](int fn, int rn, double area, double dist) {
+          // An unknown neighbour couples through the matrix, a fixed one moves to b.
+          const double en = rn >= 0 ? fs.eps[rn] : ef;
+          const double coef = mu * 0.5 * (ef + en) * area / dist;
+          diag += coef;
+          if (rn >= 0) {
+            triplets.emplace_back(r, rn, -coef);
+          } else {
+            b += coef * fs.value[fn];
+          }
+        },
+        [&](double area, double dist) { diag += mu * ef * area / dist; });
     triplets.emplace_back(r, r, diag);
     rhs[r] = b;
     guess[r] = fs.value[f];
@@ -447,7 +466,7 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
   for (int a = 0; a < m.components; ++a) {
     FaceSet& fs = m.faces[a];
     const FaceExchange x = exchange_on_faces(fs, a, ex, eps_, c.vol_c);
-    assemble_momentum(fs, a, x, c, pressure_, m.triplets, rhs, guess);
+    assemble_momentum(fs, x, c, pressure_, m.triplets, rhs, guess);
     const int nu = static_cast<int>(fs.face.size());
     SpMat A(nu, nu);
     A.setFromTriplets(m.triplets.begin(), m.triplets.end());
@@ -467,9 +486,33 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
 }
 
 void Fluid::update_cell_fields() {
-  const Impl& m = *impl_;
+  Impl& m = *impl_;
   const Grid& g = grid_;
   const double rho = params_.density;
+  const double mu = params_.viscosity;
+  const bool three_d = params_.model == FluidModel::k3d;
+  // ∇·τ on each unknown face: the momentum equation's own diffusion stencil and wall friction
+  // applied to the solved velocity, without ε (the particles' share of model A, docs/cfd.md).
+  // In a steady clear fluid it equals the face's ∇p_d exactly, which is what makes a neutrally
+  // buoyant grain feel no force but drag.
+  const double friction = three_d ? 0.0 : 12.0 * mu / (params_.width * params_.width);
+  for (int a = 0; a < m.components; ++a) {
+    const FaceSet& fs = m.faces[a];
+    const int nu = static_cast<int>(fs.face.size());
+    auto& visc = m.face_viscous[a];
+    visc.assign(nu, 0.0);
+    for (int r = 0; r < nu; ++r) {
+      const double u = fs.value[fs.face[r]];
+      double sum = 0.0;
+      diffusion_links(
+          fs, r, g.spacing, three_d,
+          [&](int fn, int, double area, double dist) {
+            sum += mu * area / dist * (fs.value[fn] - u);
+          },
+          [&](double area, double dist) { sum -= mu * area / dist * u; });
+      visc[r] = sum / fs.volume[r] - friction * u;
+    }
+  }
   for (int k = 0; k < g.nz; ++k) {
     for (int j = 0; j < g.ny; ++j) {
       for (int i = 0; i < g.nx; ++i) {
@@ -477,6 +520,7 @@ void Fluid::update_cell_fields() {
         const std::array<int, 3> ijk{i, j, k};
         for (int a = 0; a < 3; ++a) {
           cell_velocity_[a][c] = 0.0;
+          cell_viscous_[a][c] = 0.0;
           cell_gradient_[a][c] = rho * params_.gravity[a];
           if (a >= m.components) {
             if (a == 2) cell_gradient_[a][c] = 0.0;  // depth-averaged: p is uniform across w
@@ -487,12 +531,13 @@ void Fluid::update_cell_fields() {
           up[a] += 1;
           const int f0 = fs.index(i, j, k), f1 = fs.index(up[0], up[1], up[2]);
           cell_velocity_[a][c] = 0.5 * (fs.value[f0] + fs.value[f1]);
-          // Dynamic-pressure gradient: mean of the two faces' differences, one-sided at walls.
-          double sum = 0.0;
+          // Dynamic-pressure gradient and ∇·τ: mean of the two faces' values, one-sided at walls.
+          double sum = 0.0, visc = 0.0;
           int count = 0;
           for (int f : {f0, f1}) {
             const int r = fs.row[f];
             if (r < 0) continue;
+            visc += m.face_viscous[a][r];
             const double pm = pressure_[fs.cell_minus[r]];
             const double pp =
                 fs.cell_plus[r] >= 0 ? pressure_[fs.cell_plus[r]] : params_.outlet_pressure;
@@ -500,7 +545,10 @@ void Fluid::update_cell_fields() {
             sum += (pp - pm) / dist;
             ++count;
           }
-          if (count > 0) cell_gradient_[a][c] += sum / count;
+          if (count > 0) {
+            cell_gradient_[a][c] += sum / count;
+            cell_viscous_[a][c] = visc / count;
+          }
         }
       }
     }
@@ -517,6 +565,7 @@ FluidSample Fluid::sample(double x, double y, double z) const {
     for (int a = 0; a < 3; ++a) {
       s.velocity[a] += w * cell_velocity_[a][c];
       s.pressure_gradient[a] += w * cell_gradient_[a][c];
+      s.viscous_divergence[a] += w * cell_viscous_[a][c];
     }
     s.void_fraction += w * eps_[c];
   }

@@ -24,6 +24,9 @@ constexpr Names<FluidModel, 3> kFluid{{{FluidModel::kDepthAveraged, "depth_avera
 constexpr Names<DragLaw, 3> kDrag{{{DragLaw::kGidaspow, "gidaspow"},
                                    {DragLaw::kGidaspowBlend, "gidaspow_blend"},
                                    {DragLaw::kDiFelice, "di_felice"}}};
+constexpr Names<FluidForce, 3> kFluidForce{{{FluidForce::kConsistent, "consistent"},
+                                            {FluidForce::kPressureGradient, "pressure_gradient"},
+                                            {FluidForce::kPaperEq5, "paper_eq5"}}};
 constexpr Names<Objective, 1> kObjective{
     {{Objective::kMaxPoreVolumeRatio, "max_pore_volume_ratio"}}};
 constexpr Names<TimeScaling, 2> kTimeScaling{
@@ -74,6 +77,7 @@ FRACOPT_ENUM_NAMES(ScheduleMode, kSchedule)
 FRACOPT_ENUM_NAMES(FidelityPreset, kFidelity)
 FRACOPT_ENUM_NAMES(FluidModel, kFluid)
 FRACOPT_ENUM_NAMES(DragLaw, kDrag)
+FRACOPT_ENUM_NAMES(FluidForce, kFluidForce)
 FRACOPT_ENUM_NAMES(Objective, kObjective)
 FRACOPT_ENUM_NAMES(TimeScaling, kTimeScaling)
 FRACOPT_ENUM_NAMES(DesignVariable, kVariable)

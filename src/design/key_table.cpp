@@ -177,6 +177,11 @@ void add_model_keys(KeyBuilder& b) {
   b.name<DragLaw>("/numerics/drag", "gidaspow",
                   "drag law: Gidaspow, its smooth Huilin-Gidaspow blend, or Di Felice",
                   FRACOPT_ACC(numerics.drag));
+  b.name<FluidForce>(
+      "/numerics/fluid_force", "consistent",
+      "fluid force on a particle besides drag: V_p (-grad p + div tau), V_p (-grad p)"
+      " alone, or none (the paper's eq (5), no buoyancy); see docs/cfd.md",
+      FRACOPT_ACC(numerics.fluid_force));
   b.optional_number("/numerics/cfd_dt_s", gt(0), kS, "fluid time step; null: from stability limits",
                     FRACOPT_ACC(numerics.cfd_dt_s));
   b.optional_number("/numerics/dem_dt_s", gt(0), kS,

@@ -7,6 +7,7 @@
 
 #include <H5Cpp.h>
 
+#include "fracopt/design/enums.hpp"
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/variables.hpp"
 #include "fracopt/io/atomic_file.hpp"
@@ -40,6 +41,8 @@ Summary make_summary(const sim::Scene& scene, const sim::RunResult& r) {
   s.fidelity["dem_dt_used_s"] = r.dem_dt_s;
   s.fidelity["cfd_dt_used_s"] = r.cfd_dt_s;
   s.fidelity["substeps"] = scene.substeps;
+  s.fidelity["drag"] = std::string(design::to_string(scene.coupling.drag));
+  s.fidelity["fluid_force"] = std::string(design::to_string(scene.coupling.fluid_force));
   s.fidelity["seed"] = scene.seed;
   s.fidelity["threads"] = scene.dem.threads;
   s.wall_time_s = r.wall_time_s;

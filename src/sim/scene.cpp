@@ -146,7 +146,10 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
     s.notes.push_back("fluid off: dry granular scene");
   } else if (!flowing) {
     s.fluid_role = FluidRole::kStill;
-    s.notes.push_back("fluid still: drag and buoyancy in quiescent fluid, no fluid solve");
+    s.notes.push_back(d.numerics.fluid_force == design::FluidForce::kPaperEq5
+                          ? "fluid still: drag in quiescent fluid, no buoyancy (fluid_force "
+                            "paper_eq5), no fluid solve"
+                          : "fluid still: drag and buoyancy in quiescent fluid, no fluid solve");
   } else {
     s.fluid_role = FluidRole::kSolved;
   }
@@ -164,6 +167,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   fp.inlet_velocity = inj.velocity_m_s;
   fp.gravity = p.gravity;
   s.coupling.drag = d.numerics.drag;
+  s.coupling.fluid_force = d.numerics.fluid_force;
   s.coupling.fluid_density = d.fluid.density_kg_m3;
   s.coupling.viscosity = d.fluid.viscosity_Pa_s;
 

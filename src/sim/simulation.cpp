@@ -57,7 +57,7 @@ std::string at_time(double t) {
   return s.str();
 }
 
-// The fluid's state handed to the particles: drag coefficient, fluid velocity, pressure force.
+// The fluid's state handed to the particles: drag coefficient, fluid velocity, fluid force.
 void load_particle_terms(const cfd::ParticleTerms& terms, dem::Particles& pa) {
   const std::size_t n = pa.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -65,9 +65,9 @@ void load_particle_terms(const cfd::ParticleTerms& terms, dem::Particles& pa) {
     pa.ufx[i] = terms.fluid_velocity[0][i];
     pa.ufy[i] = terms.fluid_velocity[1][i];
     pa.ufz[i] = terms.fluid_velocity[2][i];
-    pa.fext_x[i] = terms.pressure_force[0][i];
-    pa.fext_y[i] = terms.pressure_force[1][i];
-    pa.fext_z[i] = terms.pressure_force[2][i];
+    pa.fext_x[i] = terms.fluid_force[0][i];
+    pa.fext_y[i] = terms.fluid_force[1][i];
+    pa.fext_z[i] = terms.fluid_force[2][i];
   }
 }
 

@@ -125,7 +125,7 @@ TEST_P(CouplingBothModels, DragMomentumBalancesEveryStep) {
       for (std::size_t i = 0; i < n; ++i) {
         const double m = 2200.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(c.r[i], 3);
         for (int a = 0; a < 3; ++a) {
-          const double f = m * fp.gravity[a] + terms.pressure_force[a][i];
+          const double f = m * fp.gravity[a] + terms.fluid_force[a][i];
           const double v0 = (*v[a])[i];
           const double v1 =
               physics::implicit_drag_velocity(v0, terms.fluid_velocity[a][i], f, terms.k[i], m, dt);
@@ -197,7 +197,7 @@ TEST_P(CouplingBothModels, MomentumCorrectedSchemeConservesCumulatively) {
       for (std::size_t i = 0; i < n; ++i) {
         const double m = 2200.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(c.r[i], 3);
         for (int a = 0; a < 3; ++a) {
-          const double f = m * fp.gravity[a] + terms.pressure_force[a][i];
+          const double f = m * fp.gravity[a] + terms.fluid_force[a][i];
           const double v0 = (*v[a])[i];
           const double v1 =
               physics::implicit_drag_velocity(v0, terms.fluid_velocity[a][i], f, terms.k[i], m, dt);

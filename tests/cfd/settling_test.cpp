@@ -1,6 +1,8 @@
 // A single particle settling in the still fluid of the slot, driven by the coupling and the
 // semi-implicit particle update (no DEM): terminal velocity against Stokes / Schiller–Naumann
-// with buoyancy, which here comes only from −V_p ∇p of the hydrostatic fluid.
+// with buoyancy, which here comes only from −V_p ∇p of the hydrostatic fluid. Every test runs the
+// default fluid force, `consistent` (in still fluid ∇·τ = 0: the buoyancy alone); the last one
+// compares the three formulations.
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -15,9 +17,12 @@ namespace {
 
 constexpr double kG = 9.81;
 
-// U from (ρp − ρf) V g = 3 π μ d U (1 + 0.15 Re^0.687), Re = ρf d U / μ, by bisection.
-double schiller_naumann_terminal(double d, double rho_p, double rho_f, double mu) {
-  const double weight = (rho_p - rho_f) * std::numbers::pi * d * d * d / 6.0 * kG;
+// U from (ρp − ρf) V g = 3 π μ d U (1 + 0.15 Re^0.687), Re = ρf d U / μ, by bisection; without
+// buoyancy (the paper's eq (5)) the weight is ρp V g.
+double schiller_naumann_terminal(double d, double rho_p, double rho_f, double mu,
+                                 bool buoyancy = true) {
+  const double weight =
+      (rho_p - (buoyancy ? rho_f : 0.0)) * std::numbers::pi * d * d * d / 6.0 * kG;
   double lo = 0.0, hi = weight / (3.0 * std::numbers::pi * mu * d);
   for (int it = 0; it < 200; ++it) {
     const double u = 0.5 * (lo + hi);
@@ -34,7 +39,8 @@ struct SettlingResult {
 };
 
 SettlingResult settle(double d, double rho_p, double mu, double duration,
-                      FluidModel model = FluidModel::kDepthAveraged) {
+                      FluidModel model = FluidModel::kDepthAveraged,
+                      physics::FluidForce force = physics::FluidForce::kConsistent) {
   FluidParams fp;
   fp.model = model;
   fp.length = 0.03;
@@ -42,7 +48,7 @@ SettlingResult settle(double d, double rho_p, double mu, double duration,
   fp.viscosity = mu;
   fp.inlet_velocity = 0.0;
   Fluid fluid(fp);
-  Coupling coupling(fluid, {physics::DragLaw::kGidaspow, 0.35, fp.density, mu});
+  Coupling coupling(fluid, {physics::DragLaw::kGidaspow, 0.35, fp.density, mu, force});
 
   std::vector<double> x{0.015}, y{0.025}, z{0.0}, vx{0.0}, vy{0.0}, vz{0.0}, r{0.5 * d};
   const double m = rho_p * std::numbers::pi * d * d * d / 6.0;
@@ -65,7 +71,7 @@ SettlingResult settle(double d, double rho_p, double mu, double duration,
     std::array<double*, 3> pos{x.data(), y.data(), z.data()};
     for (int q = 0; q < sub; ++q) {
       for (int a = 0; a < 3; ++a) {
-        const double f = m * fp.gravity[a] + terms.pressure_force[a][0];
+        const double f = m * fp.gravity[a] + terms.fluid_force[a][0];
         *v[a] = physics::implicit_drag_velocity(*v[a], terms.fluid_velocity[a][0], f, terms.k[0], m,
                                                 dt);
         *pos[a] += *v[a] * dt;
@@ -112,6 +118,26 @@ TEST(Settling, ReynoldsPointOneTwentyMilliPascalSeconds) {
 
 TEST(Settling, ReynoldsTenSandInThinFluid) {
   check({5e-4, 2650.0, 0.003, 0.1, 7.0, 13.0});
+}
+
+// In still fluid the consistent force is the buoyancy: `consistent` and `pressure_gradient`
+// settle alike (the self-induced flow's ∇·τ is all that differs), and `paper_eq5`, without
+// buoyancy, settles at the speed of the full weight (2200 / 1200 = 1.83× in Stokes flow).
+TEST(Settling, EachFluidForceFormulationInStillFluid) {
+  const double d = 4e-4, rho_p = 2200.0, mu = 0.06, duration = 0.01;
+  const double consistent = -settle(d, rho_p, mu, duration).velocity;
+  const double pressure = -settle(d, rho_p, mu, duration, FluidModel::kDepthAveraged,
+                                  physics::FluidForce::kPressureGradient)
+                               .velocity;
+  const double eq5 =
+      -settle(d, rho_p, mu, duration, FluidModel::kDepthAveraged, physics::FluidForce::kPaperEq5)
+           .velocity;
+  RecordProperty("consistent_mm_s", std::to_string(consistent * 1e3));
+  RecordProperty("pressure_gradient_mm_s", std::to_string(pressure * 1e3));
+  RecordProperty("paper_eq5_mm_s", std::to_string(eq5 * 1e3));
+  EXPECT_NEAR(consistent / schiller_naumann_terminal(d, rho_p, 1000.0, mu), 1.0, 0.03);
+  EXPECT_NEAR(pressure / consistent, 1.0, 1e-3);
+  EXPECT_NEAR(eq5 / schiller_naumann_terminal(d, rho_p, 1000.0, mu, false), 1.0, 0.03);
 }
 
 }  // namespace

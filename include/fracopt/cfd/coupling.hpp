@@ -6,11 +6,12 @@
 ///   1. `void_fraction(particles, eps)`; `fluid.set_void_fraction(eps)`
 ///   2. `particle_terms(fluid, particles, terms)`: per particle k_i, the fluid velocity at the
 ///      particle (depth-averaged: 1.5 ū (1 − (2ζ/w)²) at its offset ζ from the mid-plane) and
-///      the pressure force −V_p ∇p (buoyancy included)
+///      the fluid force besides drag, as `CouplingParams::fluid_force` asks
+///      (physics/fluid_force.hpp: consistent V_p (−∇p + ∇·τ), buoyancy included)
 ///   3. `exchange_fields(particles, terms, fields)`: K = Σ w k_i φ_i / V on the fluid's momentum
 ///      diagonal, Σ w k_i v_i / V explicit (CFDEMcoupling's implicit K_sl)
 ///   4. `fluid.step(dt_f, fields)`; then step 2 again for the new fluid velocity
-///   5. DEM sub-steps: v ← physics::implicit_drag_velocity(v, u_i, F_other + F_pressure, k_i, m,
+///   5. DEM sub-steps: v ← physics::implicit_drag_velocity(v, u_i, F_other + F_fluid, k_i, m,
 ///      dt_dem); J_i += m (v1 − v0) − F dt_dem
 ///   6. `momentum_correction(fluid, particles, J, dt_f, fields.force)` for the next step, so the
 ///      fluid's cumulative loss equals the particles' gain (docs/cfd.md); `spread_reaction` alone
@@ -23,6 +24,7 @@
 
 #include "fracopt/cfd/fluid.hpp"
 #include "fracopt/physics/drag.hpp"
+#include "fracopt/physics/fluid_force.hpp"
 
 namespace fracopt::cfd {
 
@@ -41,6 +43,9 @@ struct CouplingParams {
   double void_fraction_floor = 0.35;  ///< ε_l is clamped up to this [-]
   double fluid_density = 1000.0;      ///< ρ_f [kg/m³]
   double viscosity = 0.02;            ///< μ [Pa s]
+  /// The fluid force besides drag: consistent V_p (−∇p + ∇·τ), pressure_gradient −V_p ∇p, or
+  /// paper_eq5 none (physics/fluid_force.hpp, docs/cfd.md).
+  physics::FluidForce fluid_force = physics::FluidForce::kConsistent;
 };
 
 /// @brief What the void-fraction pass saw.
@@ -54,9 +59,11 @@ struct VoidFractionStats {
 struct ParticleTerms {
   std::vector<double> k;                              ///< drag coefficient k_i [kg/s]
   std::array<std::vector<double>, 3> fluid_velocity;  ///< u at the particle [m/s]
-  std::array<std::vector<double>, 3> pressure_force;  ///< −V_p ∇p, buoyancy included [N]
-  std::vector<double> shape;                          ///< φ_i, shape_factor at the particle [-]
-  std::vector<double> void_fraction;                  ///< ε_l at the particle [-]
+  /// The fluid force besides drag [N], per `CouplingParams::fluid_force` (consistent:
+  /// V_p (−∇p + ∇·τ), buoyancy included).
+  std::array<std::vector<double>, 3> fluid_force;
+  std::vector<double> shape;          ///< φ_i, shape_factor at the particle [-]
+  std::vector<double> void_fraction;  ///< ε_l at the particle [-]
 };
 
 /// @brief The coupling operator for one fluid grid.
@@ -69,7 +76,7 @@ class Coupling {
   /// floor. @param eps resized to the cell count.
   VoidFractionStats void_fraction(const ParticleArrays& p, std::vector<double>& eps) const;
 
-  /// @brief Fluid velocity, drag coefficient and pressure force for every particle, from the
+  /// @brief Fluid velocity, drag coefficient and fluid force for every particle, from the
   /// fluid's current state (its ε included).
   void particle_terms(const Fluid& fluid, const ParticleArrays& p, ParticleTerms& out) const;
 

@@ -56,7 +56,10 @@ struct ExchangeFields {
 struct FluidSample {
   std::array<double, 3> velocity{};  ///< [m/s] (depth-averaged: gap mean, no z reconstruction)
   std::array<double, 3> pressure_gradient{};  ///< total ∇p, hydrostatic included [Pa/m]
-  double void_fraction = 1.0;                 ///< ε_l interpolated [-]
+  /// Viscous stress divergence ∇·τ of the fluid [N/m³]: depth-averaged μ∇²ū − 12μū/w² (the
+  /// gap-mean ū, interstitial), 3-D μ∇²u; the momentum equation's own stencil without ε.
+  std::array<double, 3> viscous_divergence{};
+  double void_fraction = 1.0;  ///< ε_l interpolated [-]
 };
 
 /// @brief What one step did, for diagnostics and the momentum balance.
@@ -93,12 +96,17 @@ class Fluid {
   /// @brief Advance by dt [s] with the particles' exchange fields.
   FluidStepReport step(double dt, const ExchangeFields& exchange);
 
-  /// @brief Fluid velocity, total pressure gradient and ε at a point, interpolated trilinearly
-  /// between cell centres (the same stencil as the spreading).
+  /// @brief Fluid velocity, total pressure gradient, viscous stress divergence and ε at a point,
+  /// interpolated trilinearly between cell centres (the same stencil as the spreading).
   FluidSample sample(double x, double y, double z) const;
 
   /// @brief Cell-centred velocity component a (0, 1, 2) [m/s], one value per cell.
   std::span<const double> cell_velocity(int a) const { return cell_velocity_[a]; }
+  /// @brief Cell-centred viscous stress divergence ∇·τ, component a [N/m³]: the mean of the
+  /// cell's unknown faces of the momentum equation's diffusion (and, depth-averaged, wall
+  /// friction) applied to the solved velocity without ε, as the pressure gradient is averaged.
+  /// In a steady clear fluid it equals ∇p − ρ g cell by cell.
+  std::span<const double> cell_viscous_divergence(int a) const { return cell_viscous_[a]; }
   /// @brief Cell pressure, dynamic + hydrostatic ρ g·r (r from the grid origin) [Pa].
   std::vector<double> cell_pressure() const;
   /// @brief Cell dynamic pressure p − ρ g·r [Pa].
@@ -123,6 +131,7 @@ class Fluid {
   std::vector<double> eps_, eps_old_, pressure_;
   std::array<std::vector<double>, 3> cell_velocity_;
   std::array<std::vector<double>, 3> cell_gradient_;
+  std::array<std::vector<double>, 3> cell_viscous_;
   std::array<std::vector<double>, 3> implicit_exchange_;
   std::unique_ptr<Impl> impl_;
   void update_cell_fields();

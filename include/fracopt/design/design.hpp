@@ -124,8 +124,9 @@ struct Numerics {
   std::optional<FluidModel> fluid_model;  ///< nullopt: the preset decides
   std::array<double, 3> cell_m{3e-3, 2e-3, 1e-3};
   DragLaw drag = DragLaw::kGidaspow;
-  std::optional<double> cfd_dt_s;  ///< nullopt: from stability limits
-  std::optional<double> dem_dt_s;  ///< nullopt: from the Rayleigh and Hertz times
+  FluidForce fluid_force = FluidForce::kConsistent;  ///< the fluid force besides drag
+  std::optional<double> cfd_dt_s;                    ///< nullopt: from stability limits
+  std::optional<double> dem_dt_s;                    ///< nullopt: from the Rayleigh and Hertz times
   std::optional<double> coarse_grain;
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0: all cores

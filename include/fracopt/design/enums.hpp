@@ -15,6 +15,8 @@ enum class ScheduleMode { kContinuous, kPulsed };
 enum class FidelityPreset { kScreening, kStandard, kReference };
 enum class FluidModel { kDepthAveraged, k3d, kNone };
 enum class DragLaw { kGidaspow, kGidaspowBlend, kDiFelice };
+/// The fluid force on a particle besides drag (physics/fluid_force.hpp, docs/cfd.md).
+enum class FluidForce { kConsistent, kPressureGradient, kPaperEq5 };
 enum class Objective { kMaxPoreVolumeRatio };
 enum class TimeScaling { kLength, kHeight };
 /// The four quantities an optimisation or a sweep may vary (DESIGN.md §4).
@@ -26,6 +28,7 @@ std::string_view to_string(ScheduleMode v);
 std::string_view to_string(FidelityPreset v);
 std::string_view to_string(FluidModel v);
 std::string_view to_string(DragLaw v);
+std::string_view to_string(FluidForce v);
 std::string_view to_string(Objective v);
 std::string_view to_string(TimeScaling v);
 std::string_view to_string(DesignVariable v);
@@ -43,6 +46,8 @@ template <>
 std::optional<FluidModel> from_string<FluidModel>(std::string_view name);
 template <>
 std::optional<DragLaw> from_string<DragLaw>(std::string_view name);
+template <>
+std::optional<FluidForce> from_string<FluidForce>(std::string_view name);
 template <>
 std::optional<Objective> from_string<Objective>(std::string_view name);
 template <>
