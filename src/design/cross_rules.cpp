@@ -32,16 +32,28 @@ void check_cross_rules(const Design& d, const json& root, const std::set<std::st
     out.push_back({"/proppant/diameter_mm", "must be < /slot/width_mm (" + mm(d.slot.width_m) +
                                                 "), got " + mm(d.proppant.diameter_m)});
   }
-  if (ok({"/proppant/coating/reference_overlap_um", "/proppant/diameter_mm"}) &&
-      d.proppant.coating.reference_overlap_m >= d.proppant.diameter_m) {
+  const auto& overlap = d.proppant.coating.reference_overlap_m;
+  if (ok({"/proppant/coating/reference_overlap_um", "/proppant/diameter_mm"}) && !overlap.rule &&
+      overlap.value >= d.proppant.diameter_m) {
     // K of eq (9) divides by pi (R* d - d^2/4), which is positive only for d < 4 R* = diameter.
-    out.push_back({"/proppant/coating/reference_overlap_um",
-                   "must be < /proppant/diameter_mm (" +
-                       format_number(d.proppant.diameter_m * 1e6) +
-                       " um) so that K of eq (9) is positive, got " +
-                       format_number(d.proppant.coating.reference_overlap_m * 1e6)});
+    out.push_back(
+        {"/proppant/coating/reference_overlap_um",
+         "must be < /proppant/diameter_mm (" + format_number(d.proppant.diameter_m * 1e6) +
+             " um) so that K of eq (9) is positive, got " + format_number(overlap.value * 1e6)});
   }
   const auto& sof = d.proppant.coating.softening;
+  // The clock's rules that read the field stage need one (field::softening_clock derives them).
+  if (!d.stage && sof.time_scale.rule == TimeScaleRule::kSimilarity) {
+    out.push_back({"/proppant/coating/softening/time_scale",
+                   "\"similarity\" derives the clock from /stage/fracture_half_length_m, but the "
+                   "design has no /stage: add one, or give softening minutes per model second "
+                   "(2 is the paper's calibration, docs/calibration.md)"});
+  }
+  if (!d.stage && sof.age_at_inlet_min.rule == InletAgeRule::kWellboreTransit) {
+    out.push_back({"/proppant/coating/softening/age_at_inlet_min",
+                   "\"wellbore_transit\" derives the age from the stage's depth, casing and pump "
+                   "rate, but the design has no /stage: add one, or give the age in minutes"});
+  }
   if (d.proppant.coating.enabled &&
       ok({"/proppant/coating/softening/a", "/proppant/coating/softening/b",
           "/proppant/coating/softening/saturation_min"})) {

@@ -28,6 +28,12 @@ constexpr Names<Objective, 1> kObjective{
     {{Objective::kMaxPoreVolumeRatio, "max_pore_volume_ratio"}}};
 constexpr Names<TimeScaling, 2> kTimeScaling{
     {{TimeScaling::kLength, "length"}, {TimeScaling::kHeight, "height"}}};
+constexpr Names<ReferenceOverlapRule, 1> kOverlapRule{
+    {{ReferenceOverlapRule::kResting, "resting"}}};
+constexpr Names<TimeScaleRule, 2> kTimeScaleRule{
+    {{TimeScaleRule::kAuto, "auto"}, {TimeScaleRule::kSimilarity, "similarity"}}};
+constexpr Names<InletAgeRule, 1> kInletAgeRule{
+    {{InletAgeRule::kWellboreTransit, "wellbore_transit"}}};
 constexpr Names<DesignVariable, 4> kVariable{{{DesignVariable::kVelocity, "velocity_m_s"},
                                               {DesignVariable::kViscosity, "viscosity_mPa_s"},
                                               {DesignVariable::kConcentration, "concentration"},
@@ -77,6 +83,9 @@ FRACOPT_ENUM_NAMES(DragLaw, kDrag)
 FRACOPT_ENUM_NAMES(Objective, kObjective)
 FRACOPT_ENUM_NAMES(TimeScaling, kTimeScaling)
 FRACOPT_ENUM_NAMES(DesignVariable, kVariable)
+FRACOPT_ENUM_NAMES(ReferenceOverlapRule, kOverlapRule)
+FRACOPT_ENUM_NAMES(TimeScaleRule, kTimeScaleRule)
+FRACOPT_ENUM_NAMES(InletAgeRule, kInletAgeRule)
 
 #undef FRACOPT_ENUM_NAMES
 

@@ -76,6 +76,10 @@ struct Default {
 inline const Default kRequired{nullptr, true};
 
 // Bindings: `acc` is a generic lambda returning a reference into the Design.
+template <class E>
+void allow_names(Key& k) {
+  for (auto n : enum_names<E>()) k.allowed.emplace_back(n);
+}
 template <class Acc>
 void bind_number(Key& k, Acc acc, Unit u) {
   k.unit = std::string(u.name);
@@ -97,6 +101,27 @@ void bind_optional_number(Key& k, Acc acc, Unit u) {
     return acc(d) ? nlohmann::json(from_si(u, *acc(d))) : nlohmann::json(nullptr);
   };
 }
+// NumberOrRule<E>: a number in the key's unit, or the name of a rule of enum E.
+template <class E, class Acc>
+void bind_number_or_rule(Key& k, Acc acc, Unit u) {
+  k.unit = std::string(u.name);
+  allow_names<E>(k);
+  k.store = [acc, u](Design& d, const nlohmann::json& v) {
+    auto& target = acc(d);
+    if (v.is_string()) {
+      target.rule = *from_string<E>(v.get<std::string>());
+      target.value = 0.0;
+    } else {
+      target.rule.reset();
+      target.value = to_si(u, v.get<double>());
+    }
+  };
+  k.load = [acc, u](const Design& d) {
+    const auto& source = acc(d);
+    return source.rule ? nlohmann::json(std::string(to_string(*source.rule)))
+                       : nlohmann::json(from_si(u, source.value));
+  };
+}
 template <class Acc>
 void bind_integer(Key& k, Acc acc) {
   k.store = [acc](Design& d, const nlohmann::json& v) {
@@ -108,10 +133,6 @@ template <class Acc>
 void bind_plain(Key& k, Acc acc) {  // bool and string
   k.store = [acc](Design& d, const nlohmann::json& v) { v.get_to(acc(d)); };
   k.load = [acc](const Design& d) { return nlohmann::json(acc(d)); };
-}
-template <class E>
-void allow_names(Key& k) {
-  for (auto n : enum_names<E>()) k.allowed.emplace_back(n);
 }
 template <class E, class Acc>
 void bind_enum(Key& k, Acc acc) {
@@ -202,6 +223,14 @@ class KeyBuilder {
   void number(std::string pointer, Default def, Range range, Unit unit, std::string doc, Acc acc) {
     bind_number(add(std::move(pointer), Kind::kNumber, std::move(def), range, std::move(doc)), acc,
                 unit);
+  }
+  /// A number in `range`, or one of the names of enum E: the rule that derives the value.
+  template <class E, class Acc>
+  void number_or_name(std::string pointer, Default def, Range range, Unit unit, std::string doc,
+                      Acc acc) {
+    bind_number_or_rule<E>(
+        add(std::move(pointer), Kind::kNumberOrName, std::move(def), range, std::move(doc)), acc,
+        unit);
   }
   /// A number whose default is null (the program chooses).
   template <class Acc>

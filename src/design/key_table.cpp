@@ -55,9 +55,12 @@ void add_model_keys(KeyBuilder& b) {
   b.number("/proppant/coating/max_adhesion_force_N", 1.0e-5, ge(0), kN,
            "F_vis,max of eq (9): adhesion at the reference overlap and full softening",
            FRACOPT_ACC(proppant.coating.max_adhesion_force_N));
-  b.number("/proppant/coating/reference_overlap_um", 0.05, gt(0), kUm,
-           "delta_n,max of eq (9), the overlap at which K is defined; below the diameter",
-           FRACOPT_ACC(proppant.coating.reference_overlap_m));
+  b.number_or_name<ReferenceOverlapRule>(
+      "/proppant/coating/reference_overlap_um", "resting", gt(0), kUm,
+      "delta_n,max of eq (9), the overlap at which K is defined (below the diameter); "
+      "\"resting\": the adhesive equilibrium overlap, so F_vis,max is the adhesion at rest "
+      "(docs/dem.md)",
+      FRACOPT_ACC(proppant.coating.reference_overlap_m));
   b.boolean("/proppant/coating/wall_adhesion", false, "coating also sticks to the fracture walls",
             FRACOPT_ACC(proppant.coating.wall_adhesion));
   b.number("/proppant/coating/softening/a", 7.6118, unbounded(), kNone,
@@ -68,12 +71,17 @@ void add_model_keys(KeyBuilder& b) {
   b.number("/proppant/coating/softening/saturation_min", 10, gt(0), kMin,
            "softening time after which P stays at P_max = P(saturation_min)",
            FRACOPT_ACC(proppant.coating.softening.saturation_min));
-  b.number("/proppant/coating/softening/time_scale", 2, gt(0), kMinPerS,
-           "softening minutes one model second stands for (calibration value)",
-           FRACOPT_ACC(proppant.coating.softening.time_scale));
-  b.number("/proppant/coating/softening/age_at_inlet_min", 0, ge(0), kMin,
-           "softening already done when a particle enters the slot",
-           FRACOPT_ACC(proppant.coating.softening.age_at_inlet_min));
+  b.number_or_name<TimeScaleRule>(
+      "/proppant/coating/softening/time_scale", "auto", gt(0), kMinPerS,
+      "softening minutes one model second stands for; \"similarity\": the stage's "
+      "model-to-field time ratio / 60 (needs /stage); \"auto\": similarity with a /stage, "
+      "else 2, the paper's calibration (docs/field-mapping.md)",
+      FRACOPT_ACC(proppant.coating.softening.time_scale));
+  b.number_or_name<InletAgeRule>(
+      "/proppant/coating/softening/age_at_inlet_min", 0, ge(0), kMin,
+      "softening already done when a particle enters the slot; \"wellbore_transit\": the "
+      "slurry's transit down the stage's casing at the pump rate (needs /stage)",
+      FRACOPT_ACC(proppant.coating.softening.age_at_inlet_min));
 
   // Fracture walls.
   b.number("/wall/shear_modulus_MPa", 7850, gt(0), kMPa, "wall shear modulus G",

@@ -16,6 +16,7 @@ namespace fracopt::design::detail {
 
 enum class Kind {
   kNumber,
+  kNumberOrName,  // a number (unit, range) or one of `allowed`, the name of a rule deriving it
   kInteger,
   kBoolean,
   kString,

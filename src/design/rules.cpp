@@ -108,6 +108,24 @@ bool matches_pattern(const std::string& pattern, const std::string& s) {
 void check_scalar(const Key& key, Kind kind, const json& v, const std::string& ptr,
                   std::vector<Issue>& out) {
   switch (kind) {
+    case Kind::kNumberOrName: {
+      const std::string range = key.range.describe();
+      const std::string expected = "must be a number" + (range.empty() ? "" : " " + range) +
+                                   " or one of " + quoted_list(key.allowed) + ", got " +
+                                   describe_found(v);
+      if (v.is_number()) {
+        if (!key.range.contains(v.get<double>())) out.push_back({ptr, expected});
+      } else if (v.is_string()) {
+        const auto s = v.get<std::string>();
+        if (std::find(key.allowed.begin(), key.allowed.end(), s) != key.allowed.end()) return;
+        std::string msg = expected;
+        if (auto near = closest_name(s, key.allowed)) msg += " (did you mean \"" + *near + "\"?)";
+        out.push_back({ptr, msg});
+      } else {
+        out.push_back({ptr, expected});
+      }
+      return;
+    }
     case Kind::kNumber:
     case Kind::kInteger: {
       if (!v.is_number()) {

@@ -6,6 +6,7 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/field/similarity.hpp"
+#include "fracopt/field/softening_clock.hpp"
 #include "fracopt/field/units.hpp"
 
 namespace fracopt::field {
@@ -150,9 +151,15 @@ StageDesign build_stage_design(const design::Design& d, const ModelPoint& p) {
                               "time unknown (flush left out of the schedule)");
   }
   const auto& law = d.proppant.coating.softening;
-  out.model_softening_min_per_s = law.time_scale;
+  // The clock the model ran at this point: a "wellbore_transit" age follows its pump rate.
+  design::Design at_point = d;
+  at_point.injection.velocity_m_s = p.velocity_m_s;
+  const SofteningClock clock =
+      d.proppant.coating.enabled ? softening_clock(at_point) : SofteningClock{};
+  out.model_softening_min_per_s = clock.time_scale_min_per_s;
   out.field_min_per_model_s = out.time_scale_factor / 60.0;
-  out.model_age_at_inlet_min = law.age_at_inlet_min;
+  out.model_age_at_inlet_min = clock.age_at_inlet_min;
+  out.model_clock = clock.describe();
   if (d.proppant.coating.enabled && out.transit_min) {
     ArrivalSoftening a;
     a.transit_min = *out.transit_min;
@@ -161,10 +168,10 @@ StageDesign build_stage_design(const design::Design& d, const ModelPoint& p) {
     a.penetration = penetration_degree(law, a.transit_min);
     a.fraction = a.penetration_max > 0.0 ? a.penetration / a.penetration_max : 0.0;
     out.softening = a;
-    if (std::abs(law.age_at_inlet_min - a.transit_min) > 0.5) {
+    if (std::abs(clock.age_at_inlet_min - a.transit_min) > 0.5) {
       out.diagnostics.push_back(
           "The model lets proppant enter the slot at a softening age of " +
-          fixed(law.age_at_inlet_min, 1) + " min, but in the field it reaches the perforations " +
+          fixed(clock.age_at_inlet_min, 1) + " min, but in the field it reaches the perforations " +
           fixed(a.transit_min, 1) + " min after wetting (P/P_max = " + fixed(a.fraction, 2) + ")");
     }
   }
@@ -323,7 +330,8 @@ nlohmann::json to_json(const StageDesign& s) {
           {"softening_clock",
            {{"model_softening_min_per_model_s", s.model_softening_min_per_s},
             {"field_min_per_model_s", s.field_min_per_model_s},
-            {"model_age_at_inlet_min", s.model_age_at_inlet_min}}},
+            {"model_age_at_inlet_min", s.model_age_at_inlet_min},
+            {"model_clock", s.model_clock}}},
           {"diagnostics", s.diagnostics}};
 }
 

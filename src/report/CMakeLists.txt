@@ -2,4 +2,4 @@
 fracopt_module(report
   SOURCES document.cpp gnuplot.cpp charts.cpp sections.cpp report_input.cpp report.cpp
     fidelity_chart.cpp sweep_charts.cpp sweep_report.cpp
-  DEPS fracopt_field fracopt_io fracopt_design)
+  DEPS fracopt_field fracopt_sim fracopt_io fracopt_design)

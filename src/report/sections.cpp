@@ -6,8 +6,10 @@
 #include <map>
 
 #include "fracopt/field/similarity.hpp"
+#include "fracopt/field/softening_clock.hpp"
 #include "fracopt/field/stage_design.hpp"
 #include "fracopt/field/units.hpp"
+#include "fracopt/sim/coating.hpp"
 
 #include "charts.hpp"
 
@@ -574,18 +576,22 @@ Section assumptions(const ReportInput& in, const json& sd) {
     b.items.push_back("No stage block: no time scale factor, no field quantities.");
   }
   if (d.proppant.coating.enabled) {
+    // The clock the model ran: the stage design's (at the mapped point) or the design's own.
+    const std::string clock =
+        stage_available(sd) && sub(sd, "softening_clock").contains("model_clock")
+            ? design_string(sub(sd, "softening_clock"), "model_clock")
+            : field::softening_clock(d).describe();
     b.items.push_back("Softening law P(t) = " + sig(soft.a, 5) + " ln(t) + " + sig(soft.b, 5) +
                       " (t in minutes), saturating at " + sig(soft.saturation_min, 3) +
-                      " min; calibration time_scale = " + sig(soft.time_scale, 3) +
-                      " softening minutes per model second (the paper's 10-minute lab softening "
-                      "compressed into its 5 s run) — not the field clock, which runs " +
+                      " min. The model ran the " + clock +
+                      ". A number is a calibration (2: the paper's 10-minute lab softening "
+                      "compressed into its 5 s run); \"similarity\" is the field clock, which "
+                      "runs " +
                       (stage_available(sd)
                            ? fixed(num_at(sub(sd, "softening_clock"), "field_min_per_model_s"), 2) +
                                  " field minutes per model second"
                            : std::string("at a rate set by the stage")) +
                       ".");
-    b.items.push_back("Age at the slot inlet in the model: " + sig(soft.age_at_inlet_min, 3) +
-                      " min of softening.");
     b.items.push_back(std::string("Particle–wall adhesion ") +
                       (d.proppant.coating.wall_adhesion
                            ? "on: the coating also holds grains to the fracture faces"
@@ -594,10 +600,15 @@ Section assumptions(const ReportInput& in, const json& sd) {
                       std::string(design::to_string(d.contact.rolling_model)) + " (μ_r " +
                       sig(d.contact.particle_particle.rolling_friction, 3) + " grain–grain, " +
                       sig(d.contact.particle_wall.rolling_friction, 3) + " grain–wall).");
+    const sim::CoatingAdhesion adh = sim::coating_adhesion(d);
     b.items.push_back(
         "Maximum adhesion force F_vis,max = " + sig(d.proppant.coating.max_adhesion_force_N, 3) +
-        " N at reference overlap " + sig(d.proppant.coating.reference_overlap_m * 1e6, 3) +
-        " µm (paper eq. 9); a calibration value.");
+        " N at reference overlap δ_n,max = " + sig(adh.reference_overlap_m * 1e6, 3) +
+        " µm (paper eq. 9; " +
+        (adh.resting ? "\"resting\": the adhesive equilibrium overlap, so F_vis,max is the "
+                       "adhesion of a resting contact"
+                     : "given in the design") +
+        "); a calibration value.");
   } else {
     b.items.push_back("Uncoated proppant: no adhesion, no softening.");
   }

@@ -7,7 +7,9 @@
 #include <omp.h>
 
 #include "fracopt/dem/timestep.hpp"
+#include "fracopt/field/softening_clock.hpp"
 #include "fracopt/physics/adhesion.hpp"
+#include "fracopt/sim/coating.hpp"
 
 namespace fracopt::sim {
 
@@ -44,7 +46,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   s.duration_s = d.injection.schedule.duration_s;
 
   const double radius = 0.5 * d.proppant.diameter_m;
-  const double r_max = radius * (1.0 + 3.0 * d.proppant.size_spread);
+  const double r_max = largest_radius(d.proppant);
   const double r_min = radius * std::max(0.5, 1.0 - 3.0 * d.proppant.size_spread);
 
   // --- particles, walls, contacts ---------------------------------------------------------
@@ -69,16 +71,22 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   const auto& coat = d.proppant.coating;
   if (coat.enabled && coat.max_adhesion_force_N > 0.0) {
     p.adhesion.enabled = true;
-    // K from F_vis,max at δ_n,max for the pair with the largest R* (eq (9)); two equal spheres
-    // of the largest radius give R*_max = r_max / 2.
-    const double k = physics::adhesion_k_from_max(coat.max_adhesion_force_N, 0.5 * r_max,
-                                                  coat.reference_overlap_m);
-    p.adhesion.k = k * std::pow(f.stiffness_scale, 2.0 / 3.0);
+    // K from F_vis,max at δ_n,max for the pair with the largest R* (eq (9)), from the design's
+    // own materials; the fidelity's softer contacts keep the force at the adhesive equilibrium.
+    const CoatingAdhesion adh = coating_adhesion(d);
+    p.adhesion.k = adh.k_Pa * std::pow(f.stiffness_scale, 2.0 / 3.0);
     p.adhesion.wall = coat.wall_adhesion;
     p.adhesion.softening = true;
+    const field::SofteningClock clock = field::softening_clock(d);
     p.adhesion.law = {coat.softening.a, coat.softening.b, coat.softening.saturation_min,
-                      coat.softening.time_scale, coat.softening.age_at_inlet_min};
-    s.notes.push_back("adhesion on: K = " + fmt(p.adhesion.k) + " Pa");
+                      clock.time_scale_min_per_s, clock.age_at_inlet_min};
+    s.notes.push_back("adhesion on: K = " + fmt(p.adhesion.k) +
+                      " Pa from delta_n,max = " + fmt(adh.reference_overlap_m * 1e6) + " um (" +
+                      (adh.resting ? "resting: the adhesive equilibrium of two of the largest "
+                                     "grains at full softening"
+                                   : "given") +
+                      "); particle-wall adhesion " + (coat.wall_adhesion ? "on" : "off"));
+    s.notes.push_back(clock.describe());
   } else {
     p.adhesion.enabled = false;
     s.notes.push_back(coat.enabled ? "adhesion off: max_adhesion_force_N is 0"
@@ -171,6 +179,13 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   s.substeps =
       std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(f.cfd_dt_s / p.dt)));
   s.cfd_dt_s = static_cast<double>(s.substeps) * p.dt;
+
+  if (p.adhesion.enabled) {
+    const bool wet = s.fluid_role != FluidRole::kNone;
+    s.bond = bond_check(p, d, wet ? d.fluid.density_kg_m3 : 0.0, d.fluid.viscosity_Pa_s,
+                        s.fluid_role == FluidRole::kSolved ? inj.velocity_m_s : 0.0);
+    s.notes.push_back(s.bond->describe());
+  }
 
   // --- observation ---------------------------------------------------------------------------
   s.columns.x0_m = 0.0;

@@ -101,7 +101,55 @@ std::size_t hanging_chain(int n, double pull_off_over_weight) {
   return cl.sizes[cl.label[0]];
 }
 
+// The "resting" reading (issue 16, docs/dem.md): K from δ_n,max = the adhesive equilibrium of the
+// pair, F_vis,max = 1e-5 N as in designs/paper-base-case.json, at full softening (ages past the
+// 10-minute saturation, so P/P_max = 1).
+fd::Adhesion resting_coating(double f_vis_max) {
+  fd::Adhesion a;
+  a.enabled = true;
+  const double r_star = kR / 2;
+  a.k = ph::adhesion_k_from_max(f_vis_max, r_star,
+                                ph::resting_reference_overlap(f_vis_max, e_star_pp(), r_star));
+  a.softening = true;
+  a.law.age_at_inlet_min = 20;
+  return a;
+}
+
+// A chain of n under an anchored grain, the coating above, gravity g_eff.
+std::size_t hanging_resting_chain(int n, double g_eff) {
+  fd::Params p = free_space(5e-8);
+  p.gravity = {0, -g_eff, 0};
+  p.adhesion = resting_coating(1e-5);
+  fd::System s(p);
+  const double d_eq = ph::resting_reference_overlap(1e-5, e_star_pp(), kR / 2);
+  for (int i = 0; i <= n; ++i) s.add_particle(at(0.005, 0.008 - i * (2 * kR - d_eq), 0.005));
+  s.particles().sleeping[0] = 1;
+  s.run(20000);  // 1 ms against a contact period of about 30 µs
+  const auto cl = s.clusters();
+  return cl.sizes[cl.label[0]];
+}
+
 }  // namespace
+
+// The reading's own definition: a pair left to rest at full softening settles at δ_n,max, where
+// the adhesion acting is F_vis,max. Hand: δ_n,max = (3e-5 / (4 · 1.3333e8 · √1e-4))^{2/3}
+// = 3.163e-8 m (physics AdhesionResting.*).
+TEST(Adhesion, PairAtRestUnderTheRestingReadingFeelsTheMaximumForce) {
+  const fd::Adhesion a = resting_coating(1e-5);
+  const double d = settled_overlap(a, 1e-9, 20000, 1e-7);
+  EXPECT_NEAR(d / 3.1629e-8, 1.0, 0.005);
+  EXPECT_NEAR(ph::paper_adhesion_force(a.k, kR / 2, d, 1.0) / 1e-5, 1.0, 0.005);
+}
+
+// docs/dem.md: the bond's pull-off is 4/27 F_vis,max = 1.48e-6 N, 3.76 submerged grain weights
+// (3.94e-7 N in water). Submerged weight is the weight under g (ρ_p − ρ_f)/ρ_p = 5.351 m/s²: one
+// bond holds a chain of three (pull-off 1.25 × their weight) and lets a chain of four go (0.94 ×),
+// so pull-off / W lies in (3, 4).
+TEST(Adhesion, RestingBondHoldsAboutFourSubmergedGrainWeights) {
+  const double g_submerged = 9.81 * (2200.0 - 1000.0) / 2200.0;
+  EXPECT_EQ(hanging_resting_chain(3, g_submerged), 4u);
+  EXPECT_LT(hanging_resting_chain(4, g_submerged), 5u);
+}
 
 TEST(Adhesion, ClusterHoldsAgainstGravityOnlyWhenPullOffExceedsWeight) {
   EXPECT_EQ(hanging_chain(5, 3.0), 6u);  // the whole chain stays stuck to the anchor

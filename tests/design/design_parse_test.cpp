@@ -40,10 +40,14 @@ TEST(DesignParse, MinimalDesignGetsSchemaDefaultsInSI) {
   EXPECT_DOUBLE_EQ(d.slot.width_m, 0.002);         // 2 mm
   EXPECT_DOUBLE_EQ(d.fluid.viscosity_Pa_s, 0.02);  // 20 mPa s
   EXPECT_DOUBLE_EQ(d.proppant.diameter_m, 0.4e-3);
-  EXPECT_DOUBLE_EQ(d.proppant.shear_modulus_Pa, 100e6);               // 100 MPa, Table 1
-  EXPECT_DOUBLE_EQ(d.wall.shear_modulus_Pa, 7850e6);                  // 7.85e3 MPa, Table 1
-  EXPECT_DOUBLE_EQ(d.proppant.coating.reference_overlap_m, 0.05e-6);  // 0.05 um
-  EXPECT_DOUBLE_EQ(d.bank.settle_speed_m_s, 1e-3);                    // 1 mm/s
+  EXPECT_DOUBLE_EQ(d.proppant.shear_modulus_Pa, 100e6);  // 100 MPa, Table 1
+  EXPECT_DOUBLE_EQ(d.wall.shear_modulus_Pa, 7850e6);     // 7.85e3 MPa, Table 1
+  // δ_n,max by the "resting" reading (docs/dem.md); the clock "auto", the inlet age 0 min.
+  EXPECT_EQ(d.proppant.coating.reference_overlap_m.rule, ReferenceOverlapRule::kResting);
+  EXPECT_EQ(d.proppant.coating.softening.time_scale.rule, TimeScaleRule::kAuto);
+  EXPECT_FALSE(d.proppant.coating.softening.age_at_inlet_min.rule);
+  EXPECT_DOUBLE_EQ(d.proppant.coating.softening.age_at_inlet_min.value, 0.0);
+  EXPECT_DOUBLE_EQ(d.bank.settle_speed_m_s, 1e-3);  // 1 mm/s
   EXPECT_DOUBLE_EQ(d.contact.particle_wall.static_friction, 0.194);
   EXPECT_EQ(d.contact.rolling_model, RollingModel::kCdt);
   EXPECT_EQ(d.injection.schedule.mode, ScheduleMode::kPulsed);
@@ -235,11 +239,78 @@ TEST(DesignVariables, ResolvedJsonOfShippedDesignsIsGolden) {
   EXPECT_EQ(actual, expected);
 }
 
+// A key that takes a number or the name of a rule (issue 16): both parse, the number in SI, and
+// a wrong name or type says both forms.
+std::string with_coating(const std::string& coating) {
+  std::string t = kMinimal;
+  t.insert(t.size() - 1, R"(, "proppant": {"coating": )" + coating + "}");
+  return t;
+}
+
+TEST(DesignParse, NumberOrRuleKeysTakeANumberOrARuleName) {
+  const Design given =
+      parse_design(with_coating(R"({"reference_overlap_um": 0.05, "softening": {"time_scale": 2,
+                      "age_at_inlet_min": 4.5}})"),
+                   "x.json");
+  const auto& c = given.proppant.coating;
+  EXPECT_FALSE(c.reference_overlap_m.rule);
+  EXPECT_DOUBLE_EQ(c.reference_overlap_m.value, 0.05e-6);  // µm -> m
+  EXPECT_FALSE(c.softening.time_scale.rule);
+  EXPECT_DOUBLE_EQ(c.softening.time_scale.value, 2.0);  // stays min per model s
+  EXPECT_DOUBLE_EQ(c.softening.age_at_inlet_min.value, 4.5);
+  const Design named = parse_design(
+      with_coating(R"({"reference_overlap_um": "resting", "softening": {"time_scale": "auto"}})"),
+      "x.json");
+  EXPECT_EQ(named.proppant.coating.reference_overlap_m.rule, ReferenceOverlapRule::kResting);
+  // The echo gives back what the file said.
+  const auto echo = resolved_design_json(given);
+  EXPECT_EQ(echo["proppant"]["coating"]["reference_overlap_um"], 0.05);
+  EXPECT_EQ(resolved_design_json(named)["proppant"]["coating"]["reference_overlap_um"], "resting");
+  EXPECT_EQ(resolved_design_json(named)["proppant"]["coating"]["softening"]["time_scale"], "auto");
+}
+
+TEST(DesignParse, NumberOrRuleKeysNameBothFormsWhenWrong) {
+  const auto e = errors_of(with_coating(
+      R"({"reference_overlap_um": "restng", "softening": {"time_scale": -1,
+          "age_at_inlet_min": true}})"));
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_EQ(e[0],
+            "x.json: /proppant/coating/reference_overlap_um: must be a number > 0 or one of "
+            "\"resting\", got \"restng\" (did you mean \"resting\"?)");
+  EXPECT_EQ(e[1],
+            "x.json: /proppant/coating/softening/time_scale: must be a number > 0 or one of "
+            "\"auto\", \"similarity\", got -1");
+  EXPECT_EQ(e[2],
+            "x.json: /proppant/coating/softening/age_at_inlet_min: must be a number >= 0 or one "
+            "of \"wellbore_transit\", got true");
+}
+
+TEST(DesignParse, StageRulesWithoutAStageAreErrors) {
+  const auto e = errors_of(with_coating(
+      R"({"softening": {"time_scale": "similarity", "age_at_inlet_min": "wellbore_transit"}})"));
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_NE(e[0].find("/proppant/coating/softening/time_scale: \"similarity\" derives the clock "
+                      "from /stage/fracture_half_length_m, but the design has no /stage"),
+            std::string::npos)
+      << e[0];
+  EXPECT_NE(e[1].find("/proppant/coating/softening/age_at_inlet_min: \"wellbore_transit\""),
+            std::string::npos)
+      << e[1];
+  // "auto" is not an error without a stage: it falls back to the paper's calibration.
+  EXPECT_TRUE(errors_of(with_coating(R"({"softening": {"time_scale": "auto"}})")).empty());
+  // A given overlap must stay below the diameter; a rule is not checked against it.
+  EXPECT_EQ(errors_of(with_coating(R"({"reference_overlap_um": 400})")).size(), 1u);
+}
+
 TEST(DesignEnums, NamesRoundTrip) {
   for (auto n : enum_names<DragLaw>()) EXPECT_EQ(to_string(*from_string<DragLaw>(n)), n);
   for (auto n : enum_names<DesignVariable>()) {
     EXPECT_EQ(to_string(*from_string<DesignVariable>(n)), n);
   }
+  for (auto n : enum_names<TimeScaleRule>())
+    EXPECT_EQ(to_string(*from_string<TimeScaleRule>(n)), n);
+  EXPECT_EQ(to_string(ReferenceOverlapRule::kResting), "resting");
+  EXPECT_EQ(to_string(InletAgeRule::kWellboreTransit), "wellbore_transit");
   EXPECT_FALSE(from_string<FluidModel>("2d"));
   EXPECT_EQ(to_string(FluidModel::k3d), "3d");
 }

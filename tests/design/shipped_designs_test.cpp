@@ -67,8 +67,11 @@ void expect_quarter_scale(const Design& p, const Design& q) {
   EXPECT_DOUBLE_EQ(q.injection.schedule.duration_s, p.injection.schedule.duration_s / 4);
   EXPECT_DOUBLE_EQ(q.injection.schedule.pulse_s, p.injection.schedule.pulse_s / 4);
   EXPECT_DOUBLE_EQ(q.injection.schedule.gap_s, p.injection.schedule.gap_s / 4);
-  EXPECT_DOUBLE_EQ(q.proppant.coating.softening.time_scale,
-                   p.proppant.coating.softening.time_scale * 4);
+  // Both give their clock as a number (today's calibration, not a rule).
+  ASSERT_FALSE(p.proppant.coating.softening.time_scale.rule);
+  ASSERT_FALSE(q.proppant.coating.softening.time_scale.rule);
+  EXPECT_DOUBLE_EQ(q.proppant.coating.softening.time_scale.value,
+                   p.proppant.coating.softening.time_scale.value * 4);
   EXPECT_DOUBLE_EQ(q.injection.velocity_m_s, p.injection.velocity_m_s);
   EXPECT_DOUBLE_EQ(q.injection.concentration, p.injection.concentration);
   EXPECT_DOUBLE_EQ(q.fluid.viscosity_Pa_s, p.fluid.viscosity_Pa_s);

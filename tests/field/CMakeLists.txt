@@ -1,3 +1,4 @@
 fracopt_test(field_units_test SOURCES units_test.cpp DEPS fracopt_field)
 fracopt_test(field_similarity_test SOURCES similarity_test.cpp DEPS fracopt_field)
 fracopt_test(field_stage_design_test SOURCES stage_design_test.cpp DEPS fracopt_field)
+fracopt_test(field_softening_clock_test SOURCES softening_clock_test.cpp DEPS fracopt_field)

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "fracopt/physics/adhesion.hpp"
+#include "fracopt/physics/hertz_mindlin.hpp"
 #include "fracopt/sim/fidelity.hpp"
 #include "fracopt/sim/scene.hpp"
 
@@ -76,7 +78,7 @@ design::Design flowing_design(bool coated) {
     "fluid": {"viscosity_mPa_s": 20},
     "proppant": {"coating": {"enabled": )" +
                       std::string(coated ? "true" : "false") + R"(,
-                 "max_adhesion_force_N": 1e-4,
+                 "max_adhesion_force_N": 1e-4, "reference_overlap_um": 0.05,
                  "softening": {"time_scale": 60, "age_at_inlet_min": 10}}},
     "injection": {"velocity_m_s": 0.05, "concentration": 0.08, "inlet": {"y_min_mm": 0, "y_max_mm": 20},
                   "schedule": {"mode": "continuous", "duration_s": 0.1}},
@@ -195,6 +197,77 @@ TEST(Fidelity, StiffnessReductionKeepsTheAdhesiveEquilibriumForce) {
   EXPECT_NEAR(e_ratio, 0.1, 1e-12);
   EXPECT_NEAR(std::pow(k_ratio, 3) / (e_ratio * e_ratio), 1.0, 1e-9);
   EXPECT_GT(soft.dem.dt, full.dem.dt) << "a softer contact allows a longer step";
+}
+
+// The paper's base case under the "resting" reading (issue 16): the scene reports its bond against
+// a grain's weight and the slurry's drag. By hand (0.4 mm grains, 2200 kg/m³, G 100 MPa, ν 0.25,
+// F_vis,max 1e-5 N, 20 mPa s water at 0.27 m/s): pull-off (4/27) F_vis,max (1 + O(δ/R*)) =
+// 1.4818e-6 N; submerged weight 4/3 π (2e-4)³ · 1200 · 9.81 = 3.9448e-7 N (ratio 3.756);
+// Re = 1000 · 4e-4 · 0.27 / 0.02 = 5.4, C_D = 24/5.4 (1 + 0.15 · 5.4^0.687) = 6.5680, Wen–Yu
+// at ε_l = 1: ½ C_D ρ U² π d²/4 = 3.0084e-5 N (ratio 0.04926); Stokes 3π μ d U = 2.0358e-5 N.
+TEST(Scene, ReportsTheBondAgainstWeightAndDragAndTheClock) {
+  auto d =
+      design::load_design_file(std::string(FRACOPT_SOURCE_DIR) + "/designs/paper-base-case.json");
+  d.proppant.coating.reference_overlap_m = {design::ReferenceOverlapRule::kResting, 0.0};
+  Fidelity f = make_fidelity(d, design::FidelityPreset::kReference);
+  f.stiffness_scale = 1.0;
+  const Scene s = make_scene(d, f, 1, 1);
+  ASSERT_TRUE(s.bond);
+  EXPECT_NEAR(s.bond->pull_off_N, 1.4818e-6, 1e-10);
+  EXPECT_NEAR(s.bond->weight_N, 3.9448e-7, 1e-11);
+  EXPECT_NEAR(s.bond->pull_off_over_weight(), 3.756, 1e-3);
+  ASSERT_TRUE(s.bond->drag_N);
+  EXPECT_NEAR(*s.bond->drag_N, 3.0084e-5, 1e-9);
+  EXPECT_NEAR(*s.bond->stokes_drag_N, 2.0358e-5, 1e-9);
+  EXPECT_NEAR(*s.bond->pull_off_over_drag(), 0.04926, 1e-5);
+  auto has = [&](const std::string& text) {
+    return std::any_of(s.notes.begin(), s.notes.end(),
+                       [&](const std::string& n) { return n.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(has("delta_n,max = 0.0316 um (resting")) << ::testing::PrintToString(s.notes);
+  EXPECT_TRUE(
+      has("pull-off 1.48e-06 N = 3.76 submerged grain weights (3.94e-07 N) = 0.0493 x "
+          "the drag on a grain at rest in the slurry (3.01e-05 N; Stokes 2.04e-05 N)"))
+      << ::testing::PrintToString(s.notes);
+  // The file gives its clock: 2 min per model s, the inlet age 0.
+  EXPECT_TRUE(has("softening clock 2 min per model s (given); age at the slot inlet 0 min (given)"))
+      << ::testing::PrintToString(s.notes);
+  EXPECT_DOUBLE_EQ(s.dem.adhesion.law.time_scale, 2.0);
+  // Today's reading is one key away: the file's own 0.05 µm gives 0.95 grain weights.
+  const auto old =
+      design::load_design_file(std::string(FRACOPT_SOURCE_DIR) + "/designs/paper-base-case.json");
+  EXPECT_NEAR(make_scene(old, f, 1, 1).bond->pull_off_over_weight(), 0.951, 1e-3);
+}
+
+// With the resting reading the fidelity's soft contacts keep what the reading defines: the
+// adhesion at the pair's resting overlap (F_vis,max) and the bond's pull-off.
+TEST(Fidelity, StiffnessReductionKeepsTheRestingReadingsForceAndPullOff) {
+  auto d = flowing_design(true);
+  d.proppant.coating.reference_overlap_m = {design::ReferenceOverlapRule::kResting, 0.0};
+  Fidelity f = make_fidelity(d, design::FidelityPreset::kReference);
+  f.stiffness_scale = 1.0;
+  const Scene full = make_scene(d, f, 1, 1);
+  f.stiffness_scale = 0.25;
+  const Scene soft = make_scene(d, f, 1, 1);
+  EXPECT_NEAR(soft.dem.particle.youngs / full.dem.particle.youngs, 0.25, 1e-12);
+  EXPECT_NEAR(soft.bond->pull_off_N / full.bond->pull_off_N, 1.0, 1e-3);
+  EXPECT_NEAR(full.bond->pull_off_N / (4.0 / 27.0 * 1e-4), 1.0, 2e-3);  // + 3δ/(4R*)
+  // The equilibrium of each pair (bisection on Hertz − adhesion at full softening).
+  auto resting_force = [](const Scene& sc) {
+    const double r_star = 1e-4;
+    const double e = sc.dem.particle.youngs;
+    const double e_star = physics::effective_youngs(e, 0.25, e, 0.25);
+    double lo = 1e-12, hi = 1e-5;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = std::sqrt(lo * hi);
+      const bool attract = physics::hertz_elastic_force(e_star, r_star, mid) <
+                           physics::paper_adhesion_force(sc.dem.adhesion.k, r_star, mid, 1.0);
+      (attract ? lo : hi) = mid;
+    }
+    return physics::paper_adhesion_force(sc.dem.adhesion.k, r_star, lo, 1.0);
+  };
+  EXPECT_NEAR(resting_force(full) / 1e-4, 1.0, 1e-3);  // the reading's definition
+  EXPECT_NEAR(resting_force(soft) / 1e-4, 1.0, 2e-3);  // kept to O(s^{-2/3} δ/R*)
 }
 
 }  // namespace

@@ -34,19 +34,31 @@ struct Fluid {
   double density_kg_m3 = 1000.0;
 };
 
+/// @brief A value the file gives as a number, or names the rule that derives it
+/// (`"reference_overlap_um": "resting"`, `"time_scale": "similarity"`).
+template <class Rule>
+struct NumberOrRule {
+  std::optional<Rule> rule;  ///< set: derived by this rule; nullopt: `value` as the file gives it
+  double value = 0.0;        ///< the file's number (in SI, or the key's unit where it stays)
+  bool operator==(const NumberOrRule&) const = default;
+};
+
 /// Softening of the coating: P(t) = a ln(t) + b, t in softening minutes, clamped to [0, P_max].
 struct Softening {
   double a = 7.6118;
   double b = 22.435;
-  double saturation_min = 10.0;   ///< P_max = P(saturation_min)
-  double time_scale = 2.0;        ///< softening minutes per model second
-  double age_at_inlet_min = 0.0;  ///< softening done before a particle enters the slot
+  double saturation_min = 10.0;  ///< P_max = P(saturation_min)
+  /// Softening minutes per model second, or the rule deriving it (field::softening_clock).
+  NumberOrRule<TimeScaleRule> time_scale{TimeScaleRule::kAuto, 0.0};
+  /// Softening minutes done before a particle enters the slot, or the rule deriving it.
+  NumberOrRule<InletAgeRule> age_at_inlet_min{std::nullopt, 0.0};
 };
 
 struct Coating {
   bool enabled = true;
   double max_adhesion_force_N = 1.0e-5;  ///< F_vis,max of eq (9)
-  double reference_overlap_m = 0.05e-6;  ///< delta_n,max of eq (9)
+  /// δ_n,max of eq (9) [m], or the rule deriving it from the materials (sim::coating_adhesion).
+  NumberOrRule<ReferenceOverlapRule> reference_overlap_m{ReferenceOverlapRule::kResting, 0.0};
   bool wall_adhesion = false;
   Softening softening;
 };

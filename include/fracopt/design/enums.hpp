@@ -17,6 +17,19 @@ enum class FluidModel { kDepthAveraged, k3d, kNone };
 enum class DragLaw { kGidaspow, kGidaspowBlend, kDiFelice };
 enum class Objective { kMaxPoreVolumeRatio };
 enum class TimeScaling { kLength, kHeight };
+/// How δ_n,max of eq (9) is found when the file names a rule instead of a number (docs/dem.md).
+enum class ReferenceOverlapRule {
+  kResting,  ///< the adhesive equilibrium overlap: F_vis,max is the adhesion at the resting contact
+};
+/// How the softening clock (softening minutes per model second) is found (docs/field-mapping.md).
+enum class TimeScaleRule {
+  kAuto,        ///< similarity when the design has a /stage, else the paper's calibration 2 min/s
+  kSimilarity,  ///< the stage's model-to-field time ratio / 60; needs a /stage
+};
+/// How the softening age at the slot inlet is found.
+enum class InletAgeRule {
+  kWellboreTransit,  ///< the slurry's transit down the stage's casing at the pump rate
+};
 /// The four quantities an optimisation or a sweep may vary (DESIGN.md §4).
 enum class DesignVariable { kVelocity, kViscosity, kConcentration, kGap };
 
@@ -28,6 +41,9 @@ std::string_view to_string(FluidModel v);
 std::string_view to_string(DragLaw v);
 std::string_view to_string(Objective v);
 std::string_view to_string(TimeScaling v);
+std::string_view to_string(ReferenceOverlapRule v);
+std::string_view to_string(TimeScaleRule v);
+std::string_view to_string(InletAgeRule v);
 std::string_view to_string(DesignVariable v);
 
 /// @brief Parse a file name of an enum; std::nullopt when the name is not one of its values.
@@ -49,6 +65,12 @@ template <>
 std::optional<TimeScaling> from_string<TimeScaling>(std::string_view name);
 template <>
 std::optional<DesignVariable> from_string<DesignVariable>(std::string_view name);
+template <>
+std::optional<ReferenceOverlapRule> from_string<ReferenceOverlapRule>(std::string_view name);
+template <>
+std::optional<TimeScaleRule> from_string<TimeScaleRule>(std::string_view name);
+template <>
+std::optional<InletAgeRule> from_string<InletAgeRule>(std::string_view name);
 
 /// @brief Every value of an enum in declaration order, as file names.
 template <class E>

@@ -97,9 +97,10 @@ struct StageDesign {
   std::optional<double> wellbore_volume_m3;
   std::optional<double> transit_min;
   std::optional<ArrivalSoftening> softening;  ///< none: uncoated, or transit unknown
-  double model_softening_min_per_s = 0.0;     ///< the design's softening.time_scale
+  double model_softening_min_per_s = 0.0;     ///< the clock the model ran (softening_clock)
   double field_min_per_model_s = 0.0;         ///< time_scale_factor / 60
-  double model_age_at_inlet_min = 0.0;
+  double model_age_at_inlet_min = 0.0;        ///< at this point's pump rate
+  std::string model_clock;                    ///< SofteningClock::describe()
 
   std::vector<std::string> diagnostics;  ///< what was out of range or unknown
 };

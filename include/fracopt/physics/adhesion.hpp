@@ -47,6 +47,27 @@ inline double adhesion_k_from_max(double f_vis_max, double r_star_max, double ov
   return f_vis_max / paper_adhesion_area(r_star_max, overlap_max);
 }
 
+/// @brief δ_n,max [m] of the reading "F_vis,max is the adhesion at the resting contact"
+/// (docs/dem.md): the overlap where the Hertz repulsion 4/3 E* √R* δ^{3/2} of the pair with
+/// R*_max [m] balances the adhesion at full softening. Since eq (9) makes that adhesion exactly
+/// F_vis,max [N] at δ_n,max, the balance is 4/3 E*[Pa] √R*_max δ_n,max^{3/2} = F_vis,max:
+/// δ_n,max = (3 F_vis,max / (4 E* √R*_max))^{2/3}, exactly (no small-overlap approximation).
+inline double resting_reference_overlap(double f_vis_max, double e_star, double r_star_max) {
+  return std::cbrt(std::pow(0.75 * f_vis_max / (e_star * std::sqrt(r_star_max)), 2.0));
+}
+
+/// @brief Pull-off force [N] of an adhesive pair at full softening: the largest tension the
+/// contact holds, max_δ (K c δ − 4/3 E* √R* δ^{3/2}) = 4 (K c)³ / (27 (4/3 E* √R*)²) with
+/// c = π R* (the paper's area to O(δ/R*), which it is at these sub-µm overlaps).
+/// Invariant under the fidelity's E* → s E*, K → s^{2/3} K. With K from the "resting" reading of
+/// the same pair it is (4/27) F_vis,max whatever the materials.
+/// @param k K [Pa]; @param r_star R* [m]; @param e_star E* [Pa]
+inline double adhesive_pull_off_force(double k, double r_star, double e_star) {
+  const double kc = k * std::numbers::pi * r_star;
+  const double a = 4.0 / 3.0 * e_star * std::sqrt(r_star);
+  return 4.0 * kc * kc * kc / (27.0 * a * a);
+}
+
 /// @brief Paper adhesion magnitude K π (R* δ − δ²/4) P/P_max [N] (attractive).
 inline double paper_adhesion_force(double k, double r_star, double overlap, double p_ratio) {
   return k * paper_adhesion_area(r_star, overlap) * p_ratio;

@@ -18,6 +18,7 @@
 #include "fracopt/design/design.hpp"
 #include "fracopt/metrics/sandbank.hpp"
 #include "fracopt/metrics/settle_tracker.hpp"
+#include "fracopt/sim/coating.hpp"
 #include "fracopt/sim/fidelity.hpp"
 
 namespace fracopt::sim {
@@ -54,6 +55,9 @@ struct Scene {
   double series_interval_s = 0.05;
   double snapshot_interval_s = 0.5;
   bool fluid_snapshots = true;
+
+  /// A bond against a grain's weight and the slurry's drag; none when the coating is off.
+  std::optional<BondCheck> bond;
 
   /// Why each piece of physics is on or off, for the summary's diagnostics.
   std::vector<std::string> notes;

@@ -1,0 +1,88 @@
+// The "resting" reading of eq (9) (issue 16): δ_n,max is the adhesive equilibrium overlap, so
+// F_vis,max is the adhesion of a resting contact; its pull-off, and both under the fidelity's
+// stiffness scaling. Numbers by hand for the paper's base case (designs/paper-base-case.json:
+// 0.4 mm grains, G = 100 MPa, ν = 0.25, F_vis,max = 1e-5 N, 2200 kg/m³ in water).
+#include "fracopt/physics/adhesion.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "fracopt/physics/hertz_mindlin.hpp"
+
+namespace ph = fracopt::physics;
+
+namespace {
+
+// E = 2G(1 + ν) = 250 MPa; E* = E / (2 (1 − ν²)) = 250 / 1.875 = 133.333 MPa; R* = R/2 = 0.1 mm.
+constexpr double kEStar = 250e6 / 1.875;
+constexpr double kRStar = 1e-4;
+constexpr double kFMax = 1e-5;
+
+}  // namespace
+
+// δ_n,max = (3F / (4 E* √R*))^{2/3} = (3e-5 / (4 · 1.33333e8 · 0.01))^{2/3} = (5.625e-12)^{2/3}
+// = 3.16287e-8 m (0.0316 µm, where the schema's fixed choice was 0.05 µm).
+TEST(AdhesionResting, ReferenceOverlapIsTheAdhesiveEquilibrium) {
+  const double d = ph::resting_reference_overlap(kFMax, kEStar, kRStar);
+  EXPECT_NEAR(d, 3.16287e-8, 1e-12);
+  // Hertz balances F_vis,max there exactly, and K of eq (9) makes the adhesion F_vis,max there.
+  EXPECT_NEAR(ph::hertz_elastic_force(kEStar, kRStar, d) / kFMax, 1.0, 1e-12);
+  const double k = ph::adhesion_k_from_max(kFMax, kRStar, d);
+  EXPECT_NEAR(k, 1.006475e6, 1.0);  // 1e-5 / (π (1e-4 · 3.16287e-8 − δ²/4)) Pa
+  EXPECT_NEAR(ph::paper_adhesion_force(k, kRStar, d, 1.0) / kFMax, 1.0, 1e-12);
+  // It is the only positive root of Hertz − adhesion: attractive below, repulsive above.
+  auto net = [&](double x) {
+    return ph::hertz_elastic_force(kEStar, kRStar, x) - ph::paper_adhesion_force(k, kRStar, x, 1);
+  };
+  EXPECT_LT(net(0.99 * d), 0.0);
+  EXPECT_GT(net(1.01 * d), 0.0);
+}
+
+// With K from the resting reading, K c = F/δ and 4/3 E*√R* = F/δ^{3/2}, so the pull-off
+// 4 (Kc)³ / (27 (4/3 E*√R*)²) = (4/27) F_vis,max = 1.4815e-6 N whatever the materials. A grain's
+// submerged weight 4/3 π (2e-4)³ · 1200 · 9.81 = 3.9448e-7 N: the bond holds 3.76 grain weights
+// (docs/dem.md), where the fixed 0.05 µm held 0.95 (docs/calibration.md's table).
+TEST(AdhesionResting, PullOffIsFourTwentySeventhsOfTheMaximumForce) {
+  const double d = ph::resting_reference_overlap(kFMax, kEStar, kRStar);
+  const double k = ph::adhesion_k_from_max(kFMax, kRStar, d);
+  const double pull_off = ph::adhesive_pull_off_force(k, kRStar, kEStar);
+  EXPECT_NEAR(pull_off / kFMax, 4.0 / 27.0, 1e-3);  // to O(δ/R*) = 3e-4
+  // The largest tension of the law itself, scanned: the closed form is its maximum.
+  double scanned = 0.0;
+  for (int i = 1; i < 20000; ++i) {
+    const double x = d * i / 10000.0;
+    scanned = std::max(scanned, ph::paper_adhesion_force(k, kRStar, x, 1.0) -
+                                    ph::hertz_elastic_force(kEStar, kRStar, x));
+  }
+  EXPECT_NEAR(scanned / pull_off, 1.0, 1e-3);
+  const double weight = 4.0 / 3.0 * std::numbers::pi * 8e-12 * 1200.0 * 9.81;
+  EXPECT_NEAR(weight, 3.9448e-7, 1e-11);
+  EXPECT_NEAR(pull_off / weight, 3.756, 0.005);
+  // The old fixed 0.05 µm at the same force: K = 6.367e5 Pa, pull-off 0.951 grain weights.
+  const double k_old = ph::adhesion_k_from_max(kFMax, kRStar, 0.05e-6);
+  EXPECT_NEAR(ph::adhesive_pull_off_force(k_old, kRStar, kEStar) / weight, 0.951, 0.002);
+}
+
+// The fidelity's soft contacts: E* → s E*, K → s^{2/3} K keep the force at the adhesive
+// equilibrium and the pull-off; the overlap grows by s^{−2/3}.
+TEST(AdhesionResting, ForceAtRestAndPullOffSurviveStiffnessScaling) {
+  const double d = ph::resting_reference_overlap(kFMax, kEStar, kRStar);
+  const double k = ph::adhesion_k_from_max(kFMax, kRStar, d);
+  for (double s : {1.0, 0.25, 0.1}) {  // to O(s^{-2/3} δ/R*): 4e-4 at s = 0.1
+    const double e = kEStar * s;
+    const double ks = k * std::pow(s, 2.0 / 3.0);
+    // The equilibrium of the scaled pair, by bisection.
+    double lo = 1e-12, hi = 1e-5;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = std::sqrt(lo * hi);
+      const bool attract =
+          ph::hertz_elastic_force(e, kRStar, mid) < ph::paper_adhesion_force(ks, kRStar, mid, 1);
+      (attract ? lo : hi) = mid;
+    }
+    EXPECT_NEAR(lo / (d * std::pow(s, -2.0 / 3.0)), 1.0, 1e-3) << s;
+    EXPECT_NEAR(ph::paper_adhesion_force(ks, kRStar, lo, 1.0) / kFMax, 1.0, 1e-3) << s;
+    EXPECT_NEAR(ph::adhesive_pull_off_force(ks, kRStar, e) / (4.0 / 27.0 * kFMax), 1.0, 1e-3) << s;
+  }
+}
