@@ -16,8 +16,8 @@ std::string type_of(const Key& k) {
   switch (k.kind) {
     case Kind::kNumber:
       return "number";
-    case Kind::kNumberOrName:
-      return "number|name";
+    case Kind::kNumberOrName:  // a number, or a name its rule lists ("> 0 or resting")
+      return "number";
     case Kind::kInteger:
       return "integer";
     case Kind::kBoolean:
@@ -47,7 +47,7 @@ std::string rule_of(const Key& k) {
   if (!k.allowed.empty()) {
     std::string list;
     for (const auto& a : k.allowed) list += (list.empty() ? "" : " | ") + a;
-    r = k.kind == Kind::kNumberOrName ? r + " | " + list : list;
+    r = k.kind == Kind::kNumberOrName ? r + " or " + list : list;
   }
   if (!k.pattern.empty()) r = k.pattern;
   if (k.nullable && !r.empty()) r += " or null";
