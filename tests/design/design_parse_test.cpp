@@ -237,6 +237,9 @@ TEST(DesignVariables, ResolvedJsonOfShippedDesignsIsGolden) {
 
 TEST(DesignEnums, NamesRoundTrip) {
   for (auto n : enum_names<DragLaw>()) EXPECT_EQ(to_string(*from_string<DragLaw>(n)), n);
+  for (auto n : enum_names<FluidForce>()) EXPECT_EQ(to_string(*from_string<FluidForce>(n)), n);
+  EXPECT_EQ(Numerics{}.fluid_force, FluidForce::kConsistent);
+  EXPECT_EQ(to_string(FluidForce::kPaperEq5), "paper_eq5");
   for (auto n : enum_names<DesignVariable>()) {
     EXPECT_EQ(to_string(*from_string<DesignVariable>(n)), n);
   }
