@@ -1,2 +1,4 @@
 add_executable(bench_cfd fluid_bench.cpp)
 target_link_libraries(bench_cfd PRIVATE fracopt_options fracopt_cfd)
+add_executable(bench_fluid_force fluid_force_bench.cpp)
+target_link_libraries(bench_fluid_force PRIVATE fracopt_options fracopt_cfd)

@@ -3,8 +3,8 @@
 /// @brief Fluid–particle drag closures (DESIGN.md §2 "Drag"), as the per-particle exchange
 /// coefficient k = V_p β / (1 − ε_l) [kg/s], so that F_drag = k (u − v) (paper eqs (10)–(13)).
 ///
-/// All laws here are the drag alone ("set II"): buoyancy and the rest of the pressure force come
-/// from −V_p ∇p, applied separately by the coupling.
+/// All laws here are the drag alone ("set II", model A): buoyancy and the rest of the fluid force
+/// come from V_p (−∇p + ∇·τ), applied separately by the coupling (fluid_force.hpp).
 ///
 /// - Gidaspow (Gidaspow 1994, *Multiphase Flow and Fluidization*, ch. 5):
 ///   ε_l < 0.8 (Ergun):  β = 150 ε_s² μ / (ε_l d²) + 1.75 ε_s ρ |u − v| / d
