@@ -4,11 +4,17 @@
 // the maximum until the end of its budget. Usage: bench_optimize [seeds] [nlopt_budget]
 // [surrogate_budget] [initial_points, 0 = auto] [one algorithm] [ei_xi]. Prints a Markdown
 // table.
+//
+// `bench_optimize multi_fidelity [seeds] [budget] [dimension]`: the two-tier function
+// (test_functions.hpp), high-tier evaluations and total cost (units of one high-tier
+// evaluation) until 1 % of the optimum, multi_fidelity (low tier at cost 0.1) against the
+// single-tier surrogate on the high tier alone, median over seeds.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fracopt/optimize/optimizer.hpp"
@@ -47,9 +53,82 @@ std::string median_cell(std::vector<int> v, int budget) {
   return buf;
 }
 
+// The trace point from which the reported point stays within 1 %: (high evaluations, cost);
+// (-1, -1) when not reached.
+std::pair<int, double> two_tier_reached(const ft::TwoTierFunction& f, const fo::RunSummary& s) {
+  std::pair<int, double> reached{-1, -1.0};
+  for (const auto& t : s.trace) {
+    if (f.true_high(t.x) >= 0.99 * f.optimum_value) {
+      if (reached.first < 0) reached = {t.high_evaluations, t.cost};
+    } else {
+      reached = {-1, -1.0};
+    }
+  }
+  return reached;
+}
+
+std::string median_cost_cell(std::vector<double> v, int budget) {
+  for (double& x : v)
+    if (x < 0) x = budget + 1;
+  std::sort(v.begin(), v.end());
+  char buf[64];
+  const double m = v[v.size() / 2];
+  if (m > budget)
+    std::snprintf(buf, sizeof buf, "> %d", budget);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f", m);
+  return buf;
+}
+
+int multi_fidelity_table(int seeds, int budget, int dimension) {
+  const auto f = ft::make_two_tier_function(dimension);
+  std::printf(
+      "| method | high-tier evaluations to 1 %% | cost to 1 %% (high-tier units) | final cost | "
+      "stopped by own rule | wall s / run |\n|---|---|---|---|---|---|\n");
+  for (const bool mf : {false, true}) {
+    std::vector<int> highs;
+    std::vector<double> costs, finals;
+    int own_stop = 0;
+    double wall = 0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      fo::OptimizerOptions o;
+      o.algorithm = mf ? fo::Algorithm::kMultiFidelity : fo::Algorithm::kSurrogate;
+      o.max_evaluations = budget;
+      o.ladder =
+          mf ? std::vector<std::string>{f.low_label, "high"} : std::vector<std::string>{"high"};
+      if (mf) o.fidelity_costs = {f.cost_low, f.cost_high};
+      o.confirm_candidates = 1;
+      o.confirm_replicas = 1;
+      o.seed = static_cast<std::uint64_t>(seed);
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto s = fo::Optimizer(f.variables, o).run(ft::make_evaluator(f));
+      wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const auto [h, c] = two_tier_reached(f, s);
+      highs.push_back(h);
+      costs.push_back(c);
+      finals.push_back(s.trace.empty() ? 0.0 : s.trace.back().cost);
+      own_stop += s.termination.find("expected improvement") != std::string::npos;
+    }
+    std::printf("| %s | %s | %s | %s | %d/%d | %.2f |\n",
+                mf ? "multi_fidelity (low cost 0.1)" : "surrogate (high tier only)",
+                median_cell(highs, budget).c_str(), median_cost_cell(costs, budget).c_str(),
+                median_cost_cell(finals, budget).c_str(), own_stop, seeds, wall / seeds);
+    std::fflush(stdout);
+  }
+  std::printf(
+      "\ntwo-tier function, %d variables, sigma_high %.3g, sigma_low %.3g, rho %.2g; median over "
+      "%d seeds (runs reaching / runs); budget %d high-tier evaluations' cost\n",
+      dimension, f.sigma_high, f.sigma_low, f.rho, seeds, budget);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "multi_fidelity")
+    return multi_fidelity_table(argc > 2 ? std::atoi(argv[2]) : 5,
+                                argc > 3 ? std::atoi(argv[3]) : 60,
+                                argc > 4 ? std::atoi(argv[4]) : 4);
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
   const int nlopt_budget = argc > 2 ? std::atoi(argv[2]) : 3000;
   const int surrogate_budget = argc > 3 ? std::atoi(argv[3]) : 100;

@@ -10,6 +10,9 @@ fracopt_module(optimize
     evaluation_session.cpp
     gaussian_process.cpp
     latin_hypercube.cpp
+    multi_fidelity_gp.cpp
+    multi_fidelity_search.cpp
+    surrogate_analysis.cpp
     nlopt_search.cpp
     objective.cpp
     optimizer.cpp

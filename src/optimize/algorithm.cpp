@@ -6,7 +6,7 @@
 namespace fracopt::optimize {
 namespace {
 
-constexpr std::array<std::pair<Algorithm, const char*>, 9> kNames = {{
+constexpr std::array<std::pair<Algorithm, const char*>, 10> kNames = {{
     {Algorithm::kAuto, "auto"},
     {Algorithm::kGnDirectL, "GN_DIRECT_L"},
     {Algorithm::kGnCrs2Lm, "GN_CRS2_LM"},
@@ -16,6 +16,7 @@ constexpr std::array<std::pair<Algorithm, const char*>, 9> kNames = {{
     {Algorithm::kLnCobyla, "LN_COBYLA"},
     {Algorithm::kLnSbplx, "LN_SBPLX"},
     {Algorithm::kSurrogate, "surrogate"},
+    {Algorithm::kMultiFidelity, "multi_fidelity"},
 }};
 
 }  // namespace

@@ -190,12 +190,13 @@ void EvaluationSession::prefetch(const std::vector<EvaluationRequest>& requests,
   });
 }
 
-void EvaluationSession::prefetch_screen(const std::vector<std::vector<double>>& us) {
+void EvaluationSession::prefetch_screen(const std::vector<std::vector<double>>& us, int tier) {
   if (!pool_ || pool_->slots() < 2) return;
-  const std::string& fid = options_.ladder.front();
+  const std::string& fid = options_.ladder.at(static_cast<std::size_t>(tier));
+  const double cost = tier_cost_.at(static_cast<std::size_t>(tier));
   std::vector<EvaluationRequest> batch;
   std::set<Key> counted;
-  int used = screen_used_;
+  double used = screen_cost_;
   // The budget rule of screen(), applied ahead: a point whose new evaluations would pass the
   // budget ends the batch, as it ends the serial search.
   for (const auto& u : us) {
@@ -204,14 +205,31 @@ void EvaluationSession::prefetch_screen(const std::vector<std::vector<double>>& 
     int need = 0;
     for (auto seed : s)
       if (!used_.count(Key{x, fid, seed}) && !counted.count(Key{x, fid, seed})) ++need;
-    if (used + need > options_.max_evaluations) break;
-    used += need;
+    if (used + need * cost > options_.max_evaluations + 1e-9) break;
+    used += need * cost;
     for (auto seed : s) {
       counted.insert(Key{x, fid, seed});
       batch.push_back({x, fid, seed});
     }
   }
   prefetch(batch, "screen");
+}
+
+void EvaluationSession::set_tier_costs(const std::vector<double>& costs) {
+  tier_cost_ = costs;
+  tier_used_.resize(costs.size(), 0);
+  tier_wall_.resize(costs.size(), 0.0);
+}
+
+double EvaluationSession::mean_wall_time(int tier) const {
+  const auto t = static_cast<std::size_t>(tier);
+  if (t >= tier_used_.size() || tier_used_[t] == 0) return 0.0;
+  return tier_wall_[t] / tier_used_[t];
+}
+
+int EvaluationSession::tier_evaluations(int tier) const {
+  const auto t = static_cast<std::size_t>(tier);
+  return t < tier_used_.size() ? tier_used_[t] : 0;
 }
 
 PointValue EvaluationSession::summarise(std::vector<const io::EvaluationRecord*> recs) const {
@@ -228,22 +246,31 @@ PointValue EvaluationSession::summarise(std::vector<const io::EvaluationRecord*>
   return v;
 }
 
-PointValue EvaluationSession::screen(const std::vector<double>& u) {
+PointValue EvaluationSession::screen(const std::vector<double>& u, int tier) {
   const std::vector<double> x = to_model(u);
-  const std::string& fid = options_.ladder.front();
+  const auto t = static_cast<std::size_t>(tier);
+  const std::string& fid = options_.ladder.at(t);
+  const double cost = tier_cost_.at(t);
   const auto s = seeds(x, options_.screen_replicas, 0);
   int need = 0;
   for (auto seed : s)
     if (!used_.count(Key{x, fid, seed})) ++need;
-  if (screen_used_ + need > options_.max_evaluations) throw BudgetReached{};
+  if (screen_cost_ + need * cost > options_.max_evaluations + 1e-9) throw BudgetReached{};
   std::vector<const io::EvaluationRecord*> recs;
-  for (auto seed : s) recs.push_back(&evaluate_one(x, fid, seed, "screen"));
+  for (auto seed : s) {
+    const bool fresh = !used_.count(Key{x, fid, seed});
+    recs.push_back(&evaluate_one(x, fid, seed, "screen"));
+    if (fresh) tier_wall_[t] += recs.back()->wall_time_s;
+  }
   screen_used_ += need;
+  screen_cost_ += need * cost;
+  tier_used_[t] += need;
   PointValue v = summarise(std::move(recs));
-  if (need > 0 && !screened_index_.count(x)) {
-    screened_index_.emplace(x, screened_.size());
-    screened_.push_back({to_unit(x), v});
-    if (v.feasible && (best_x_.empty() || v.objective > best_value_)) {
+  if (need > 0 && !screened_index_.count({x, tier})) {
+    screened_index_.emplace(std::make_pair(x, tier), screened_.size());
+    screened_.push_back({to_unit(x), v, tier});
+    const bool top = t + 1 == tier_cost_.size();
+    if (top && v.feasible && (best_x_.empty() || v.objective > best_value_)) {
       best_x_ = x;
       best_value_ = v.objective;
     }
@@ -259,7 +286,7 @@ PointValue EvaluationSession::confirm(const std::vector<double>& x, const std::s
 }
 
 void EvaluationSession::push_trace(const std::vector<double>& x_model) {
-  trace_.push_back({screen_used_, x_model});
+  trace_.push_back({screen_used_, x_model, tier_used_.back(), screen_cost_});
 }
 
 void EvaluationSession::fill_counts(RunSummary* s) const {

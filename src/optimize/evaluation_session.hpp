@@ -44,9 +44,10 @@ class EvaluationSession {
   std::vector<std::uint64_t> seeds(const std::vector<double>& x, int replicas,
                                    std::uint64_t offset) const;
 
-  /// Evaluate a point (normalised u) with the screening fidelity and replicas; throws
-  /// BudgetReached when its new evaluations would pass the budget.
-  PointValue screen(const std::vector<double>& u);
+  /// Evaluate a point (normalised u) at search tier `tier` (fidelity ladder[tier]) with the
+  /// screening replicas; throws BudgetReached when its new evaluations' cost would pass the
+  /// budget.
+  PointValue screen(const std::vector<double>& u, int tier = 0);
   /// Evaluate model-unit x at `fidelity` with the given seeds (no budget).
   PointValue confirm(const std::vector<double>& x, const std::string& fidelity,
                      const std::vector<std::uint64_t>& seeds);
@@ -58,9 +59,21 @@ class EvaluationSession {
   /// then asks for them in its own order and gets them as if evaluated then (docs/mpi.md).
   void prefetch(const std::vector<EvaluationRequest>& requests, const std::string& phase);
   /// The screening evaluations of these normalised points that fit the budget, as one batch.
-  void prefetch_screen(const std::vector<std::vector<double>>& us);
+  void prefetch_screen(const std::vector<std::vector<double>>& us, int tier = 0);
+
+  /// Cost of one evaluation per search tier, in units of the top tier's (the last entry, which
+  /// the search sets to 1). The budget max_evaluations is spent in these units; the default,
+  /// one tier of cost 1, counts evaluations. The observed incumbent is the top tier's.
+  void set_tier_costs(const std::vector<double>& costs);
+  const std::vector<double>& tier_costs() const { return tier_cost_; }
+  /// Mean evaluator wall time of this tier's screening evaluations so far, s; 0 when none.
+  double mean_wall_time(int tier) const;
 
   int screen_evaluations() const { return screen_used_; }
+  /// Screening evaluations at one tier.
+  int tier_evaluations(int tier) const;
+  /// Screening cost spent, units of one top-tier evaluation.
+  double screen_cost() const { return screen_cost_; }
   bool constrained() const { return options_.min_placed_fraction > 0; }
 
   /// Incumbent bookkeeping for the trace: the search calls this after each screened point.
@@ -74,6 +87,7 @@ class EvaluationSession {
   struct Screened {
     std::vector<double> u;
     PointValue value;
+    int tier = 0;  ///< search tier: fidelity ladder[tier] (the records carry the label too)
   };
   const std::vector<Screened>& screened() const { return screened_; }
 
@@ -106,9 +120,13 @@ class EvaluationSession {
   std::map<Key, std::unique_ptr<io::EvaluationRecord>> used_;  // this run's evaluations
   std::vector<const io::EvaluationRecord*> order_;
   std::optional<io::JournalWriter> journal_;
-  std::map<std::vector<double>, std::size_t> screened_index_;
+  std::map<std::pair<std::vector<double>, int>, std::size_t> screened_index_;
   std::vector<Screened> screened_;
   int screen_used_ = 0;
+  double screen_cost_ = 0.0;
+  std::vector<double> tier_cost_ = {1.0};
+  std::vector<int> tier_used_ = {0};
+  std::vector<double> tier_wall_ = {0.0};
   std::uint64_t new_ = 0, replayed_ = 0, failed_ = 0, hits_ = 0, next_index_ = 0;
   double worst_ok_ = 0.0, best_ok_ = 0.0;
   bool any_ok_ = false;

@@ -122,9 +122,10 @@ RunSummary Optimizer::run_with(const Evaluator& evaluate, EvaluationPool* pool,
   detail::EvaluationSession s(variables_, options_, evaluate, files, progress);
   s.use_pool(pool);
   try {
-    const detail::SearchOutcome out = algorithm == Algorithm::kSurrogate
-                                          ? detail::run_surrogate_search(s, options_)
-                                          : detail::run_nlopt_search(s, algorithm, options_);
+    const detail::SearchOutcome out =
+        algorithm == Algorithm::kSurrogate       ? detail::run_surrogate_search(s, options_)
+        : algorithm == Algorithm::kMultiFidelity ? detail::run_multi_fidelity_search(s, options_)
+                                                 : detail::run_nlopt_search(s, algorithm, options_);
     sum.termination = out.termination;
     sum.nlopt_result = out.nlopt_result;
     if (!out.ranking.empty()) {
@@ -166,7 +167,9 @@ RunSummary Optimizer::run_with(const Evaluator& evaluate, EvaluationPool* pool,
   } catch (const StopRun& e) {
     sum.completed = false;
     sum.termination = std::string("stopped by the evaluator: ") + e.what();
-    sum.nlopt_result = algorithm == Algorithm::kSurrogate ? "n/a" : "FORCED_STOP";
+    sum.nlopt_result = algorithm == Algorithm::kSurrogate || algorithm == Algorithm::kMultiFidelity
+                           ? "n/a"
+                           : "FORCED_STOP";
   }
   s.fill_counts(&sum);
   sum.records = s.records();

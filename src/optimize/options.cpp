@@ -56,6 +56,22 @@ bool OptimizerOptions::is_valid(std::string* error) const {
   if (resolved == Algorithm::kSurrogate && initial_points == 0)
     p.check(max_evaluations >= 4 * screen_replicas, "max_evaluations",
             "must be >= 4 * screen_replicas for the surrogate", max_evaluations);
+  if (resolved == Algorithm::kMultiFidelity) {
+    p.check(ladder.size() >= 2, "ladder",
+            "must have two levels (low, high) for multi_fidelity, levels", ladder.size());
+    p.check(min_placed_fraction == 0, "min_placed_fraction",
+            "must be 0: multi_fidelity has no constraint model", min_placed_fraction);
+    p.check(max_evaluations >= 4 * screen_replicas, "max_evaluations",
+            "must be >= 4 * screen_replicas for multi_fidelity", max_evaluations);
+  }
+  p.check(fidelity_costs.empty() || fidelity_costs.size() == ladder.size(), "fidelity_costs",
+          "must be empty (measured) or one per ladder level, entries", fidelity_costs.size());
+  for (double c : fidelity_costs)
+    p.check(std::isfinite(c) && c > 0, "fidelity_costs", "entries must be > 0", c);
+  p.check(initial_high_points == 0 || initial_high_points >= 2, "initial_high_points",
+          "must be 0 (auto) or >= 2", initial_high_points);
+  p.check(std::isfinite(stop_ei_noise) && stop_ei_noise >= 0, "stop_ei_noise", "must be >= 0",
+          stop_ei_noise);
   p.check(std::isfinite(ei_xi) && ei_xi >= 0, "ei_xi", "must be >= 0", ei_xi);
   p.check(acquisition_evaluations >= 50, "acquisition_evaluations", "must be >= 50",
           acquisition_evaluations);

@@ -24,6 +24,9 @@ struct SearchOutcome {
 SearchOutcome run_nlopt_search(EvaluationSession& session, Algorithm algorithm,
                                const OptimizerOptions& options);
 SearchOutcome run_surrogate_search(EvaluationSession& session, const OptimizerOptions& options);
+/// Co-kriging over ladder[0] (tier 0) and ladder[1] (tier 1); the ranking holds tier-1 points.
+SearchOutcome run_multi_fidelity_search(EvaluationSession& session,
+                                        const OptimizerOptions& options);
 
 /// Observed ranking of the screened points: feasible first, then by objective, descending.
 std::vector<Candidate> observed_ranking(const EvaluationSession& session);

@@ -19,6 +19,19 @@ std::uint64_t splitmix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+double normal_deviate(std::uint64_t seed, const std::vector<double>& x) {
+  std::uint64_t h = splitmix64(seed);
+  for (double v : x) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    h = splitmix64(h ^ bits);
+  }
+  // Box-Muller from two 53-bit uniforms: the same deviate on every platform.
+  const double u1 = (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;
+  const double u2 = static_cast<double>(splitmix64(h) >> 11) * 0x1.0p-53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
 }  // namespace
 
 double TestFunction::true_value(const std::vector<double>& x) const {
@@ -39,17 +52,7 @@ double TestFunction::true_value(const std::vector<double>& x) const {
 double TestFunction::value(const std::vector<double>& x, std::uint64_t seed) const {
   const double f = true_value(x);
   if (noise_sigma <= 0) return f;
-  std::uint64_t h = splitmix64(seed);
-  for (double v : x) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    h = splitmix64(h ^ bits);
-  }
-  // Box-Muller from two 53-bit uniforms: the same deviate on every platform.
-  const double u1 = (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;
-  const double u2 = static_cast<double>(splitmix64(h) >> 11) * 0x1.0p-53;
-  const double n = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-  return f + noise_sigma * n;
+  return f + noise_sigma * normal_deviate(seed, x);
 }
 
 double TestFunction::placed_fraction(const std::vector<double>& x) const {
@@ -91,6 +94,50 @@ Evaluator make_evaluator(const TestFunction& f) {
     EvaluationResult res;
     res.pore_volume_ratio = f.value(r.x, r.seed);
     res.placed_fraction = f.placed_fraction(r.x);
+    return res;
+  };
+}
+
+double TwoTierFunction::true_high(const std::vector<double>& x) const {
+  double g = 0;
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    const double z = (x[i] - variables[i].lo) / (variables[i].hi - variables[i].lo) - kC[i];
+    g += z * z + kRastriginA * (1.0 - std::cos(2.0 * std::numbers::pi * kRastriginNu * z));
+  }
+  return 1.0 - g;
+}
+
+double TwoTierFunction::true_low(const std::vector<double>& x) const {
+  const double u0 = (x[0] - variables[0].lo) / (variables[0].hi - variables[0].lo);
+  return true_high(x) / rho + shift + tilt * (u0 - 0.5);
+}
+
+double TwoTierFunction::value(const std::vector<double>& x, const std::string& fidelity,
+                              std::uint64_t seed) const {
+  const bool low = fidelity == low_label;
+  const double sigma = low ? sigma_low : sigma_high;
+  const double f = low ? true_low(x) : true_high(x);
+  // The tiers' deviates are independent: the low tier's seed stream is offset.
+  return sigma > 0 ? f + sigma * normal_deviate(low ? ~seed : seed, x) : f;
+}
+
+TwoTierFunction make_two_tier_function(int dimension, double sigma_high, double sigma_low) {
+  const auto base = make_test_function(TestFunctionKind::kMultimodal);
+  TwoTierFunction f;
+  for (int i = 0; i < dimension && i < 4; ++i) {
+    f.variables.push_back(base.variables[i]);
+    f.optimum_x.push_back(base.optimum_x[i]);
+  }
+  f.sigma_high = sigma_high;
+  f.sigma_low = sigma_low;
+  return f;
+}
+
+Evaluator make_evaluator(const TwoTierFunction& f) {
+  return [f](const EvaluationRequest& r) {
+    EvaluationResult res;
+    res.pore_volume_ratio = f.value(r.x, r.fidelity, r.seed);
+    res.placed_fraction = 1.0;
     return res;
   };
 }

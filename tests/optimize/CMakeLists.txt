@@ -1,4 +1,5 @@
-foreach(name options gaussian_process algorithms resume failures results_file objective)
+foreach(name options gaussian_process algorithms resume failures results_file objective
+             multi_fidelity_gp multi_fidelity surrogate_analysis)
   fracopt_test(optimize_${name} SOURCES ${name}_test.cpp DEPS fracopt_optimize)
 endforeach()
 # The end-to-end optimize and sweep runs are labelled long: the sanitize leg leaves them out.

@@ -10,15 +10,17 @@ namespace fracopt::optimize {
 /// @brief A search algorithm: NLopt's global and local derivative-free ones, the Gaussian-process
 /// surrogate, or `kAuto` (resolved by resolve_algorithm(); see docs/optimization.md).
 enum class Algorithm {
-  kAuto,       ///< "auto"
-  kGnDirectL,  ///< "GN_DIRECT_L": deterministic global, Lipschitzian rectangle division
-  kGnCrs2Lm,   ///< "GN_CRS2_LM": controlled random search with local mutation
-  kGnIsres,    ///< "GN_ISRES": evolution strategy, handles constraints natively
-  kGMlslLds,   ///< "G_MLSL_LDS": multi-level single linkage, Sobol starts + local optimizer
-  kLnBobyqa,   ///< "LN_BOBYQA": local, quadratic trust-region model
-  kLnCobyla,   ///< "LN_COBYLA": local, linear models, handles constraints natively
-  kLnSbplx,    ///< "LN_SBPLX": local, subspace Nelder-Mead
-  kSurrogate,  ///< "surrogate": Gaussian process + expected improvement (this module)
+  kAuto,           ///< "auto"
+  kGnDirectL,      ///< "GN_DIRECT_L": deterministic global, Lipschitzian rectangle division
+  kGnCrs2Lm,       ///< "GN_CRS2_LM": controlled random search with local mutation
+  kGnIsres,        ///< "GN_ISRES": evolution strategy, handles constraints natively
+  kGMlslLds,       ///< "G_MLSL_LDS": multi-level single linkage, Sobol starts + local optimizer
+  kLnBobyqa,       ///< "LN_BOBYQA": local, quadratic trust-region model
+  kLnCobyla,       ///< "LN_COBYLA": local, linear models, handles constraints natively
+  kLnSbplx,        ///< "LN_SBPLX": local, subspace Nelder-Mead
+  kSurrogate,      ///< "surrogate": Gaussian process + expected improvement (this module)
+  kMultiFidelity,  ///< "multi_fidelity": co-kriging over ladder[0] and ladder[1], EI on the
+                   ///< high tier, tier chosen by variance reduction per cost
 };
 
 /// @brief The design-file name of an algorithm ("GN_DIRECT_L", "surrogate", "auto", ...).

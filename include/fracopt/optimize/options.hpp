@@ -66,6 +66,19 @@ struct OptimizerOptions {
   double ei_xi = 0.0;
   /// Surrogate: budget of the acquisition search (DIRECT-L), model predictions; >= 50.
   int acquisition_evaluations = 1500;
+  /// Relative cost of one evaluation per ladder level (multi_fidelity uses levels 0 and 1 and
+  /// counts its budget max_evaluations in units of one level-1 evaluation). Empty: measured,
+  /// each tier's mean evaluator wall time so far (1 per tier until both have one). Else one
+  /// finite value > 0 per ladder level.
+  std::vector<double> fidelity_costs;
+  /// multi_fidelity: high-tier (ladder[1]) points of the initial design; 0: auto =
+  /// max(d + 1, 3); else >= 2. The low tier's initial design is initial_points (auto as the
+  /// surrogate's).
+  int initial_high_points = 0;
+  /// multi_fidelity: stop when the largest expected improvement on the high tier is below this
+  /// many times the high tier's fitted noise std-dev, at two proposals in a row; >= 0 (0: off,
+  /// only the budget stops).
+  double stop_ei_noise = 1.0;
   /// Candidates closer than this (normalised distance) count as one in the confirmation; >= 0.
   double candidate_separation = 0.02;
 

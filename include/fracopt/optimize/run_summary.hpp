@@ -30,8 +30,10 @@ struct ConfirmedPoint {
 
 /// @brief The incumbent after some number of screening evaluations (the benchmark's history).
 struct TracePoint {
-  int evaluations = 0;    ///< screening evaluations used so far
-  std::vector<double> x;  ///< what the search would report now, model units
+  int evaluations = 0;       ///< screening evaluations used so far
+  std::vector<double> x;     ///< what the search would report now, model units
+  int high_evaluations = 0;  ///< of them at the search's top tier (all of them for one tier)
+  double cost = 0.0;         ///< screening cost so far, units of one top-tier evaluation
 };
 
 /// @brief Summary of a run (Ceres-style): a few numbers, BriefReport and JSON.

@@ -46,4 +46,35 @@ TestFunction make_test_function(TestFunctionKind kind, double noise_sigma = 0.02
 /// @brief An Evaluator returning value() as the pore volume ratio and placed_fraction().
 Evaluator make_evaluator(const TestFunction& f);
 
+/// @brief A two-tier (multi-fidelity) function on the first `dimension` design variables:
+///   high(u) = 1 - sum_i [z_i^2 + A (1 - cos(2 pi nu z_i))],  z = u - c  (the multimodal one)
+///   low(u)  = high(u) / rho + b0 + b1 (u_0 - 0.5)              (rho = 1.25, b0 = 0.1, b1 = 0.15)
+/// each plus its own seeded normal noise (sigma_high, sigma_low): in co-kriging's terms
+/// high = rho low + delta with delta(u) = -rho (b0 + b1 (u_0 - 0.5)), linear. The low tier's
+/// maximum sits off the high tier's (the shift tilts axis 0), so the low tier alone misleads.
+/// Maximum of the high tier 1 at u = c = (0.62, 0.35, 0.71, 0.44)[:dimension].
+struct TwoTierFunction {
+  std::vector<Variable> variables;
+  std::vector<double> optimum_x;  ///< model units
+  double optimum_value = 1.0;
+  double rho = 1.25, shift = 0.1, tilt = 0.15;
+  double sigma_high = 0.0, sigma_low = 0.0;
+  std::string low_label = "low";  ///< the fidelity label of the low tier; any other is high
+  double cost_low = 0.1, cost_high = 1.0;  ///< relative costs (the benchmark's)
+
+  /// @brief Noise-free high tier at model-unit x.
+  double true_high(const std::vector<double>& x) const;
+  /// @brief Noise-free low tier at x.
+  double true_low(const std::vector<double>& x) const;
+  /// @brief The tier named by `fidelity` at x, with its noise for `seed`.
+  double value(const std::vector<double>& x, const std::string& fidelity, std::uint64_t seed) const;
+};
+
+/// @brief The two-tier function on `dimension` (1..4) variables.
+TwoTierFunction make_two_tier_function(int dimension, double sigma_high = 0.005,
+                                       double sigma_low = 0.01);
+
+/// @brief An Evaluator returning the tier its request's fidelity names (placed_fraction 1).
+Evaluator make_evaluator(const TwoTierFunction& f);
+
 }  // namespace fracopt::optimize::testing

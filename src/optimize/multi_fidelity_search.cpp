@@ -1,0 +1,242 @@
+// The multi-fidelity search (docs/optimization.md, "The multi-fidelity search"): co-kriging over
+// the ladder's first two levels, expected improvement on the high tier's posterior, the tier of
+// each proposal chosen by the high tier's variance it removes per unit cost, and a stop when the
+// expected improvement falls below the high tier's noise.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <nlopt.hpp>
+
+#include "fracopt/optimize/latin_hypercube.hpp"
+#include "fracopt/optimize/multi_fidelity_gp.hpp"
+
+#include "searches.hpp"
+
+namespace fracopt::optimize::detail {
+namespace {
+
+constexpr int kLow = 0, kHigh = 1;
+// As the single-tier surrogate: a proposal this close (normalised) to a point already evaluated
+// at the chosen tier would be a cache hit.
+constexpr double kDuplicateDistance = 1e-3;
+// The stop rule must hold at this many proposals in a row (one low value can be a refit's
+// accident).
+constexpr int kStopPatience = 2;
+
+double min_distance(const std::vector<double>& u, const EvaluationSession& s, int tier) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : s.screened()) {
+    if (p.tier != tier) continue;
+    double d2 = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) d2 += (u[i] - p.u[i]) * (u[i] - p.u[i]);
+    best = std::min(best, std::sqrt(d2));
+  }
+  return best;
+}
+
+int points_at(const EvaluationSession& s, int tier) {
+  int n = 0;
+  for (const auto& p : s.screened()) n += p.tier == tier;
+  return n;
+}
+
+void fit(MultiFidelityGp& gp, const EvaluationSession& s, const OptimizerOptions& o) {
+  const int d = s.dimension();
+  const int n_lo = points_at(s, kLow), n_hi = points_at(s, kHigh);
+  Eigen::MatrixXd x_lo(n_lo, d), x_hi(n_hi, d);
+  Eigen::VectorXd y_lo(n_lo), y_hi(n_hi);
+  int i_lo = 0, i_hi = 0;
+  for (const auto& p : s.screened()) {
+    auto& x = p.tier == kLow ? x_lo : x_hi;
+    auto& y = p.tier == kLow ? y_lo : y_hi;
+    int& i = p.tier == kLow ? i_lo : i_hi;
+    for (int j = 0; j < d; ++j) x(i, j) = p.u[j];
+    y[i++] = p.value.objective;
+  }
+  gp.refit(x_lo, y_lo, x_hi, y_hi, o.kernel);
+}
+
+// The high-tier points ranked by the high tier's posterior mean: the noise-aware incumbent and
+// the candidates for confirmation (a low-tier point alone is never reported).
+std::vector<Candidate> ranking(const MultiFidelityGp* gp, const EvaluationSession& s) {
+  std::vector<Candidate> out;
+  for (const auto& p : s.screened()) {
+    if (p.tier != kHigh) continue;
+    const Eigen::Map<const Eigen::VectorXd> v(p.u.data(), p.u.size());
+    out.push_back({p.u, gp ? gp->predict(v).mean : p.value.objective, true});
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.value > b.value; });
+  return out;
+}
+
+struct Acquisition {
+  const MultiFidelityGp* gp;
+  double best;
+  double xi;
+};
+
+double expected_improvement_at(const std::vector<double>& u, std::vector<double>&, void* data) {
+  const auto* a = static_cast<const Acquisition*>(data);
+  const Eigen::Map<const Eigen::VectorXd> v(u.data(), u.size());
+  return expected_improvement(a->gp->predict(v), a->best, a->xi);
+}
+
+// Maximise EI over the box (DIRECT-L, then a BOBYQA polish); a peak on a point already evaluated
+// at the high tier is replaced by the best of a seeded Latin hypercube away from such points.
+std::pair<std::vector<double>, double> propose(const Acquisition& acq, const EvaluationSession& s,
+                                               const OptimizerOptions& o, int iteration) {
+  const int d = s.dimension();
+  auto* data = const_cast<Acquisition*>(&acq);
+  std::vector<double> u(d, 0.5);
+  double f = 0;
+  {
+    nlopt::opt global(nlopt::GN_DIRECT_L, d);
+    global.set_lower_bounds(std::vector<double>(d, 0.0));
+    global.set_upper_bounds(std::vector<double>(d, 1.0));
+    global.set_max_objective(expected_improvement_at, data);
+    global.set_maxeval(o.acquisition_evaluations);
+    try {
+      global.optimize(u, f);
+    } catch (const std::exception&) {
+    }
+  }
+  {
+    nlopt::opt polish(nlopt::LN_BOBYQA, d);
+    polish.set_lower_bounds(std::vector<double>(d, 0.0));
+    polish.set_upper_bounds(std::vector<double>(d, 1.0));
+    polish.set_max_objective(expected_improvement_at, data);
+    polish.set_maxeval(40 * d);
+    polish.set_xtol_rel(1e-6);
+    polish.set_initial_step(0.02);
+    std::vector<double> v = u;
+    double g = f;
+    try {
+      polish.optimize(v, g);
+      if (g >= f) u = v, f = g;
+    } catch (const std::exception&) {
+    }
+  }
+  if (min_distance(u, s, kHigh) >= kDuplicateDistance) return {u, f};
+  const auto cands = latin_hypercube(256, d, o.seed + 7919u * static_cast<unsigned>(iteration));
+  double best_a = -1;
+  std::vector<double> pick = cands.front();
+  for (const auto& c : cands) {
+    if (min_distance(c, s, kHigh) < kDuplicateDistance) continue;
+    std::vector<double> unused;
+    const double a = expected_improvement_at(c, unused, data);
+    if (a > best_a) best_a = a, pick = c;
+  }
+  return {pick, std::max(best_a, 0.0)};
+}
+
+// Given costs, or the measured mean wall times once both tiers have one (1 : 1 before).
+void update_costs(EvaluationSession& s, const OptimizerOptions& o) {
+  if (!o.fidelity_costs.empty()) {
+    s.set_tier_costs({o.fidelity_costs[0] / o.fidelity_costs[1], 1.0});
+    return;
+  }
+  const double w_lo = s.mean_wall_time(kLow), w_hi = s.mean_wall_time(kHigh);
+  s.set_tier_costs({w_lo > 0 && w_hi > 0 ? w_lo / w_hi : 1.0, 1.0});
+}
+
+std::string format(const char* fmt, double a, double b, double c) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+SearchOutcome run_multi_fidelity_search(EvaluationSession& s, const OptimizerOptions& o) {
+  const int d = s.dimension();
+  const int per_point = o.screen_replicas;
+  const int n_lo =
+      o.initial_points > 0
+          ? o.initial_points
+          : std::max(2, std::min(std::max(2 * d + 2, 8), o.max_evaluations / (2 * per_point)));
+  const int n_hi = o.initial_high_points > 0 ? o.initial_high_points : std::max(d + 1, 3);
+  SearchOutcome out;
+  out.nlopt_result = "n/a (multi_fidelity; NLopt maximises the acquisition)";
+  out.termination = "evaluation budget reached (" + std::to_string(o.max_evaluations) +
+                    " high-tier evaluations' cost)";
+  update_costs(s, o);
+  bool budget = false;
+  // Initial design: a Latin hypercube at each tier (the high one seeded apart), low first.
+  for (const int tier : {kLow, kHigh}) {
+    const auto design = latin_hypercube(tier == kLow ? n_lo : n_hi, d, o.seed + tier);
+    s.prefetch_screen(design, tier);
+    for (const auto& u : design) {
+      if (budget) break;
+      try {
+        s.screen(u, tier);
+      } catch (const BudgetReached&) {
+        budget = true;
+      }
+      update_costs(s, o);
+      const auto rank = ranking(nullptr, s);
+      if (!budget && tier == kHigh && !rank.empty()) s.push_trace(s.to_model(rank.front().u));
+    }
+  }
+  if (points_at(s, kLow) < 2 || points_at(s, kHigh) < 2) {
+    out.ranking = ranking(nullptr, s);
+    if (!out.ranking.empty()) s.push_trace(s.to_model(out.ranking.front().u));
+    return out;
+  }
+  MultiFidelityGp gp;
+  fit(gp, s, o);
+  int low_ei = 0;
+  for (int it = 0; !budget; ++it) {
+    const auto rank = ranking(&gp, s);
+    if (it > 0) s.push_trace(s.to_model(rank.front().u));
+    // ei_xi is relative to the spread of the high tier's observations, as the surrogate's.
+    double spread = 0;
+    {
+      double mean = 0;
+      int n = 0;
+      for (const auto& p : s.screened())
+        if (p.tier == kHigh) mean += p.value.objective, ++n;
+      mean /= n;
+      for (const auto& p : s.screened())
+        if (p.tier == kHigh) spread += (p.value.objective - mean) * (p.value.objective - mean);
+      spread = n > 0 ? std::sqrt(spread / n) : 1.0;
+    }
+    const Acquisition acq{&gp, rank.front().value, o.ei_xi * spread};
+    const auto [u, ei] = propose(acq, s, o, it);
+    const double noise = gp.noise_std_dev(kHigh);
+    if (o.stop_ei_noise > 0 && ei < o.stop_ei_noise * noise) {
+      if (++low_ei >= kStopPatience) {
+        out.termination =
+            format("expected improvement %.3g below %.3g x the high tier's noise std-dev %.3g", ei,
+                   o.stop_ei_noise, noise) +
+            " at " + std::to_string(kStopPatience) + " proposals in a row";
+        break;
+      }
+    } else {
+      low_ei = 0;
+    }
+    // The tier that removes the most high-tier variance at u per unit cost; the high one where
+    // the low tier already knows u.
+    const Eigen::Map<const Eigen::VectorXd> v(u.data(), u.size());
+    const auto& cost = s.tier_costs();
+    int tier = kHigh;
+    if (min_distance(u, s, kLow) >= kDuplicateDistance &&
+        gp.variance_reduction(v, kLow) / cost[kLow] > gp.variance_reduction(v, kHigh) / cost[kHigh])
+      tier = kLow;
+    try {
+      s.screen(u, tier);
+    } catch (const BudgetReached&) {
+      budget = true;
+      break;
+    }
+    update_costs(s, o);
+    fit(gp, s, o);
+  }
+  out.ranking = ranking(&gp, s);
+  s.push_trace(s.to_model(out.ranking.front().u));
+  return out;
+}
+
+}  // namespace fracopt::optimize::detail
