@@ -5,7 +5,8 @@
 // [surrogate_budget] [initial_points, 0 = auto] [one algorithm] [ei_xi]. Prints a Markdown
 // table.
 //
-// `bench_optimize multi_fidelity [seeds] [budget] [dimension]`: the two-tier function
+// `bench_optimize multi_fidelity [seeds] [budget] [dimension] [verbose|-] [stop_ei_noise]`:
+// the two-tier function
 // (test_functions.hpp), high-tier evaluations and total cost (units of one high-tier
 // evaluation) until 1 % of the optimum, multi_fidelity (low tier at cost 0.1) against the
 // single-tier surrogate on the high tier alone, median over seeds.
@@ -80,7 +81,7 @@ std::string median_cost_cell(std::vector<double> v, int budget) {
   return buf;
 }
 
-int multi_fidelity_table(int seeds, int budget, int dimension) {
+int multi_fidelity_table(int seeds, int budget, int dimension, bool verbose, double stop) {
   const auto f = ft::make_two_tier_function(dimension);
   std::printf(
       "| method | high-tier evaluations to 1 %% | cost to 1 %% (high-tier units) | final cost | "
@@ -97,6 +98,7 @@ int multi_fidelity_table(int seeds, int budget, int dimension) {
       o.ladder =
           mf ? std::vector<std::string>{f.low_label, "high"} : std::vector<std::string>{"high"};
       if (mf) o.fidelity_costs = {f.cost_low, f.cost_high};
+      if (stop >= 0) o.stop_ei_noise = stop;
       o.confirm_candidates = 1;
       o.confirm_replicas = 1;
       o.seed = static_cast<std::uint64_t>(seed);
@@ -108,6 +110,14 @@ int multi_fidelity_table(int seeds, int budget, int dimension) {
       costs.push_back(c);
       finals.push_back(s.trace.empty() ? 0.0 : s.trace.back().cost);
       own_stop += s.termination.find("expected improvement") != std::string::npos;
+      if (verbose) {
+        std::fprintf(stderr, "%s seed %d: %s; reached at %d high / cost %.1f; optimum true %.4f\n",
+                     mf ? "multi_fidelity" : "surrogate", seed, s.termination.c_str(), h, c,
+                     f.true_high(s.best_x));
+        for (const auto& t : s.trace)
+          std::fprintf(stderr, "  %d evaluations, %d high, cost %.1f: true %.4f\n", t.evaluations,
+                       t.high_evaluations, t.cost, f.true_high(t.x));
+      }
     }
     std::printf("| %s | %s | %s | %s | %d/%d | %.2f |\n",
                 mf ? "multi_fidelity (low cost 0.1)" : "surrogate (high tier only)",
@@ -128,7 +138,9 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "multi_fidelity")
     return multi_fidelity_table(argc > 2 ? std::atoi(argv[2]) : 5,
                                 argc > 3 ? std::atoi(argv[3]) : 60,
-                                argc > 4 ? std::atoi(argv[4]) : 4);
+                                argc > 4 ? std::atoi(argv[4]) : 4,
+                                argc > 5 && std::string(argv[5]) == "verbose",
+                                argc > 6 ? std::atof(argv[6]) : -1.0);
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
   const int nlopt_budget = argc > 2 ? std::atoi(argv[2]) : 3000;
   const int surrogate_budget = argc > 3 ? std::atoi(argv[3]) : 100;

@@ -17,7 +17,7 @@ namespace {
 // 1e-4: a high tier that is exactly rho times the low one), noise variances 1e-8..1.
 constexpr double kLogLenLo = -4.605170185988091, kLogLenHi = 2.302585092994046;
 constexpr double kLogS2Lo = -4.605170185988091, kLogS2Hi = 4.605170185988091;
-constexpr double kLogS2DeltaLo = -9.210340371976182;
+constexpr double kLogS2DeltaLo = -4.605170185988091;
 constexpr double kLogSn2Lo = -18.420680743952367, kLogSn2Hi = 0.0;
 constexpr double kRhoLo = -5.0, kRhoHi = 5.0;
 

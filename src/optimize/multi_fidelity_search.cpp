@@ -23,7 +23,7 @@ constexpr int kLow = 0, kHigh = 1;
 constexpr double kDuplicateDistance = 1e-3;
 // The stop rule must hold at this many proposals in a row (one low value can be a refit's
 // accident).
-constexpr int kStopPatience = 2;
+constexpr int kStopPatience = 3;
 
 double min_distance(const std::vector<double>& u, const EvaluationSession& s, int tier) {
   double best = std::numeric_limits<double>::infinity();
