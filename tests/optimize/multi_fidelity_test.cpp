@@ -2,7 +2,10 @@
 // high-tier evaluations to 1 % of the optimum than the single-tier surrogate on the high tier
 // alone), its own stop rule, the tier of every evaluation, and its option rules.
 #include <algorithm>
+#include <filesystem>
 #include <string>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -112,6 +115,38 @@ TEST(MultiFidelity, StopsWhenTheExpectedImprovementIsBelowTheNoise) {
   EXPECT_NE(s.termination.find("noise"), std::string::npos) << s.termination;
   EXPECT_LT(s.trace.back().cost, 100.0);
   EXPECT_GE(f.true_high(s.best_x), 0.97) << s.brief_report();
+}
+
+TEST(MultiFidelity, ResumeReplaysBothTiersAndEndsAtTheSameAnswer) {
+  // Given costs: every decision (tier, budget) depends only on the answers, so a run killed
+  // half-way and resumed from its journal asks the same points at the same tiers.
+  const auto f = ft::make_two_tier_function(2);
+  auto o = multi_fidelity_options(f, 10);
+  const fo::Optimizer opt(f.variables, o);
+  const auto eval = ft::make_evaluator(f);
+  const std::string journal = (std::filesystem::temp_directory_path() /
+                               ("fracopt_mf_" + std::to_string(::getpid()) + ".journal"))
+                                  .string();
+  int calls = 0, stop_after = -1;
+  auto counting = [&](const fo::EvaluationRequest& r) {
+    if (++calls == stop_after) throw fo::StopRun("simulated kill");
+    return eval(r);
+  };
+  const auto full = opt.run(counting, {});
+  ASSERT_TRUE(full.completed);
+  const int total = calls;
+  calls = 0;
+  stop_after = total / 2 + 1;
+  EXPECT_FALSE(opt.run(counting, {journal, false}).completed);
+  calls = 0;
+  stop_after = -1;
+  const auto resumed = opt.run(counting, {journal, true});
+  ASSERT_TRUE(resumed.completed);
+  EXPECT_EQ(calls, total - total / 2);
+  EXPECT_EQ(resumed.best_x, full.best_x);
+  EXPECT_EQ(resumed.termination, full.termination);
+  std::filesystem::remove(journal);
+  std::filesystem::remove(journal + ".old");
 }
 
 TEST(MultiFidelity, OptionRules) {
