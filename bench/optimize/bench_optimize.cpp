@@ -136,11 +136,10 @@ int multi_fidelity_table(int seeds, int budget, int dimension, bool verbose, dou
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "multi_fidelity")
-    return multi_fidelity_table(argc > 2 ? std::atoi(argv[2]) : 5,
-                                argc > 3 ? std::atoi(argv[3]) : 60,
-                                argc > 4 ? std::atoi(argv[4]) : 4,
-                                argc > 5 && std::string(argv[5]) == "verbose",
-                                argc > 6 ? std::atof(argv[6]) : -1.0);
+    return multi_fidelity_table(
+        argc > 2 ? std::atoi(argv[2]) : 5, argc > 3 ? std::atoi(argv[3]) : 60,
+        argc > 4 ? std::atoi(argv[4]) : 4, argc > 5 && std::string(argv[5]) == "verbose",
+        argc > 6 ? std::atof(argv[6]) : -1.0);
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
   const int nlopt_budget = argc > 2 ? std::atoi(argv[2]) : 3000;
   const int surrogate_budget = argc > 3 ? std::atoi(argv[3]) : 100;

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
-
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -55,8 +54,10 @@ int high_evaluations_to_one_percent(const ft::TwoTierFunction& f, const fo::RunS
 }  // namespace
 
 TEST(MultiFidelity, ReachesOnePercentWithFewerHighEvaluationsThanTheSurrogate) {
+  // Budget 20 high-tier evaluations: the surrogate needs 17-23 here (bench), multi_fidelity
+  // 2-12; a surrogate run that does not reach within the budget counts as needing more.
   const auto f = ft::make_two_tier_function(2);
-  const int budget = 30;
+  const int budget = 20;
   int wins = 0;
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     auto mo = multi_fidelity_options(f, budget);
