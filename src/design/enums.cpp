@@ -24,8 +24,14 @@ constexpr Names<FluidModel, 3> kFluid{{{FluidModel::kDepthAveraged, "depth_avera
 constexpr Names<DragLaw, 3> kDrag{{{DragLaw::kGidaspow, "gidaspow"},
                                    {DragLaw::kGidaspowBlend, "gidaspow_blend"},
                                    {DragLaw::kDiFelice, "di_felice"}}};
-constexpr Names<Objective, 1> kObjective{
-    {{Objective::kMaxPoreVolumeRatio, "max_pore_volume_ratio"}}};
+constexpr Names<Objective, 2> kObjective{{{Objective::kMaxPoreVolumeRatio, "max_pore_volume_ratio"},
+                                          {Objective::kMaxPoreScore, "max_pore_score"}}};
+constexpr Names<BankOutline, 2> kOutline{
+    {{BankOutline::kEnvelope, "envelope"}, {BankOutline::kColumns, "columns"}}};
+constexpr Names<SettleRule, 2> kSettleRule{
+    {{SettleRule::kDisplacement, "displacement"}, {SettleRule::kSpeed, "speed"}}};
+constexpr Names<StopRule, 2> kStopRule{
+    {{StopRule::kSettleAfter, "settle_after"}, {StopRule::kDuration, "duration"}}};
 constexpr Names<TimeScaling, 2> kTimeScaling{
     {{TimeScaling::kLength, "length"}, {TimeScaling::kHeight, "height"}}};
 constexpr Names<DesignVariable, 4> kVariable{{{DesignVariable::kVelocity, "velocity_m_s"},
@@ -77,6 +83,9 @@ FRACOPT_ENUM_NAMES(DragLaw, kDrag)
 FRACOPT_ENUM_NAMES(Objective, kObjective)
 FRACOPT_ENUM_NAMES(TimeScaling, kTimeScaling)
 FRACOPT_ENUM_NAMES(DesignVariable, kVariable)
+FRACOPT_ENUM_NAMES(BankOutline, kOutline)
+FRACOPT_ENUM_NAMES(SettleRule, kSettleRule)
+FRACOPT_ENUM_NAMES(StopRule, kStopRule)
 
 #undef FRACOPT_ENUM_NAMES
 

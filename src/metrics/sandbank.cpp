@@ -25,6 +25,32 @@ void check(const ParticleView& p, std::span<const std::uint8_t> settled, const C
     throw std::invalid_argument("compute_sandbank: min_layers must be >= 0");
   if (!(o.particle_diameter_m >= 0.0))
     throw std::invalid_argument("compute_sandbank: particle_diameter_m must be >= 0");
+  if (!(o.reference_volume_m3 >= 0.0) || !std::isfinite(o.reference_volume_m3))
+    throw std::invalid_argument("compute_sandbank: reference_volume_m3 must be finite and >= 0");
+}
+
+// The outline over columns gl..gr. The envelope is the level water would stand at if poured over
+// the bank and held only by its own pillars ("trapped water"): each column rises to the lower of
+// the highest column on its left and the highest on its right, so a channel between two pillars
+// is filled to the lower pillar's top and counts as pore, and a pillar's flank is not.
+std::vector<double> outline(const std::vector<double>& h, std::size_t gl, std::size_t gr,
+                            BankOutline rule) {
+  std::vector<double> out(h.size(), 0.0);
+  if (rule == BankOutline::kColumns) {
+    for (std::size_t j = gl; j <= gr; ++j) out[j] = h[j];
+    return out;
+  }
+  double left = 0.0;
+  for (std::size_t j = gl; j <= gr; ++j) {
+    left = std::max(left, h[j]);
+    out[j] = left;
+  }
+  double right = 0.0;
+  for (std::size_t j = gr + 1; j-- > gl;) {
+    right = std::max(right, h[j]);
+    out[j] = std::min(out[j], right);
+  }
+  return out;
 }
 
 double sphere_volume(double r) {
@@ -104,6 +130,8 @@ Sandbank compute_sandbank(const ParticleView& p, std::span<const std::uint8_t> s
   Sandbank b;
   b.columns_x_m.resize(g.nx);
   b.height_m.assign(g.nx, 0.0);
+  b.outline_m.assign(g.nx, 0.0);
+  b.reference_volume_m3 = o.reference_volume_m3;
   for (std::size_t j = 0; j < g.nx; ++j) b.columns_x_m[j] = g.x0_m + (j + 0.5) * g.dx_m;
 
   // A particle belongs to the column holding its centre; its whole volume counts there.
@@ -189,21 +217,26 @@ Sandbank compute_sandbank(const ParticleView& p, std::span<const std::uint8_t> s
   b.left_m = g.x0_m + gl * g.dx_m;
   b.right_m = g.x0_m + (gr + 1) * g.dx_m;
   b.length_m = b.right_m - b.left_m;
-  double height_sum = 0.0;
+  b.outline_m = outline(b.height_m, gl, gr, o.outline);
+  double height_sum = 0.0, outline_sum = 0.0;
   for (std::size_t j = gl; j <= gr; ++j) {
     height_sum += b.height_m[j];
+    outline_sum += b.outline_m[j];
     b.max_height_m = std::max(b.max_height_m, b.height_m[j]);
     b.particle_volume_m3 += column_volume[j];
   }
   for (std::size_t i = 0; i < p.size(); ++i)
     if (column[i] >= b.left_column && column[i] <= b.right_column) ++b.bank_particle_count;
-  b.volume_m3 = g.dx_m * g.width_m * height_sum;
+  b.column_volume_m3 = g.dx_m * g.width_m * height_sum;
+  b.volume_m3 = g.dx_m * g.width_m * outline_sum;
 
   std::sort(tall.begin(), tall.end());
   const std::size_t m = tall.size();
   b.equilibrium_height_m = m % 2 == 1 ? tall[m / 2] : 0.5 * (tall[m / 2 - 1] + tall[m / 2]);
 
   b.pore_volume_ratio = 1.0 - b.particle_volume_m3 / (b.volume_m3 * o.packed_solid_fraction);
+  b.pore_volume_m3 = b.volume_m3 - b.particle_volume_m3 / o.packed_solid_fraction;
+  b.pore_score = b.pore_volume_m3 / (b.volume_m3 + o.reference_volume_m3);
   if (b.pore_volume_ratio < 0.0) {
     std::ostringstream msg;
     msg << "pore volume ratio " << b.pore_volume_ratio

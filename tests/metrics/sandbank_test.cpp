@@ -101,8 +101,10 @@ TEST(Sandbank, EdgesHeightsAndVolumesOnHandBuiltColumns) {
   stack(7, 1, r);           // resting on something unsettled: H = 1.5 d
   stack(9, 1);              // H = d, right of the bank
   // Hand-built stacks of a few grains: the envelope alone, without the minimum bank or the floor
-  // link (column 7's grain rests on an unsettled one).
-  const Sandbank b = compute_sandbank(p.view(), p.settled, g, {0.6, d, 0.0, false});
+  // link (column 7's grain rests on an unsettled one). Each column's own height as the outline
+  // (eq (15) read literally; the envelope is tested below).
+  const Sandbank b =
+      compute_sandbank(p.view(), p.settled, g, {0.6, d, 0.0, false, BankOutline::kColumns});
   ASSERT_TRUE(b.has_bank);
   const std::vector<double> h = {0, d, 3 * d, 0, 2 * d, 0, 0, 1.5 * d, 0, d};
   for (std::size_t j = 0; j < h.size(); ++j) EXPECT_NEAR(b.height_m[j], h[j], 1e-18) << j;
@@ -121,6 +123,125 @@ TEST(Sandbank, EdgesHeightsAndVolumesOnHandBuiltColumns) {
   EXPECT_EQ(b.settled_count, 8u);
   EXPECT_EQ(b.bank_particle_count, 6u);
   EXPECT_NEAR(b.pore_volume_ratio, 1.0 - 6 * sphere(r) / (vt * 0.6), 1e-12);
+  EXPECT_NEAR(b.column_volume_m3, vt, 1e-20);
+  EXPECT_NEAR(b.pore_score, b.pore_volume_ratio, 1e-15);  // V_ref = 0
+
+  // The envelope over the same columns: the empty channel 3 fills to the lower pillar (2d),
+  // columns 5 and 6 to column 7's 1.5 d; H_j itself is unchanged.
+  const Sandbank e = compute_sandbank(p.view(), p.settled, g, {0.6, d, 0.0, false});
+  const std::vector<double> env = {0, 0, 3 * d, 2 * d, 2 * d, 1.5 * d, 1.5 * d, 1.5 * d, 0, 0};
+  for (std::size_t j = 0; j < env.size(); ++j) {
+    EXPECT_NEAR(e.outline_m[j], env[j], 1e-18) << j;
+    EXPECT_NEAR(e.height_m[j], h[j], 1e-18) << j;
+  }
+  const double ve = dx * w * (3 + 2 + 2 + 1.5 + 1.5 + 1.5) * d;
+  EXPECT_NEAR(e.volume_m3, ve, 1e-20);
+  EXPECT_NEAR(e.column_volume_m3, vt, 1e-20);
+  EXPECT_NEAR(e.pore_volume_m3, ve - 6 * sphere(r) / 0.6, 1e-20);
+  EXPECT_NEAR(e.pore_volume_ratio, 1.0 - 6 * sphere(r) / (ve * 0.6), 1e-12);
+}
+
+// Two packed pillars with an empty channel between them: under the envelope the channel's whole
+// volume is pore (V_t grows by it, V_p does not); under the column outline it adds nothing.
+TEST(Sandbank, EnvelopeCountsTheChannelBetweenTwoPillarsAsPore) {
+  const double a = 0.375e-3, r = a / 2, phi = std::numbers::pi / 6;
+  const ColumnGrid g = grid_for(a);
+  Particles p = lattice_block(a, r, 2, 2, 16);            // pillar in columns 2–3, 16 a high
+  const Particles right = lattice_block(a, r, 7, 2, 12);  // columns 7–8, 12 a high
+  for (std::size_t i = 0; i < right.x.size(); ++i)
+    p.add(right.x[i], right.y[i], right.z[i], right.r[i]);
+  const Sandbank env = compute_sandbank(p.view(), p.settled, g, {phi, 0});
+  const Sandbank col =
+      compute_sandbank(p.view(), p.settled, g, {phi, 0, 1.0, true, BankOutline::kColumns});
+  const double cell = g.dx_m * g.width_m;
+  const double channel = 3 * cell * 12 * a;  // columns 4–6, filled to the lower pillar's top
+  for (int j = 4; j <= 6; ++j) {
+    EXPECT_EQ(env.height_m[j], 0.0);
+    EXPECT_NEAR(env.outline_m[j], 12 * a, 1e-15) << j;
+    EXPECT_EQ(col.outline_m[j], 0.0);
+  }
+  EXPECT_NEAR(env.volume_m3 - col.volume_m3, channel, 1e-18);
+  EXPECT_EQ(env.particle_volume_m3, col.particle_volume_m3);
+  // The packed pillars have no void of their own: all pore is the channel.
+  EXPECT_NEAR(col.pore_volume_ratio, 0.0, 1e-12);
+  EXPECT_NEAR(env.pore_volume_m3, channel, 1e-18);
+  EXPECT_NEAR(env.pore_volume_ratio, channel / env.volume_m3, 1e-12);
+}
+
+// V_ref of a slot 300 mm long, the grid's width and 0.5 mm high (the simulation's default).
+double slot_reference(const ColumnGrid& g) {
+  return 0.3 * g.width_m * 0.5e-3;
+}
+
+// A developed bank (the whole 300 mm, 15 mm high, void ≈ 0.1): S = C V_t/(V_t + V_ref), within
+// C V_ref/V_t = 0.033 C of C.
+TEST(PoreScore, EqualsTheRatioForADevelopedBankWithinTheReferenceShare) {
+  const double a = 0.375e-3, r = a / 2;
+  ColumnGrid g = grid_for(a);
+  g.nx = 100;
+  const Particles p = lattice_block(a, r, 0, 100, 40, {8, 792, 8, 12});
+  SandbankOptions o{std::numbers::pi / 6, 0};
+  o.reference_volume_m3 = slot_reference(g);
+  const Sandbank b = compute_sandbank(p.view(), p.settled, g, o);
+  ASSERT_TRUE(b.has_bank);
+  const double tol = std::abs(b.pore_volume_ratio) * o.reference_volume_m3 / b.volume_m3;
+  EXPECT_GT(b.pore_volume_ratio, 0.09);
+  EXPECT_LT(tol, 0.04 * b.pore_volume_ratio);
+  EXPECT_NEAR(b.pore_score, b.pore_volume_ratio, tol);
+  EXPECT_NEAR(b.pore_score,
+              b.pore_volume_ratio * b.volume_m3 / (b.volume_m3 + o.reference_volume_m3), 1e-12);
+}
+
+// The same bank with its channel widened column by column: S grows strictly with the channel.
+TEST(PoreScore, GrowsWithTheChannelVolume) {
+  const double a = 0.375e-3, r = a / 2;
+  ColumnGrid g = grid_for(a);
+  g.nx = 40;
+  double previous = -1.0;
+  for (int width = 0; width <= 6; ++width) {
+    Particles p = lattice_block(a, r, 2, 3, 16);
+    const Particles right = lattice_block(a, r, 5 + width, 3, 16);
+    for (std::size_t i = 0; i < right.x.size(); ++i)
+      p.add(right.x[i], right.y[i], right.z[i], right.r[i]);
+    SandbankOptions o{std::numbers::pi / 6, 0};
+    o.reference_volume_m3 = slot_reference(g);
+    const Sandbank b = compute_sandbank(p.view(), p.settled, g, o);
+    EXPECT_GT(b.pore_score, previous) << width;
+    previous = b.pore_score;
+  }
+  EXPECT_GT(previous, 0.25);  // C = 0.5, V_t/(V_t + V_ref) = 0.59
+}
+
+// A bank with 1/8 void shrinking layer by layer: C stays near 1/8 and then drops to 0 at the
+// minimum bank; S falls towards 0 with the bank's volume, and its last step (the minimum bank
+// vanishing) is at most V_t/V_ref of that bank: 0.0035 where C's step is 0.0625.
+TEST(PoreScore, FallsContinuouslyToZeroAsTheBankVanishes) {
+  const double a = 0.375e-3, r = a / 2;
+  ColumnGrid g = grid_for(a);
+  g.nx = 100;
+  SandbankOptions o{std::numbers::pi / 6, 0};
+  o.reference_volume_m3 = slot_reference(g);
+  double previous = 1.0;
+  double last_c = 0.0, last_s = 0.0;
+  for (int layers = 16; layers >= 1; --layers) {
+    // Every other site of the layers above the first removed in one column of 8: void 1/8 there.
+    Particles p = lattice_block(a, r, 2, 4, layers, {0, 4, 1, layers});
+    const Sandbank b = compute_sandbank(p.view(), p.settled, g, o);
+    if (!b.has_bank) {
+      EXPECT_EQ(b.pore_score, 0.0);
+      EXPECT_EQ(b.pore_volume_ratio, 0.0);
+      EXPECT_GT(last_c, 0.05);  // C's step when the minimum bank vanishes
+      EXPECT_LT(last_s, 0.01);  // S's step
+      EXPECT_LT(last_s, 0.1 * last_c);
+      return;
+    }
+    EXPECT_LT(b.pore_score, previous) << layers;
+    EXPECT_LE(b.pore_score, b.volume_m3 / o.reference_volume_m3) << layers;
+    previous = b.pore_score;
+    last_c = b.pore_volume_ratio;
+    last_s = b.pore_score;
+  }
+  ADD_FAILURE() << "the one-layer block is still a bank";
 }
 
 TEST(Sandbank, DefaultDiameterIsTwiceTheMeanSettledRadius) {
@@ -248,6 +369,9 @@ TEST(Sandbank, FloorOffsetAndBadInput) {
   EXPECT_THROW(compute_sandbank(p.view(), p.settled, {0.0, 0.0, 2, 0.0, 2e-3}),
                std::invalid_argument);
   EXPECT_THROW(compute_sandbank(p.view(), p.settled, {}, {1.5, 0}), std::invalid_argument);
+  SandbankOptions negative;
+  negative.reference_volume_m3 = -1.0;
+  EXPECT_THROW(compute_sandbank(p.view(), p.settled, {}, negative), std::invalid_argument);
 }
 
 TEST(Sandbank, PlacedFraction) {

@@ -1,5 +1,8 @@
 #include "fracopt/metrics/settle_tracker.hpp"
 
+#include <cmath>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -76,6 +79,98 @@ TEST(SettleTracker, RejectsBadInput) {
                std::invalid_argument);
   EXPECT_THROW(tracker.update(2.0, std::vector<std::int64_t>{0, 1}, z, z, z, s),
                std::invalid_argument);
+}
+
+// The displacement rule: δ = 0.2 mm over W = 16/64 s (a creep threshold of 0.8 mm/s).
+SettleCriterion by_displacement() {
+  SettleCriterion c;
+  c.rule = SettleRule::kDisplacement;
+  c.displacement_m = 0.2e-3;
+  c.window_s = 16 * kDt;
+  return c;
+}
+
+// Samples every 1/64 s of particles moving x(t) = x0 + f(t); returns the settled flags per sample.
+template <class Motion>
+std::vector<std::vector<std::uint8_t>> track(SettleTracker& tracker, int samples, Motion motion,
+                                             std::size_t n = 1) {
+  std::vector<std::vector<std::uint8_t>> out;
+  const std::vector<double> zero(n, 0.0);
+  std::vector<std::int64_t> ids(n);
+  for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<std::int64_t>(i);
+  for (int k = 0; k < samples; ++k) {
+    const double t = k * kDt;
+    std::vector<double> x(n), v(n);
+    for (std::size_t i = 0; i < n; ++i) std::tie(x[i], v[i]) = motion(i, t);
+    std::vector<std::uint8_t> s(n);
+    tracker.update(t, ids, Positions{x, zero, zero}, v, zero, zero, s);
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(SettleTrackerDisplacement, AStillGrainSettlesOneWindowAfterItAppears) {
+  SettleTracker tracker(by_displacement());
+  const auto s = track(tracker, 40, [](std::size_t, double) { return std::pair{0.1, 0.0}; });
+  for (int k = 0; k < 16; ++k) EXPECT_EQ(s[k][0], 0) << k;
+  for (int k = 16; k < 40; ++k) EXPECT_EQ(s[k][0], 1) << k;
+}
+
+// A grain rattling in its pore at 10 mm/s with a 0.05 mm amplitude is settled by displacement;
+// the speed rule never settles it.
+TEST(SettleTrackerDisplacement, JitterBelowTheDistanceIsSettledWhereTheSpeedRuleIsNot) {
+  auto rattle = [](std::size_t, double t) {
+    const int k = static_cast<int>(std::lround(t / kDt));
+    return std::pair{0.1 + (k % 2 ? 0.05e-3 : -0.05e-3), 10e-3};
+  };
+  SettleTracker disp(by_displacement());
+  SettleCriterion speed = by_displacement();
+  speed.rule = SettleRule::kSpeed;
+  SettleTracker spd(speed);
+  const auto a = track(disp, 40, rattle);
+  const auto b = track(spd, 40, rattle);
+  EXPECT_EQ(a.back()[0], 1);
+  EXPECT_EQ(b.back()[0], 0);
+}
+
+// Steady creep: below δ/W the grain is settled at every sample after the first window (no
+// flicker), above it never.
+TEST(SettleTrackerDisplacement, SteadyCreepSettlesBelowTheThresholdSpeedOnly) {
+  SettleTracker tracker(by_displacement());
+  const double slow = 0.5e-3, fast = 1.2e-3;  // threshold 0.2 mm / 0.25 s = 0.8 mm/s
+  const auto s = track(
+      tracker, 100,
+      [&](std::size_t i, double t) {
+        const double v = i == 0 ? slow : fast;
+        return std::pair{0.1 + v * t, v};
+      },
+      2);
+  for (int k = 20; k < 100; ++k) {
+    EXPECT_EQ(s[k][0], 1) << k;
+    EXPECT_EQ(s[k][1], 0) << k;
+  }
+}
+
+TEST(SettleTrackerDisplacement, AReturningIdStartsAfreshAndPositionsAreRequired) {
+  SettleTracker tracker(by_displacement());
+  const std::vector<double> x = {0.1}, z = {0.0};
+  std::vector<std::uint8_t> s(1);
+  const std::vector<std::int64_t> one = {1}, other = {2};
+  for (int k = 0; k <= 16; ++k) tracker.update(k * kDt, one, Positions{x, z, z}, z, z, z, s);
+  EXPECT_EQ(s[0], 1);
+  tracker.update(17 * kDt, other, Positions{x, z, z}, z, z, z, s);  // id 1 absent
+  tracker.update(18 * kDt, one, Positions{x, z, z}, z, z, z, s);    // back: a new particle
+  EXPECT_EQ(s[0], 0);
+  EXPECT_THROW(tracker.update(19 * kDt, one, z, z, z, s), std::invalid_argument);
+  const std::vector<double> none;
+  EXPECT_THROW(tracker.update(19 * kDt, one, Positions{none, z, z}, z, z, z, s),
+               std::invalid_argument);
+  SettleCriterion bad = by_displacement();
+  bad.window_s = 0.0;
+  EXPECT_THROW(SettleTracker{bad}, std::invalid_argument);
+  bad = by_displacement();
+  bad.displacement_m = -1.0;
+  EXPECT_THROW(SettleTracker{bad}, std::invalid_argument);
 }
 
 }  // namespace

@@ -15,7 +15,22 @@ enum class ScheduleMode { kContinuous, kPulsed };
 enum class FidelityPreset { kScreening, kStandard, kReference };
 enum class FluidModel { kDepthAveraged, k3d, kNone };
 enum class DragLaw { kGidaspow, kGidaspowBlend, kDiFelice };
-enum class Objective { kMaxPoreVolumeRatio };
+enum class Objective { kMaxPoreVolumeRatio, kMaxPoreScore };
+/// The bank's top outline over the columns g_L..g_R (docs/metrics.md, "Bank outline").
+enum class BankOutline {
+  kEnvelope,  ///< "trapped water": min(max_{k<=j} H_k, max_{k>=j} H_k); channels count as pore
+  kColumns,   ///< each column's own H_j (eq (15) read literally; an empty channel adds nothing)
+};
+/// When a grain counts as settled (docs/metrics.md, "Settled particles").
+enum class SettleRule {
+  kDisplacement,  ///< moved less than a distance over a window
+  kSpeed,         ///< instantaneous speed below a threshold for a dwell time
+};
+/// When a run ends (docs/simulation.md, "When a run stops").
+enum class StopRule {
+  kSettleAfter,  ///< a fixed time after the end of the last sand-laden pulse
+  kDuration,     ///< at the schedule's duration_s
+};
 enum class TimeScaling { kLength, kHeight };
 /// The four quantities an optimisation or a sweep may vary (DESIGN.md §4).
 enum class DesignVariable { kVelocity, kViscosity, kConcentration, kGap };
@@ -28,6 +43,9 @@ std::string_view to_string(FluidModel v);
 std::string_view to_string(DragLaw v);
 std::string_view to_string(Objective v);
 std::string_view to_string(TimeScaling v);
+std::string_view to_string(BankOutline v);
+std::string_view to_string(SettleRule v);
+std::string_view to_string(StopRule v);
 std::string_view to_string(DesignVariable v);
 
 /// @brief Parse a file name of an enum; std::nullopt when the name is not one of its values.
@@ -49,6 +67,12 @@ template <>
 std::optional<TimeScaling> from_string<TimeScaling>(std::string_view name);
 template <>
 std::optional<DesignVariable> from_string<DesignVariable>(std::string_view name);
+template <>
+std::optional<BankOutline> from_string<BankOutline>(std::string_view name);
+template <>
+std::optional<SettleRule> from_string<SettleRule>(std::string_view name);
+template <>
+std::optional<StopRule> from_string<StopRule>(std::string_view name);
 
 /// @brief Every value of an enum in declaration order, as file names.
 template <class E>

@@ -6,9 +6,14 @@
 ///         (linked: a chain of touching settled grains reaches the floor),
 ///   g_L, g_R = first and last column with H_j > d (one particle diameter) holding at least one
 ///              packed layer of grains, φ_pack l w d (the minimum bank),
-///   V_t = Σ_{j=g_L}^{g_R} l H_j w,
+///   V_t = Σ_{j=g_L}^{g_R} l Ĥ_j w, Ĥ the bank's outline: the envelope
+///         min(max_{g_L≤k≤j} H_k, max_{j≤k≤g_R} H_k) (default; a channel between pillars is
+///         pore) or H_j itself (eq (15) read literally),
 ///   V_p = Σ over settled particles with centre in columns g_L..g_R of (4/3) π r³,
-///   C = 1 − V_p / (V_t φ_pack).
+///   C = 1 − V_p / (V_t φ_pack),
+///   pore score S = V_h / (V_t + V_ref), V_h = V_t − V_p/φ_pack the pore volume under the outline
+///         beyond a packed bed, V_ref a reference volume: S = C · V_t/(V_t + V_ref), → C for a
+///         developed bank (V_t ≫ V_ref) and → 0 as the bank vanishes.
 ///
 /// Du et al., Processes 2025, 13(4), 1062, eqs (15)–(16). φ_pack is the packed solid fraction
 /// (the paper's "ε = 0.6"): a bank packed like a random close pack gives C = 0. See
@@ -20,9 +25,12 @@
 #include <string>
 #include <vector>
 
+#include "fracopt/design/enums.hpp"
 #include "fracopt/metrics/particle_view.hpp"
 
 namespace fracopt::metrics {
+
+using design::BankOutline;
 
 /// @brief The columns: the fluid grid's x cells and the slot's width.
 struct ColumnGrid {
@@ -45,13 +53,22 @@ struct SandbankOptions {
   /// Count a settled grain only when touching settled grains link it to the floor (grains held
   /// on the fracture faces above the bank are not bank).
   bool floor_connected = true;
+  /// The outline Ĥ_j whose volume is V_t (/bank/outline): the envelope counts a channel between
+  /// two pillars as pore; `kColumns` is each column's own H_j (before issue 16).
+  BankOutline outline = BankOutline::kEnvelope;
+  /// V_ref of the pore score S = V_h / (V_t + V_ref) [m³]; >= 0 (0: S = C). The simulation
+  /// passes slot length × width × /bank/score_reference_height_mm.
+  double reference_volume_m3 = 0.0;
 };
 
 /// @brief The bank at one instant.
 struct Sandbank {
-  bool has_bank = false;                ///< some column exceeds one particle diameter
-  std::vector<double> columns_x_m;      ///< column centres [m], all nx columns
-  std::vector<double> height_m;         ///< H_j [m], 0 for a column with no settled particle
+  bool has_bank = false;            ///< some column exceeds one particle diameter
+  std::vector<double> columns_x_m;  ///< column centres [m], all nx columns
+  std::vector<double> height_m;     ///< H_j [m], 0 for a column with no settled particle
+  /// Ĥ_j, the outline whose volume is V_t [m]: the envelope or H_j (options.outline) over
+  /// g_L..g_R, 0 outside the bank; all nx columns.
+  std::vector<double> outline_m;
   std::ptrdiff_t left_column = -1;      ///< g_L, −1 without a bank
   std::ptrdiff_t right_column = -1;     ///< g_R, −1 without a bank
   double left_m = 0.0;                  ///< left face of column g_L [m] (0 without a bank)
@@ -59,7 +76,10 @@ struct Sandbank {
   double length_m = 0.0;                ///< right_m − left_m [m]
   double max_height_m = 0.0;            ///< max_j H_j over g_L..g_R [m]
   double equilibrium_height_m = 0.0;    ///< median of H_j over bank columns with H_j > d [m]
-  double volume_m3 = 0.0;               ///< V_t [m³]
+  double volume_m3 = 0.0;               ///< V_t = Σ l w Ĥ_j over g_L..g_R [m³]
+  double column_volume_m3 = 0.0;        ///< Σ l w H_j over g_L..g_R, whatever the outline [m³]
+  double pore_volume_m3 = 0.0;          ///< V_h = V_t − V_p/φ_pack [m³] (0 without a bank)
+  double reference_volume_m3 = 0.0;     ///< V_ref used [m³]
   double particle_volume_m3 = 0.0;      ///< V_p [m³]
   double settled_volume_m3 = 0.0;       ///< every settled particle in the grid [m³]
   std::size_t settled_count = 0;        ///< settled particles inside the grid
@@ -68,6 +88,8 @@ struct Sandbank {
   /// C = 1 − V_p/(V_t φ_pack), not clamped (negative when the bank is denser than φ_pack);
   /// 0 without a bank.
   double pore_volume_ratio = 0.0;
+  /// S = V_h / (V_t + V_ref): C · V_t/(V_t + V_ref), unclamped like C; 0 without a bank.
+  double pore_score = 0.0;
   double diameter_threshold_m = 0.0;  ///< d actually used [m]
   /// Settled grain volume a column needs to be bank: min_layers × φ_pack l w d [m³].
   double min_column_volume_m3 = 0.0;
