@@ -131,8 +131,15 @@ void add_model_keys(KeyBuilder& b) {
   b.number("/injection/schedule/gap_s", 0.5, gt(0), kS,
            "clean-fluid gap between pulses (pulsed only); design variable",
            FRACOPT_ACC(injection.schedule.gap_s));
-  b.number("/injection/schedule/duration_s", kRequired, gt(0), kS, "model time simulated",
+  b.number("/injection/schedule/duration_s", kRequired, gt(0), kS,
+           "model time of the injection schedule (pulses and gaps end here)",
            FRACOPT_ACC(injection.schedule.duration_s));
+  b.name<StopRule>("/injection/schedule/stop", "settle_after",
+                   "run end: settle_after_s after the last sand-laden pulse, or at duration_s",
+                   FRACOPT_ACC(injection.schedule.stop));
+  b.number("/injection/schedule/settle_after_s", 1.0, ge(0), kS,
+           "clean-fluid time simulated after the last sand-laden pulse (stop settle_after)",
+           FRACOPT_ACC(injection.schedule.settle_after_s));
 
   // Initial particles.
   b.integer("/initial/fill/count", 0, closed(0, kIntMax),
@@ -158,11 +165,32 @@ void add_model_keys(KeyBuilder& b) {
   b.number("/bank/packed_solid_fraction", 0.6, open_closed(0, 0.7405), kNone,
            "phi_pack of eq (15): solid fraction of a packed bed (0.7405: densest spheres)",
            FRACOPT_ACC(bank.packed_solid_fraction));
+  b.name<SettleRule>("/bank/settle_rule", "displacement",
+                     "settled: moved less than settle_displacement_mm over settle_window_s, or "
+                     "slower than settle_speed_mm_s for settle_dwell_s",
+                     FRACOPT_ACC(bank.settle_rule));
+  b.number("/bank/settle_displacement_mm", 0.2, gt(0), kMm,
+           "displacement rule: a particle that moved less than this over settle_window_s is "
+           "settled",
+           FRACOPT_ACC(bank.settle_displacement_m));
+  b.number("/bank/settle_window_s", 0.2, gt(0), kS, "displacement rule: the window",
+           FRACOPT_ACC(bank.settle_window_s));
   b.number("/bank/settle_speed_mm_s", 1.0, gt(0), kMmPerS,
-           "a particle slower than this for settle_dwell_s is settled",
+           "speed rule: a particle slower than this for settle_dwell_s is settled",
            FRACOPT_ACC(bank.settle_speed_m_s));
-  b.number("/bank/settle_dwell_s", 0.05, ge(0), kS, "dwell time below the settle speed",
+  b.number("/bank/settle_dwell_s", 0.05, ge(0), kS, "speed rule: dwell time below the settle speed",
            FRACOPT_ACC(bank.settle_dwell_s));
+  b.name<BankOutline>("/bank/outline", "envelope",
+                      "bank top whose volume is V_t: the envelope (a channel between pillars is "
+                      "pore) or each column's own height",
+                      FRACOPT_ACC(bank.outline));
+  b.number("/bank/score_reference_height_mm", 0.5, ge(0), kMm,
+           "h_ref of the pore score V_h / (V_t + V_ref), V_ref = slot length x width x h_ref",
+           FRACOPT_ACC(bank.score_reference_height_m));
+  b.optional_number("/bank/average_window_s", gt(0), kS,
+                    "final window of the time-averaged C and pore score; null: one pulse period "
+                    "(pulsed) or settle_after_s (continuous)",
+                    FRACOPT_ACC(bank.average_window_s));
 
   // Numerics.
   b.name<FidelityPreset>("/numerics/fidelity", "standard", "preset of numerical knobs",

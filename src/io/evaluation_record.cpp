@@ -28,6 +28,7 @@ nlohmann::json to_json(const EvaluationRecord& r) {
           {"status", r.ok ? "ok" : "failed"},
           {"pore_volume_ratio", number_or_null(r.pore_volume_ratio)},
           {"placed_fraction", number_or_null(r.placed_fraction)},
+          {"pore_score", number_or_null(r.pore_score)},
           {"objective", number_or_null(r.objective)},
           {"wall_time_s", number_or_null(r.wall_time_s)},
           {"diagnostic", r.diagnostic},
@@ -44,6 +45,9 @@ EvaluationRecord evaluation_record_from_json(const nlohmann::json& j) {
   r.ok = j.at("status").get<std::string>() == "ok";
   r.pore_volume_ratio = number_or_nan(j.at("pore_volume_ratio"));
   r.placed_fraction = number_or_nan(j.at("placed_fraction"));
+  // Journals written before the pore score existed have none.
+  r.pore_score = j.contains("pore_score") ? number_or_nan(j.at("pore_score"))
+                                          : std::numeric_limits<double>::quiet_NaN();
   r.objective = number_or_nan(j.at("objective"));
   r.wall_time_s = number_or_nan(j.at("wall_time_s"));
   r.diagnostic = j.at("diagnostic").get<std::string>();

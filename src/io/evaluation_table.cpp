@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -18,8 +19,8 @@ struct Field {
 };
 
 const char* const kFixedNames[] = {
-    "index",           "phase",     "fidelity",    "seed",       "status",      "pore_volume_ratio",
-    "placed_fraction", "objective", "wall_time_s", "diagnostic", "summary_json"};
+    "index",           "phase",      "fidelity",  "seed",        "status",     "pore_volume_ratio",
+    "placed_fraction", "pore_score", "objective", "wall_time_s", "diagnostic", "summary_json"};
 
 std::vector<Field> layout(const std::vector<std::string>& variables, std::size_t* row_size) {
   std::vector<Field> f = {{"index", Kind::kU64}, {"phase", Kind::kStr}};
@@ -33,6 +34,7 @@ std::vector<Field> layout(const std::vector<std::string>& variables, std::size_t
                                               {"status", Kind::kStr},
                                               {"pore_volume_ratio", Kind::kF64},
                                               {"placed_fraction", Kind::kF64},
+                                              {"pore_score", Kind::kF64},
                                               {"objective", Kind::kF64},
                                               {"wall_time_s", Kind::kF64},
                                               {"diagnostic", Kind::kStr},
@@ -122,6 +124,8 @@ void write_evaluation_table(H5::Group& parent, const EvaluationTable& table) {
         put_f64(rec.pore_volume_ratio);
       else if (f.name == "placed_fraction")
         put_f64(rec.placed_fraction);
+      else if (f.name == "pore_score")
+        put_f64(rec.pore_score);
       else if (f.name == "objective")
         put_f64(rec.objective);
       else if (f.name == "wall_time_s")
@@ -145,6 +149,7 @@ void write_evaluation_table(H5::Group& parent, const EvaluationTable& table) {
                                               {"status", ""},
                                               {"pore_volume_ratio", "1"},
                                               {"placed_fraction", "1"},
+                                              {"pore_score", "1"},
                                               {"objective", "1"},
                                               {"wall_time_s", "s"},
                                               {"diagnostic", ""},
@@ -165,7 +170,15 @@ EvaluationTable read_evaluation_table(const H5::Group& parent) {
 
   std::size_t row_size = 0;
   const auto fields = layout(table.variable_names, &row_size);
-  const H5::CompType type = compound_type(fields, row_size);
+  // Tables written before the pore score existed have no such column: read the others.
+  const H5::CompType file_type = ds.getCompType();
+  bool has_score = false;
+  for (int m = 0; m < file_type.getNmembers(); ++m)
+    has_score = has_score || file_type.getMemberName(static_cast<unsigned>(m)) == "pore_score";
+  std::vector<Field> present;
+  for (const auto& f : fields)
+    if (has_score || f.name != "pore_score") present.push_back(f);
+  const H5::CompType type = compound_type(present, row_size);
   H5::DataSpace space = ds.getSpace();
   hsize_t dims[1] = {0};
   space.getSimpleExtentDims(dims);
@@ -199,6 +212,8 @@ EvaluationTable read_evaluation_table(const H5::Group& parent) {
         rec.pore_volume_ratio = d;
       else if (f.name == "placed_fraction")
         rec.placed_fraction = d;
+      else if (f.name == "pore_score")
+        rec.pore_score = has_score ? d : std::numeric_limits<double>::quiet_NaN();
       else if (f.name == "objective")
         rec.objective = d;
       else if (f.name == "wall_time_s")

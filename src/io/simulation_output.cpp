@@ -14,6 +14,45 @@
 
 namespace fracopt::io {
 
+nlohmann::ordered_json formulation_json(const sim::Scene& scene) {
+  nlohmann::ordered_json f;
+  f["outline"] = design::to_string(scene.bank.outline);
+  f["score"] = "V_h / (V_t + V_ref)";
+  f["reference_volume_m3"] = scene.bank.reference_volume_m3;
+  f["average_window"] = scene.plan.window_rule;
+  f["window_s"] = scene.plan.window_s;
+  f["samples_planned"] = scene.plan.samples;
+  f["settle_rule"] = design::to_string(scene.settle.rule);
+  if (scene.settle.rule == design::SettleRule::kDisplacement) {
+    f["settle_displacement_m"] = scene.settle.displacement_m;
+    f["settle_window_s"] = scene.settle.window_s;
+  } else {
+    f["settle_speed_m_s"] = scene.settle.speed_m_s;
+    f["settle_dwell_s"] = scene.settle.dwell_s;
+  }
+  f["stop_rule"] = scene.plan.stop_rule;
+  f["last_pulse_end_s"] = scene.plan.last_pulse_end_s;
+  f["planned_end_s"] = scene.plan.end_s;
+  return f;
+}
+
+ObjectiveSummary make_objective_summary(const sim::Scene& scene, const sim::RunResult& r) {
+  ObjectiveSummary o;
+  o.pore_score = r.bank.pore_score;
+  o.pore_volume_m3 = r.bank.pore_volume_m3;
+  o.reference_volume_m3 = r.bank.reference_volume_m3;
+  o.end_time_s = r.end_time_s;
+  o.window_start_s = r.average.window_start_s;
+  o.window_end_s = r.average.window_end_s;
+  o.samples = r.average.samples;
+  o.pore_volume_ratio_mean = r.average.pore_volume_ratio_mean;
+  o.pore_volume_ratio_std = r.average.pore_volume_ratio_std;
+  o.pore_score_mean = r.average.pore_score_mean;
+  o.pore_score_std = r.average.pore_score_std;
+  o.formulation = formulation_json(scene);
+  return o;
+}
+
 Summary make_summary(const sim::Scene& scene, const sim::RunResult& r) {
   Summary s;
   s.design = scene.name;
@@ -45,6 +84,7 @@ Summary make_summary(const sim::Scene& scene, const sim::RunResult& r) {
   s.wall_time_s = r.wall_time_s;
   s.steps = {r.dem_steps, r.cfd_steps};
   s.diagnostics = r.diagnostics;
+  s.objective = make_objective_summary(scene, r);
   const auto& t = r.timing;
   s.timing = TimingSummary{t.dem_neighbour_s, t.dem_forces_s, t.dem_other_s, t.fluid_s,
                            t.coupling_s,      t.observers_s,  t.other_s};

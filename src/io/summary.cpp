@@ -32,6 +32,22 @@ constexpr std::array<std::pair<std::string_view, double TimingSummary::*>, 7> kT
     {"other_s", &TimingSummary::other_s},
 }};
 
+// The "objective" object's number keys in order, each with its field (samples and formulation
+// are written after them).
+constexpr std::array<std::pair<std::string_view, double ObjectiveSummary::*>, 10> kObjectiveKeys = {
+    {
+        {"pore_score", &ObjectiveSummary::pore_score},
+        {"pore_volume_m3", &ObjectiveSummary::pore_volume_m3},
+        {"reference_volume_m3", &ObjectiveSummary::reference_volume_m3},
+        {"end_time_s", &ObjectiveSummary::end_time_s},
+        {"window_start_s", &ObjectiveSummary::window_start_s},
+        {"window_end_s", &ObjectiveSummary::window_end_s},
+        {"pore_volume_ratio_mean", &ObjectiveSummary::pore_volume_ratio_mean},
+        {"pore_volume_ratio_std", &ObjectiveSummary::pore_volume_ratio_std},
+        {"pore_score_mean", &ObjectiveSummary::pore_score_mean},
+        {"pore_score_std", &ObjectiveSummary::pore_score_std},
+    }};
+
 bool is_stage_name(std::string_view name) {
   for (const auto s : kStageNames)
     if (s == name) return true;
@@ -173,6 +189,19 @@ nlohmann::ordered_json to_json(const Summary& s) {
   j["wall_time_s"] = finite(s.wall_time_s, "wall_time_s");
   j["steps"] = {{"dem", s.steps.dem}, {"cfd", s.steps.cfd}};
   j["diagnostics"] = s.diagnostics;
+  if (s.objective) {
+    const ObjectiveSummary& o = *s.objective;
+    if (!o.formulation.is_object() || !o.formulation.contains("outline") ||
+        !o.formulation["outline"].is_string())
+      throw std::invalid_argument(
+          "summary: objective.formulation must be an object with a string \"outline\"");
+    ojson obj;
+    for (const auto& [key, field] : kObjectiveKeys)
+      obj[std::string(key)] = finite(o.*field, "objective");
+    obj["samples"] = o.samples;
+    obj["formulation"] = o.formulation;
+    j["objective"] = std::move(obj);
+  }
   if (s.timing) {
     ojson t;
     for (const auto& [key, field] : kTimingKeys) {
@@ -207,7 +236,7 @@ Summary summary_from_json(const nlohmann::ordered_json& j, const std::string& so
   // assertions in a debug build when a file puts "timing" anywhere but last.
   json required = json::object();
   for (const auto& [key, value] : j.items())
-    if (key != "timing") required[key] = value;
+    if (key != "timing" && key != "objective") required[key] = value;
   c.object(required, "",
            {"schema", "design", "status", "pore_volume_ratio", "bank", "particles", "stages",
             "fidelity", "wall_time_s", "steps", "diagnostics"});
@@ -280,6 +309,40 @@ Summary summary_from_json(const nlohmann::ordered_json& j, const std::string& so
   } else {
     for (std::size_t i = 0; i < d.size(); ++i)
       s.diagnostics.push_back(c.string(d[i], "/diagnostics/" + std::to_string(i)));
+  }
+  if (j.contains("objective")) {
+    const json& o = j["objective"];
+    bool complete = o.is_object();
+    if (!complete) c.error("/objective", std::string("expected an object, found ") + o.type_name());
+    if (complete) {
+      for (const auto& [key, field] : kObjectiveKeys)
+        if (!o.contains(std::string(key))) {
+          c.error("/objective/" + std::string(key), "missing");
+          complete = false;
+        }
+      for (const char* key : {"samples", "formulation"})
+        if (!o.contains(key)) {
+          c.error(std::string("/objective/") + key, "missing");
+          complete = false;
+        }
+      for (const auto& [key, value] : o.items()) {
+        bool known = key == "samples" || key == "formulation";
+        for (const auto& [want, field] : kObjectiveKeys) known = known || want == key;
+        if (!known) c.error("/objective/" + key, "unknown key");
+      }
+    }
+    if (complete) {
+      ObjectiveSummary os;
+      for (const auto& [key, field] : kObjectiveKeys)
+        os.*field = c.number(o[std::string(key)], "/objective/" + std::string(key));
+      os.samples = c.count(o["samples"], "/objective/samples");
+      const json& f = o["formulation"];
+      if (!f.is_object() || !f.contains("outline") || !f["outline"].is_string())
+        c.error("/objective/formulation", "expected an object with a string \"outline\"");
+      else
+        os.formulation = f;
+      s.objective = os;
+    }
   }
   if (j.contains("timing")) {
     const json& t = j["timing"];

@@ -118,6 +118,7 @@ io::EvaluationRecord EvaluationSession::new_record(const EvaluationRequest& req,
   rec.ok = res.status == EvaluationResult::Status::kOk;
   rec.pore_volume_ratio = res.pore_volume_ratio;
   rec.placed_fraction = res.placed_fraction;
+  rec.pore_score = res.pore_score;
   rec.diagnostic = res.diagnostic;
   rec.summary_json = res.summary_json;
   rec.objective = rec.ok ? options_.objective.value(res) : penalty();

@@ -6,6 +6,8 @@ std::string_view to_string(Metric metric) {
   switch (metric) {
     case Metric::kPlacedFraction:
       return "placed_fraction";
+    case Metric::kPoreScore:
+      return "pore_score";
     case Metric::kPoreVolumeRatio:
       break;
   }

@@ -59,6 +59,7 @@ std::string result_message(const detail::SlotResult& s) {
   j["status"] = r.status == EvaluationResult::Status::kOk ? "ok" : "failed";
   j["pore_volume_ratio"] = r.pore_volume_ratio;
   j["placed_fraction"] = r.placed_fraction;
+  j["pore_score"] = r.pore_score;
   j["wall_time_s"] = r.wall_time_s;
   j["diagnostic"] = r.diagnostic;
   j["summary_json"] = r.summary_json;
@@ -83,6 +84,7 @@ detail::SlotResult parse_result(const std::string& text, int rank) {
       j.at("status") == "ok" ? EvaluationResult::Status::kOk : EvaluationResult::Status::kFailed;
   r.pore_volume_ratio = number(j, "pore_volume_ratio");
   r.placed_fraction = number(j, "placed_fraction");
+  r.pore_score = number(j, "pore_score");
   r.wall_time_s = number(j, "wall_time_s");
   r.diagnostic = j.value("diagnostic", "");
   r.summary_json = j.value("summary_json", "");

@@ -104,6 +104,7 @@ EvaluationResult run_one(const design::Design& design, const std::vector<std::st
   out.status = r.ok ? EvaluationResult::Status::kOk : EvaluationResult::Status::kFailed;
   out.pore_volume_ratio = r.bank.pore_volume_ratio;
   out.placed_fraction = r.placed_fraction;
+  out.pore_score = r.average.pore_score_mean;
   out.wall_time_s = r.wall_time_s;
   out.diagnostic = r.failure;
   out.summary_json = io::to_json(summary).dump();

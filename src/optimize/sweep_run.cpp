@@ -68,6 +68,7 @@ io::EvaluationRecord make_record(std::uint64_t index, const EvaluationRequest& r
   r.ok = res.status == EvaluationResult::Status::kOk;
   r.pore_volume_ratio = r.ok ? res.pore_volume_ratio : kNaN;
   r.placed_fraction = r.ok ? res.placed_fraction : kNaN;
+  r.pore_score = r.ok ? res.pore_score : kNaN;
   // A sweep has no penalty: the objective is what was measured, NaN where nothing was.
   r.objective = r.ok ? objective.value(res) : kNaN;
   r.wall_time_s = res.wall_time_s;

@@ -91,6 +91,7 @@ Evaluator make_evaluator(const TestFunction& f) {
     EvaluationResult res;
     res.pore_volume_ratio = f.value(r.x, r.seed);
     res.placed_fraction = f.placed_fraction(r.x);
+    res.pore_score = res.pore_volume_ratio;  // one surface for either objective
     return res;
   };
 }

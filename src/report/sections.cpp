@@ -90,6 +90,9 @@ Section overview(const ReportInput& in) {
                             " (std-dev over " + sig(num_at(pv, "replicas"), 3) + " replicas)"});
   } else if (in.summary) {
     kv.items.push_back({"pore volume ratio C", fixed(in.summary->pore_volume_ratio, 3)});
+    if (in.summary->objective)
+      kv.items.push_back({"pore score S (mean over the final window)",
+                          fixed(in.summary->objective->pore_score_mean, 3)});
   }
   if (in.summary)
     kv.items.push_back({"simulation status", std::string(io::to_string(in.summary->status))});
@@ -437,6 +440,40 @@ Section pump_schedule(const json& sd) {
   return s;
 }
 
+// C and the pore score at the end and over the final window, and the formulation that made them
+// (issue 16; docs/metrics.md "Pore score").
+namespace {
+void objective_rows(const io::ObjectiveSummary& o, KeyValues& kv) {
+  const auto text = [&](const char* key) {
+    const auto it = o.formulation.find(key);
+    return it != o.formulation.end() && it->is_string() ? it->get<std::string>() : std::string("?");
+  };
+  const auto number = [&](const char* key) {
+    const auto it = o.formulation.find(key);
+    return it != o.formulation.end() && it->is_number() ? it->get<double>() : 0.0;
+  };
+  kv.items.push_back({"pore score S = V_h / (V_t + V_ref) at the end", fixed(o.pore_score, 3)});
+  const std::string window = "over " + fixed(o.window_start_s, 3) + "–" + fixed(o.window_end_s, 3) +
+                             " s, " + std::to_string(o.samples) + " samples";
+  kv.items.push_back({"C mean ± std " + window, fixed(o.pore_volume_ratio_mean, 3) + " ± " +
+                                                    fixed(o.pore_volume_ratio_std, 3)});
+  kv.items.push_back(
+      {"S mean ± std " + window, fixed(o.pore_score_mean, 3) + " ± " + fixed(o.pore_score_std, 3)});
+  std::string settle = text("settle_rule");
+  if (settle == "displacement")
+    settle += " < " + sig(number("settle_displacement_m") * 1e3, 3) + " mm over " +
+              sig(number("settle_window_s"), 3) + " s";
+  else if (settle == "speed")
+    settle += " < " + sig(number("settle_speed_m_s") * 1e3, 3) + " mm/s for " +
+              sig(number("settle_dwell_s"), 3) + " s";
+  kv.items.push_back({"formulation", "outline " + text("outline") + ", V_ref " +
+                                         sig(o.reference_volume_m3 * 1e6, 3) + " cm³, window " +
+                                         text("average_window") + ", settled: " + settle +
+                                         ", stop " + text("stop_rule") + " (run ended at " +
+                                         fixed(o.end_time_s, 3) + " s)"});
+}
+}  // namespace
+
 Section simulation(const ReportInput& in) {
   const io::Summary& sm = *in.summary;
   Section s{in.optimize ? "Simulation at the optimum" : "Simulation result", {}};
@@ -465,6 +502,7 @@ Section simulation(const ReportInput& in) {
                           std::to_string(sm.particles.exited) + " / " +
                           std::to_string(sm.particles.in_flight)});
   kv.items.push_back({"adhesive clusters (2+ particles)", std::to_string(sm.particles.clusters)});
+  if (sm.objective) objective_rows(*sm.objective, kv);
   kv.items.push_back({"wall time", fixed(sm.wall_time_s, 1) + " s (" +
                                        std::to_string(sm.steps.dem) + " DEM, " +
                                        std::to_string(sm.steps.cfd) + " CFD steps)"});

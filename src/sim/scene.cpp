@@ -41,7 +41,8 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   s.name = d.name;
   s.fidelity = f;
   s.seed = seed;
-  s.duration_s = d.injection.schedule.duration_s;
+  s.plan = plan_run(d, d.injection.velocity_m_s > 0.0 && d.injection.concentration > 0.0);
+  s.duration_s = s.plan.end_s;
 
   const double radius = 0.5 * d.proppant.diameter_m;
   const double r_max = radius * (1.0 + 3.0 * d.proppant.size_spread);
@@ -181,8 +182,14 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   s.columns.width_m = d.slot.width_m;
   s.bank.packed_solid_fraction = d.bank.packed_solid_fraction;
   s.bank.particle_diameter_m = d.proppant.diameter_m;
+  s.bank.outline = d.bank.outline;
+  // V_ref of the pore score: the slot's length and width times h_ref (docs/metrics.md).
+  s.bank.reference_volume_m3 = d.slot.length_m * d.slot.width_m * d.bank.score_reference_height_m;
+  s.settle.rule = d.bank.settle_rule;
   s.settle.speed_m_s = d.bank.settle_speed_m_s;
   s.settle.dwell_s = d.bank.settle_dwell_s;
+  s.settle.displacement_m = d.bank.settle_displacement_m;
+  s.settle.window_s = d.bank.settle_window_s;
   s.series_interval_s = d.output.series_interval_s;
   s.snapshot_interval_s = d.output.snapshot_interval_s;
   s.fluid_snapshots = d.output.fluid_snapshots && s.fluid_role == FluidRole::kSolved;

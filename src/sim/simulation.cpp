@@ -259,7 +259,20 @@ class Loop {
     const double t = system_.time();
     const double eps_t = 0.5 * system_.dt();
     const bool last = t >= scene_.duration_s - eps_t || !result_.ok;
-    if (t + eps_t >= next_series || last) {
+    const bool series_due = t + eps_t >= next_series || last;
+    // An instant of the final window's average is due (several when a fluid step spans them).
+    bool average_due = false;
+    const RunPlan& plan = scene_.plan;
+    while (average_.next_sample <= plan.samples &&
+           t + eps_t >= sample_time(plan, average_.next_sample)) {
+      average_due = true;
+      ++average_.next_sample;
+    }
+    if (series_due || average_due) {
+      update_bank(t);
+      if (average_due) add_sample(average_, t, bank_.pore_volume_ratio, bank_.pore_score);
+    }
+    if (series_due) {
       record_series(t);
       next_series += scene_.series_interval_s;
       while (next_series <= t + eps_t) next_series += scene_.series_interval_s;
@@ -271,16 +284,23 @@ class Loop {
     }
   }
 
-  void record_series(double t) {
+  // Settling and the bank at t: the tracker sees every series row and every averaging instant.
+  void update_bank(double t) {
     const auto& pa = system_.particles();
     const std::size_t n = pa.size();
     ids_.resize(n);
     settled_.resize(n);
     for (std::size_t i = 0; i < n; ++i) ids_[i] = static_cast<std::int64_t>(pa.id[i]);
-    const std::size_t settled =
-        tracker_.update(t, ids_, view(pa.vx), view(pa.vy), view(pa.vz), settled_);
+    settled_count_ =
+        tracker_.update(t, ids_, metrics::Positions{view(pa.x), view(pa.y), view(pa.z)},
+                        view(pa.vx), view(pa.vy), view(pa.vz), settled_);
     const metrics::ParticleView pv{view(pa.x), view(pa.y), view(pa.z), view(pa.radius)};
     bank_ = metrics::compute_sandbank(pv, settled_, scene_.columns, scene_.bank);
+  }
+
+  void record_series(double t) {
+    const std::size_t n = system_.particles().size();
+    const std::size_t settled = settled_count_;
     const auto& flow = system_.flow();
     SeriesPoint row;
     row.time_s = t;
@@ -291,6 +311,7 @@ class Loop {
     row.bank_height_m = bank_.max_height_m;
     row.bank_length_m = bank_.length_m;
     row.pore_volume_ratio = bank_.pore_volume_ratio;
+    row.pore_score = bank_.pore_score;
     row.contacts = system_.contact_count();
     if (!result_.series.empty() && result_.series.back().time_s >= t) return;
     result_.series.push_back(row);
@@ -360,6 +381,20 @@ class Loop {
     const auto& pa = system_.particles();
     result_.end_time_s = system_.time();
     result_.bank = bank_;
+    result_.plan = scene_.plan;
+    if (average_.taken == 0) {
+      // Stopped (steady, failed, interrupted) before the window began: the last instant stands.
+      add_sample(average_, result_.end_time_s, bank_.pore_volume_ratio, bank_.pore_score);
+      result_.diagnostics.push_back(
+          "time average: the run ended" + at_time(result_.end_time_s) +
+          " before its final window began; the last instant stands for it (1 sample)");
+    } else if (average_.taken < scene_.plan.samples) {
+      result_.diagnostics.push_back("time average: " + std::to_string(average_.taken) + " of " +
+                                    std::to_string(scene_.plan.samples) +
+                                    " samples (the run ended" + at_time(result_.end_time_s) +
+                                    " before its planned end)");
+    }
+    result_.average = time_average(scene_.plan, average_);
     const auto labels = cluster_labels();
     result_.clusters = metrics::cluster_statistics(labels);
     std::vector<double> t, h, l;
@@ -411,6 +446,9 @@ class Loop {
   std::vector<std::int64_t> ids_;
   std::vector<std::uint8_t> settled_;
   metrics::Sandbank bank_;
+  std::size_t settled_count_ = 0;
+  /// The time average's observer state: everything a checkpoint must keep of it.
+  ObjectiveAverageState average_;
   RunResult result_;
   double speed_limit_ = 0.0;
 };

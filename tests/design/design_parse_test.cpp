@@ -55,6 +55,36 @@ TEST(DesignParse, MinimalDesignGetsSchemaDefaultsInSI) {
   EXPECT_EQ(d.source_json, kMinimal);  // kept byte for byte for the results file
 }
 
+// Issue 16's keys: the new rules by default, the rules before it one key away.
+TEST(DesignParse, ObjectiveKeysDefaultToTheNewRulesAndTheOldAreOneKeyAway) {
+  const Design d = parse_design(kMinimal, "x.json");
+  EXPECT_EQ(d.bank.settle_rule, SettleRule::kDisplacement);
+  EXPECT_DOUBLE_EQ(d.bank.settle_displacement_m, 0.2e-3);  // 0.2 mm
+  EXPECT_DOUBLE_EQ(d.bank.settle_window_s, 0.2);
+  EXPECT_EQ(d.bank.outline, BankOutline::kEnvelope);
+  EXPECT_DOUBLE_EQ(d.bank.score_reference_height_m, 0.5e-3);  // 0.5 mm
+  EXPECT_FALSE(d.bank.average_window_s.has_value());
+  EXPECT_EQ(d.injection.schedule.stop, StopRule::kSettleAfter);
+  EXPECT_DOUBLE_EQ(d.injection.schedule.settle_after_s, 1.0);
+  std::string t = kMinimal;
+  t.replace(t.find(R"("duration_s": 5)"), std::string(R"("duration_s": 5)").size(),
+            R"("duration_s": 5, "stop": "duration"}}, "bank": {"settle_rule": "speed",
+               "outline": "columns", "average_window_s": 0.5)");
+  t.replace(t.rfind("}}"), 2, "}");
+  const Design old = parse_design(t, "x.json");
+  EXPECT_EQ(old.bank.settle_rule, SettleRule::kSpeed);
+  EXPECT_EQ(old.bank.outline, BankOutline::kColumns);
+  EXPECT_EQ(old.injection.schedule.stop, StopRule::kDuration);
+  EXPECT_DOUBLE_EQ(*old.bank.average_window_s, 0.5);
+  const auto e = errors_of(R"({
+    "schema": "fracopt.design/1", "name": "x", "fluid": {"viscosity_mPa_s": 20},
+    "bank": {"settle_rule": "velocity"},
+    "injection": {"velocity_m_s": 0.27, "concentration": 0.08, "schedule": {"duration_s": 5}}})");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].find("/bank/settle_rule"), std::string::npos) << e[0];
+  EXPECT_NE(e[0].find("displacement"), std::string::npos) << e[0];
+}
+
 TEST(DesignParse, FileUnitsConvertToSI) {
   std::string t = kMinimal;
   t.replace(t.find("\"name\": \"minimal\","), std::string("\"name\": \"minimal\",").size(),
@@ -233,6 +263,8 @@ TEST(DesignVariables, ResolvedJsonOfShippedDesignsIsGolden) {
   const std::string expected((std::istreambuf_iterator<char>(golden)),
                              std::istreambuf_iterator<char>());
   EXPECT_EQ(actual, expected);
+  // Left beside the test binary to diff (and, for a change meant to be seen, to copy over).
+  if (actual != expected) std::ofstream("resolved-designs.actual") << actual;
 }
 
 TEST(DesignEnums, NamesRoundTrip) {

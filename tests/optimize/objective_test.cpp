@@ -26,9 +26,14 @@ TEST(Objective, ScoresTheMetricItNames) {
   EvaluationResult res;
   res.pore_volume_ratio = 0.83;
   res.placed_fraction = 0.41;
+  res.pore_score = 0.52;
   fracopt::io::EvaluationRecord rec;
   rec.pore_volume_ratio = 0.77;
   rec.placed_fraction = 0.12;
+  rec.pore_score = 0.33;
+  EXPECT_EQ(Objective{Metric::kPoreScore}.value(res), 0.52);
+  EXPECT_EQ(Objective{Metric::kPoreScore}.value(rec), 0.33);
+  EXPECT_EQ(to_string(Metric::kPoreScore), "pore_score");
   EXPECT_EQ(Objective{Metric::kPoreVolumeRatio}.value(res), 0.83);
   EXPECT_EQ(Objective{Metric::kPlacedFraction}.value(res), 0.41);
   EXPECT_EQ(Objective{Metric::kPoreVolumeRatio}.value(rec), 0.77);
@@ -43,6 +48,9 @@ TEST(Objective, FromTheDesign) {
   d.optimization.emplace();
   d.optimization->objective = design::Objective::kMaxPoreVolumeRatio;
   EXPECT_EQ(objective_of(d).metric, Metric::kPoreVolumeRatio);
+  d.optimization->objective = design::Objective::kMaxPoreScore;
+  EXPECT_EQ(objective_of(d).metric, Metric::kPoreScore);
+  EXPECT_EQ(design::to_string(design::Objective::kMaxPoreScore), "max_pore_score");
 }
 
 }  // namespace

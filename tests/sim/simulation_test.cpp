@@ -79,7 +79,7 @@ design::Design flowing_design(bool coated) {
                  "max_adhesion_force_N": 1e-4,
                  "softening": {"time_scale": 60, "age_at_inlet_min": 10}}},
     "injection": {"velocity_m_s": 0.05, "concentration": 0.08, "inlet": {"y_min_mm": 0, "y_max_mm": 20},
-                  "schedule": {"mode": "continuous", "duration_s": 0.1}},
+                  "schedule": {"mode": "continuous", "duration_s": 0.1, "stop": "duration"}},
     "initial": {"fill": {"count": 300, "x_mm": [0, 30], "y_mm": [0, 3]}, "age_s": 1})");
 }
 

@@ -86,7 +86,11 @@ struct Schedule {
   ScheduleMode mode = ScheduleMode::kPulsed;
   double pulse_s = 0.5;     ///< sand-laden pulse length (pulsed only)
   double gap_s = 0.5;       ///< clean-fluid gap between pulses (pulsed only)
-  double duration_s = 0.0;  ///< required in the file: model time simulated
+  double duration_s = 0.0;  ///< required in the file: model time of the injection schedule
+  /// When the run ends: settle_after_s after the end of the last sand-laden pulse within
+  /// duration_s, or (kDuration, before issue 16) at duration_s (docs/simulation.md).
+  StopRule stop = StopRule::kSettleAfter;
+  double settle_after_s = 1.0;  ///< clean-fluid time after the last sand-laden pulse
 };
 
 struct Injection {
@@ -117,6 +121,15 @@ struct Bank {
   double packed_solid_fraction = 0.6;  ///< phi_pack of eq (15)
   double settle_speed_m_s = 1.0e-3;
   double settle_dwell_s = 0.05;
+  SettleRule settle_rule = SettleRule::kDisplacement;
+  double settle_displacement_m = 0.2e-3;  ///< displacement rule: distance over the window
+  double settle_window_s = 0.2;           ///< displacement rule: the window
+  BankOutline outline = BankOutline::kEnvelope;
+  /// h_ref of the pore score's V_ref = slot length × width × h_ref
+  double score_reference_height_m = 0.5e-3;
+  /// Final window the time averages of C and the pore score span; nullopt: one pulse period
+  /// (pulse_s + gap_s) when pulsed, settle_after_s when continuous.
+  std::optional<double> average_window_s;
 };
 
 struct Numerics {

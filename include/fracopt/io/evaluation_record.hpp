@@ -23,10 +23,12 @@ struct EvaluationRecord {
   bool ok = false;          ///< false: failed (instability, NaN, exception); see diagnostic
   double pore_volume_ratio = 0.0;  ///< objective as measured (NaN when failed), dimensionless
   double placed_fraction = 0.0;    ///< settled / injected particle volume (NaN when failed)
-  double objective = 0.0;          ///< value the optimizer saw: measured, or the failure penalty
-  double wall_time_s = 0.0;        ///< wall-clock time of the evaluation, s
-  std::string diagnostic;          ///< why it failed, or empty
-  std::string summary_json;        ///< the evaluator's summary JSON (DESIGN.md §6), may be empty
+  /// time-averaged pore score (NaN when failed, and in journals written before it existed)
+  double pore_score = 0.0;
+  double objective = 0.0;    ///< value the optimizer saw: measured, or the failure penalty
+  double wall_time_s = 0.0;  ///< wall-clock time of the evaluation, s
+  std::string diagnostic;    ///< why it failed, or empty
+  std::string summary_json;  ///< the evaluator's summary JSON (DESIGN.md §6), may be empty
 };
 
 /// @brief JSON object of a record; x and all doubles keep round-trip precision, NaN as null.

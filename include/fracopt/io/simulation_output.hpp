@@ -17,6 +17,14 @@ namespace fracopt::io {
 /// @brief The summary of a finished (or failed) run.
 Summary make_summary(const sim::Scene& scene, const sim::RunResult& result);
 
+/// @brief The summary's "objective" object: the end's pore score, the time averages of C and the
+/// score over the final window, and the formulation the run used (outline, V_ref, window,
+/// settle rule, stop rule).
+ObjectiveSummary make_objective_summary(const sim::Scene& scene, const sim::RunResult& result);
+
+/// @brief The formulation object of make_objective_summary.
+nlohmann::ordered_json formulation_json(const sim::Scene& scene);
+
 /// @brief A sim::Observer that writes the results file: /design on start, /series rows and
 /// /snapshots as they come; finish() adds /summary and renames the file into place.
 class ResultsObserver : public sim::Observer {

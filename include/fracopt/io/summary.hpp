@@ -65,6 +65,23 @@ struct TimingSummary {
   bool operator==(const TimingSummary&) const = default;
 };
 
+/// @brief The continuous objective and the time averages (issue 16): the optional "objective"
+/// object, before "timing"; summaries written before it existed have none (docs/results-file.md).
+struct ObjectiveSummary {
+  double pore_score = 0.0;                          ///< S = V_h / (V_t + V_ref) at the end
+  double pore_volume_m3 = 0.0;                      ///< V_h = V_t − V_p/φ_pack at the end [m³]
+  double reference_volume_m3 = 0.0;                 ///< V_ref [m³]
+  double end_time_s = 0.0;                          ///< model time the run ended [s]
+  double window_start_s = 0.0, window_end_s = 0.0;  ///< planned averaging window [s]
+  std::uint64_t samples = 0;                        ///< instants averaged
+  double pore_volume_ratio_mean = 0.0, pore_volume_ratio_std = 0.0;
+  double pore_score_mean = 0.0, pore_score_std = 0.0;
+  /// What was computed: {"outline", "reference_height_m", "average_window", "settle_rule", ...,
+  /// "stop_rule", ...}; must be an object holding a string "outline".
+  nlohmann::ordered_json formulation = nlohmann::ordered_json::object();
+  bool operator==(const ObjectiveSummary&) const = default;
+};
+
 /// @brief Every field of the summary JSON.
 struct Summary {
   std::string design;  ///< the design's name
@@ -78,7 +95,8 @@ struct Summary {
   double wall_time_s = 0.0;
   StepCounts steps;
   std::vector<std::string> diagnostics;
-  std::optional<TimingSummary> timing;  ///< written only when set
+  std::optional<ObjectiveSummary> objective;  ///< written only when set
+  std::optional<TimingSummary> timing;        ///< written only when set
 };
 
 /// @brief "ok" / "failed" / "interrupted".

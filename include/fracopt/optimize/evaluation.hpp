@@ -24,9 +24,11 @@ struct EvaluationResult {
   Status status = Status::kOk;
   double pore_volume_ratio = 0.0;  ///< C of the sandbank, dimensionless (objective.hpp scores it)
   double placed_fraction = 1.0;    ///< settled / injected particle volume, dimensionless
-  double wall_time_s = 0.0;        ///< evaluator's own wall time, s (0: the driver times it)
-  std::string diagnostic;          ///< why it failed; free text
-  std::string summary_json;        ///< the summary JSON (DESIGN.md §6), stored verbatim
+  /// pore score S = V_h/(V_t + V_ref) averaged over the run's final window, dimensionless
+  double pore_score = 0.0;
+  double wall_time_s = 0.0;  ///< evaluator's own wall time, s (0: the driver times it)
+  std::string diagnostic;    ///< why it failed; free text
+  std::string summary_json;  ///< the summary JSON (DESIGN.md §6), stored verbatim
 };
 
 /// @brief The objective. Must be deterministic in (x, fidelity, seed): the cache and `--resume`

@@ -16,6 +16,9 @@ namespace fracopt::optimize {
 enum class Metric {
   kPoreVolumeRatio,  ///< C of the sandbank, eq (15)
   kPlacedFraction,   ///< settled / injected particle volume
+  /// pore score S = V_h / (V_t + V_ref) averaged over the final window: continuous in the bank,
+  /// 0 without one (docs/metrics.md, "Pore score")
+  kPoreScore,
 };
 
 /// @brief The metric's name in summaries and results files ("pore_volume_ratio", ...).
@@ -28,6 +31,8 @@ double metric_value(Metric metric, const Measured& measured) {
   switch (metric) {
     case Metric::kPlacedFraction:
       return measured.placed_fraction;
+    case Metric::kPoreScore:
+      return measured.pore_score;
     case Metric::kPoreVolumeRatio:
       break;
   }
@@ -41,8 +46,9 @@ struct ObjectiveEntry {
 };
 
 /// Every objective of `optimization.objective`.
-inline constexpr std::array<ObjectiveEntry, 1> kObjectives{{
+inline constexpr std::array<ObjectiveEntry, 2> kObjectives{{
     {design::Objective::kMaxPoreVolumeRatio, Metric::kPoreVolumeRatio},
+    {design::Objective::kMaxPoreScore, Metric::kPoreScore},
 }};
 
 /// @brief The score of an evaluation: greater is better.

@@ -19,6 +19,7 @@
 #include "fracopt/metrics/sandbank.hpp"
 #include "fracopt/metrics/settle_tracker.hpp"
 #include "fracopt/sim/fidelity.hpp"
+#include "fracopt/sim/objective_average.hpp"
 
 namespace fracopt::sim {
 
@@ -34,7 +35,9 @@ struct Scene {
   std::string name;
   Fidelity fidelity;
   std::uint64_t seed = 1;
+  /// Model time the run ends [s]: plan.end_s (the schedule's duration_s with stop = duration).
   double duration_s = 0.0;
+  RunPlan plan;  ///< end time, last pulse and the averaging window (objective_average.hpp)
 
   dem::Params dem;
   std::optional<dem::InjectorSpec> injector;  ///< none when nothing is injected

@@ -19,6 +19,7 @@
 #include "fracopt/metrics/clusters.hpp"
 #include "fracopt/metrics/sandbank.hpp"
 #include "fracopt/metrics/transport_stages.hpp"
+#include "fracopt/sim/objective_average.hpp"
 #include "fracopt/sim/scene.hpp"
 
 namespace fracopt::sim {
@@ -30,6 +31,7 @@ struct SeriesPoint {
   double bank_height_m = 0.0;      ///< highest column of the bank [m]
   double bank_length_m = 0.0;      ///< g_R − g_L extent [m]
   double pore_volume_ratio = 0.0;  ///< C at this time
+  double pore_score = 0.0;         ///< S = V_h / (V_t + V_ref) at this time
   std::uint64_t contacts = 0;
 };
 
@@ -89,7 +91,10 @@ struct RunResult {
   /// (the last full step), but it is not the run the design asked for.
   bool interrupted = false;
   double end_time_s = 0.0;
-  metrics::Sandbank bank;
+  metrics::Sandbank bank;  ///< at the end: C and the pore score of the last instant
+  RunPlan plan;            ///< the planned end and averaging window (scene.plan)
+  /// C and the pore score averaged over the final window (objective_average.hpp)
+  TimeAverage average;
   metrics::ClusterStats clusters;  ///< adhesive clusters of ≥ 2 particles at the end
   metrics::StageDetection stages;
   std::vector<SeriesPoint> series;
