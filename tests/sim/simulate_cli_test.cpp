@@ -64,6 +64,15 @@ TEST_F(SimulateCli, WritesTheSummaryContractAndTheResultsFile) {
                           "particle_volume_m3", "columns_x_m", "height_m"}) {
     EXPECT_TRUE(j.at("bank").contains(key)) << key;
   }
+  // Issue 16: the pore score and the time averages, with the formulation that made them.
+  const auto& o = j.at("objective");
+  EXPECT_GE(o.at("samples").get<int>(), 10);
+  EXPECT_NEAR(o.at("window_start_s").get<double>(), 0.05, 1e-12);  // one 0.05 s pulse period
+  EXPECT_NEAR(o.at("window_end_s").get<double>(), 0.1, 1e-12);     // 0.08 + settle_after 0.02
+  EXPECT_EQ(o.at("formulation").at("outline"), "envelope");
+  EXPECT_EQ(o.at("formulation").at("settle_rule"), "displacement");
+  EXPECT_EQ(o.at("formulation").at("stop_rule"), "settle_after");
+  EXPECT_EQ(o.at("formulation").at("average_window"), "final pulse period");
   const auto& p = j.at("particles");
   EXPECT_GT(p.at("injected").get<int>(), 0);
   EXPECT_EQ(j.at("fidelity").at("preset"), "screening");
@@ -78,6 +87,8 @@ TEST_F(SimulateCli, WritesTheSummaryContractAndTheResultsFile) {
   EXPECT_FALSE(fs::exists(dir_ / "run.h5.partial"));
   fracopt::io::ResultsReader r(out);
   EXPECT_EQ(r.read_summary().pore_volume_ratio, j.at("pore_volume_ratio").get<double>());
+  ASSERT_TRUE(r.read_summary().objective.has_value());
+  EXPECT_EQ(r.read_summary().objective->pore_score_mean, o.at("pore_score_mean").get<double>());
   EXPECT_EQ(r.snapshot_count(), 3u);
   EXPECT_GE(r.read_series().time_s.size(), 10u);
   EXPECT_NE(r.read_design_json().find("tiny-coupled"), std::string::npos);
