@@ -33,6 +33,7 @@ fi::EvaluationTable table(int n) {
     r.ok = i != 1;
     r.pore_volume_ratio = r.ok ? 0.3 + 0.001 * i : std::numeric_limits<double>::quiet_NaN();
     r.placed_fraction = 0.8;
+    r.pore_score = r.ok ? 0.25 + 0.001 * i : std::numeric_limits<double>::quiet_NaN();
     r.objective = r.ok ? r.pore_volume_ratio : -0.01;
     r.wall_time_s = 60.0 * i;
     r.diagnostic = r.ok ? "" : "NaN velocity in cell 42";
@@ -71,6 +72,8 @@ TEST(EvaluationTable, CompoundRowsRoundTripWithUnits) {
     EXPECT_EQ(a.summary_json, b.summary_json);
   }
   EXPECT_TRUE(std::isnan(back.records[1].pore_volume_ratio));
+  EXPECT_EQ(back.records[2].pore_score, t.records[2].pore_score);
+  EXPECT_TRUE(std::isnan(back.records[1].pore_score));
 
   // The columns are named for scripts and ParaView, not only for our reader.
   H5::DataSet ds = f.openDataSet("evaluations");
@@ -83,6 +86,18 @@ TEST(EvaluationTable, CompoundRowsRoundTripWithUnits) {
   EXPECT_NE(units.find(R"("gap_s":"s")"), std::string::npos);
   EXPECT_NE(units.find(R"("wall_time_s":"s")"), std::string::npos);
   EXPECT_EQ(fi::read_optimum(f)["schema"], "fracopt.optimum/1");
+}
+
+// A sweep file written before the pore score existed (the fuzz corpus keeps one): its table has
+// no pore_score column, and reads with the score NaN and everything else as it was.
+TEST(EvaluationTable, TablesWithoutThePoreScoreColumnStillRead) {
+  H5::H5File f(std::string(FRACOPT_SOURCE_DIR) + "/tests/fuzz/corpus/results/sweep.h5",
+               H5F_ACC_RDONLY);
+  const auto t = fi::read_evaluation_table(f);
+  ASSERT_FALSE(t.records.empty());
+  EXPECT_TRUE(std::isnan(t.records[0].pore_score));
+  EXPECT_GT(t.records[0].pore_volume_ratio, 0.0);
+  EXPECT_FALSE(t.records[0].summary_json.empty());
 }
 
 TEST(EvaluationTable, EmptyTableAndMismatchedRows) {
