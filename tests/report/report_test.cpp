@@ -102,6 +102,21 @@ class Report : public ::testing::Test {
     s.fidelity = {{"preset", "screening"}, {"sleeping", true}};
     s.wall_time_s = 12.5;
     s.diagnostics = {std::string("diag ") + kHostile};
+    fracopt::io::ObjectiveSummary o;
+    o.pore_score = 0.3456;
+    o.window_start_s = 1.0;
+    o.window_end_s = 2.0;
+    o.end_time_s = 2.0;
+    o.samples = 20;
+    o.pore_volume_ratio_mean = 0.4111;
+    o.pore_volume_ratio_std = 0.0222;
+    o.pore_score_mean = 0.3333;
+    o.pore_score_std = 0.0111;
+    o.reference_volume_m3 = 3e-7;
+    o.formulation = {{"outline", "envelope"},         {"average_window", "final pulse period"},
+                     {"settle_rule", "displacement"}, {"settle_displacement_m", 2e-4},
+                     {"settle_window_s", 0.2},        {"stop_rule", "settle_after"}};
+    s.objective = o;
     w.write_summary(s);
     w.close();
     return path;
@@ -255,6 +270,13 @@ TEST_F(Report, SimulateFileGivesBothFilesWithItsNumbersAndEscapedStrings) {
     EXPECT_NE(text->find("A 300 × 60 × 2 mm slot"), std::string::npos);  // the design's slot
     EXPECT_NE(text->find("0.0 mm / 300.0 mm (100 % of the slot length)"), std::string::npos);
     EXPECT_EQ(text->find("marginal deposit"), std::string::npos);
+    // Issue 16: the pore score, the time averages and the formulation that made them.
+    EXPECT_NE(text->find("0.346"), std::string::npos);          // S at the end
+    EXPECT_NE(text->find("0.411 ± 0.022"), std::string::npos);  // C over the window
+    EXPECT_NE(text->find("0.333 ± 0.011"), std::string::npos);  // S over the window
+    EXPECT_NE(text->find("20 samples"), std::string::npos);
+    EXPECT_NE(text->find("outline envelope"), std::string::npos);
+    EXPECT_NE(text->find("displacement < 0.2 mm over 0.2 s"), std::string::npos);
   }
   // A simulate file with a stage still gets the field mapping of its own point (0.27 m/s):
   // 0.27 x 0.3096 x 60 = 5.01552 m3/min.
