@@ -461,10 +461,10 @@ void objective_rows(const io::ObjectiveSummary& o, KeyValues& kv) {
       {"S mean ± std " + window, fixed(o.pore_score_mean, 3) + " ± " + fixed(o.pore_score_std, 3)});
   std::string settle = text("settle_rule");
   if (settle == "displacement")
-    settle += " < " + sig(number("settle_displacement_m") * 1e3, 3) + " mm over " +
+    settle += " below " + sig(number("settle_displacement_m") * 1e3, 3) + " mm over " +
               sig(number("settle_window_s"), 3) + " s";
   else if (settle == "speed")
-    settle += " < " + sig(number("settle_speed_m_s") * 1e3, 3) + " mm/s for " +
+    settle += " below " + sig(number("settle_speed_m_s") * 1e3, 3) + " mm/s for " +
               sig(number("settle_dwell_s"), 3) + " s";
   kv.items.push_back({"formulation", "outline " + text("outline") + ", V_ref " +
                                          sig(o.reference_volume_m3 * 1e6, 3) + " cm³, window " +

@@ -276,7 +276,7 @@ TEST_F(Report, SimulateFileGivesBothFilesWithItsNumbersAndEscapedStrings) {
     EXPECT_NE(text->find("0.333 ± 0.011"), std::string::npos);  // S over the window
     EXPECT_NE(text->find("20 samples"), std::string::npos);
     EXPECT_NE(text->find("outline envelope"), std::string::npos);
-    EXPECT_NE(text->find("displacement < 0.2 mm over 0.2 s"), std::string::npos);
+    EXPECT_NE(text->find("displacement below 0.2 mm over 0.2 s"), std::string::npos);
   }
   // A simulate file with a stage still gets the field mapping of its own point (0.27 m/s):
   // 0.27 x 0.3096 x 60 = 5.01552 m3/min.
