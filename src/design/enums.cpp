@@ -27,8 +27,14 @@ constexpr Names<DragLaw, 3> kDrag{{{DragLaw::kGidaspow, "gidaspow"},
 constexpr Names<FluidForce, 3> kFluidForce{{{FluidForce::kConsistent, "consistent"},
                                             {FluidForce::kPressureGradient, "pressure_gradient"},
                                             {FluidForce::kPaperEq5, "paper_eq5"}}};
-constexpr Names<Objective, 1> kObjective{
-    {{Objective::kMaxPoreVolumeRatio, "max_pore_volume_ratio"}}};
+constexpr Names<Objective, 2> kObjective{{{Objective::kMaxPoreVolumeRatio, "max_pore_volume_ratio"},
+                                          {Objective::kMaxPoreScore, "max_pore_score"}}};
+constexpr Names<BankOutline, 2> kOutline{
+    {{BankOutline::kEnvelope, "envelope"}, {BankOutline::kColumns, "columns"}}};
+constexpr Names<SettleRule, 2> kSettleRule{
+    {{SettleRule::kDisplacement, "displacement"}, {SettleRule::kSpeed, "speed"}}};
+constexpr Names<StopRule, 2> kStopRule{
+    {{StopRule::kSettleAfter, "settle_after"}, {StopRule::kDuration, "duration"}}};
 constexpr Names<TimeScaling, 2> kTimeScaling{
     {{TimeScaling::kLength, "length"}, {TimeScaling::kHeight, "height"}}};
 constexpr Names<ReferenceOverlapRule, 1> kOverlapRule{
@@ -90,6 +96,9 @@ FRACOPT_ENUM_NAMES(DesignVariable, kVariable)
 FRACOPT_ENUM_NAMES(ReferenceOverlapRule, kOverlapRule)
 FRACOPT_ENUM_NAMES(TimeScaleRule, kTimeScaleRule)
 FRACOPT_ENUM_NAMES(InletAgeRule, kInletAgeRule)
+FRACOPT_ENUM_NAMES(BankOutline, kOutline)
+FRACOPT_ENUM_NAMES(SettleRule, kSettleRule)
+FRACOPT_ENUM_NAMES(StopRule, kStopRule)
 
 #undef FRACOPT_ENUM_NAMES
 
