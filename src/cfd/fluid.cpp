@@ -8,6 +8,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "fracopt/design/errors.hpp"
+#include "fracopt/design/state_archive.hpp"
 
 namespace fracopt::cfd {
 
@@ -465,6 +466,45 @@ FluidStepReport Fluid::step(double dt, const ExchangeFields& ex) {
   update_cell_fields();
   return report;
 }
+
+template <class Ar>
+void Fluid::checkpoint_fields(Ar& ar) {
+  ar.same("cells", static_cast<std::int64_t>(grid_.cells()), "fluid cells:");
+  ar("params", params_);  // the inlet velocity may follow a schedule
+  ar("eps", eps_);
+  ar("eps_old", eps_old_);
+  ar("pressure", pressure_);
+  ar("cell_velocity", cell_velocity_);
+  ar("cell_gradient", cell_gradient_);
+  ar("implicit_exchange", implicit_exchange_);
+  Impl& m = *impl_;
+  for (int a = 0; a < m.components; ++a) {
+    FaceSet& fs = m.faces[a];
+    const std::string face = "faces" + std::to_string(a);
+    const std::size_t nf = fs.value.size(), nu = fs.face.size();
+    ar(face + ".value", fs.value);  // the face velocities: the fluid's state
+    ar(face + ".eps", fs.eps);      // per unknown, as the last step left them
+    ar(face + ".diag", fs.diag);
+    ar(face + ".k", fs.k);
+    if constexpr (Ar::loading()) {
+      if (fs.value.size() != nf || fs.eps.size() != nu || fs.diag.size() != nu ||
+          fs.k.size() != nu)
+        throw InputError("checkpoint: the fluid's face fields have the wrong size");
+    }
+  }
+  // The pressure solver is factorised every step; its pattern analysis gives the same
+  // ordering for the same matrix, so it is not stored.
+  if constexpr (Ar::loading()) {
+    const std::size_t n = static_cast<std::size_t>(grid_.cells());
+    bool ok = eps_.size() == n && eps_old_.size() == n && pressure_.size() == n;
+    for (int a = 0; a < 3; ++a)
+      ok = ok && cell_velocity_[a].size() == n && cell_gradient_[a].size() == n &&
+           implicit_exchange_[a].size() == n;
+    if (!ok) throw InputError("checkpoint: the fluid's cell fields have the wrong size");
+  }
+}
+template void Fluid::checkpoint_fields(state::StateWriter&);
+template void Fluid::checkpoint_fields(state::StateReader&);
 
 void Fluid::update_cell_fields() {
   const Impl& m = *impl_;

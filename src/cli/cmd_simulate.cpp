@@ -1,4 +1,5 @@
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -11,6 +12,8 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/load.hpp"
+#include "fracopt/design/variables.hpp"
+#include "fracopt/io/checkpoint_file.hpp"
 #include "fracopt/io/simulation_output.hpp"
 #include "fracopt/sim/fidelity.hpp"
 #include "fracopt/sim/scene.hpp"
@@ -25,6 +28,9 @@
 namespace fracopt::cli {
 
 namespace {
+
+// The default checkpoint interval without --checkpoint-every: 10 wall minutes.
+constexpr double kDefaultCheckpointWallS = 600.0;
 
 // Refuse an output path whose folder does not exist, or refuses a new file, before any work is
 // done: a file is created there and removed (access() would say yes to root on a read-only
@@ -54,6 +60,8 @@ int cmd_simulate(int argc, char** argv) {
     ("threads", "OpenMP threads, 0 = all cores (default: the design's)", cxxopts::value<int>())
     ("out", "results file (HDF5, with an .xmf sidecar for ParaView)", cxxopts::value<std::string>())
     ("summary", "write the summary JSON to this file as well as to stdout", cxxopts::value<std::string>())
+    ("checkpoint-every", "write <out>.checkpoint each time model time passes a multiple of S seconds; 0: no checkpoints (default: one every 10 wall minutes, and on SIGINT/SIGTERM)", cxxopts::value<double>(), "S")
+    ("resume", "continue from <out>.checkpoint (from t = 0 if there is none)")
     ("quiet", "no progress line")
     ("h,help", "show this help");
   // clang-format on
@@ -79,19 +87,75 @@ int cmd_simulate(int argc, char** argv) {
     check_output_path("summary", *(summary_path = args["summary"].as<std::string>()));
   }
 
+  const bool resume = args.count("resume") > 0;
+  std::optional<double> every;
+  if (args.count("checkpoint-every")) {
+    every = args["checkpoint-every"].as<double>();
+    if (!(*every >= 0) || !std::isfinite(*every))
+      throw InputError("--checkpoint-every: must be a number of model seconds >= 0, got " +
+                       std::to_string(*every));
+    if (!out) throw InputError("--checkpoint-every: needs --out (the checkpoint is <out>.checkpoint)");
+  }
+  if (resume && !out) throw InputError("--resume: needs --out (it continues <out>.checkpoint)");
+
   const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, preset), seed, threads);
   std::optional<io::ResultsObserver> results;
   if (out) results.emplace(*out, d);
+
+  // Checkpoints (docs/robustness.md): by default one every 10 wall minutes and one when a
+  // signal ends the run; --checkpoint-every S by model time instead; 0 none at all.
+  sim::Checkpointing checkpointing;
+  std::optional<io::CheckpointReader> from;
+  std::filesystem::path checkpoint;
+  if (out) {
+    checkpoint = io::checkpoint_path(*out);
+    const io::CheckpointIdentity identity{
+        scene.name, io::text_hash(design::design_json_with_variables(d).dump()),
+        std::string(design::to_string(preset)), seed, scene.dem.threads};
+    if (every) {
+      checkpointing.every_model_s = *every;
+      checkpointing.on_signal = *every > 0;
+    } else {
+      checkpointing.every_wall_s = kDefaultCheckpointWallS;
+    }
+    if (checkpointing.every_model_s > 0 || checkpointing.every_wall_s > 0 ||
+        checkpointing.on_signal) {
+      checkpointing.save = [checkpoint, identity](double t, const auto& fields) {
+        io::write_checkpoint(checkpoint, identity, t, fields);
+      };
+    }
+    std::error_code ec;
+    if (resume && std::filesystem::exists(checkpoint, ec)) {
+      from.emplace(checkpoint);
+      from->check(identity);
+      checkpointing.resume = &from->reader();
+    } else if (resume) {
+      std::cerr << "fracopt simulate: no checkpoint " << checkpoint.string()
+                << "; starting from t = 0\n";
+    }
+  }
   install_stop_handler();  // the run ends at its next step; what it reached is written below
   ProgressLine line(args.count("quiet") == 0);
-  const sim::RunResult r = sim::run_simulation(scene, results ? &*results : nullptr,
-                                               [&](const sim::Progress& p) { line.show(p); });
+  const sim::RunResult r =
+      sim::run_simulation(scene, results ? &*results : nullptr,
+                          [&](const sim::Progress& p) { line.show(p); }, &checkpointing);
   line.clear();
+  if (from) {
+    from->finish();
+    std::cerr << "fracopt simulate: continued from " << checkpoint.string() << " at t = "
+              << r.resumed_from_s << " s\n";
+  }
 
   const io::Summary summary = io::make_summary(scene, r);
   if (results) results->finish(summary);
   if (summary_path) io::write_summary_file(*summary_path, summary);
   std::cout << io::to_json(summary).dump(2) << '\n';
+  // A run that reached its end (or failed) needs its checkpoint no more; an interrupted one
+  // keeps it for --resume.
+  if (out && !r.interrupted) {
+    std::error_code ec;
+    std::filesystem::remove(checkpoint, ec);
+  }
   if (!r.ok) {
     std::cerr << "fracopt simulate: simulation failed: " << r.failure << '\n';
     return kSimulationFailed;
@@ -99,7 +163,11 @@ int cmd_simulate(int argc, char** argv) {
   if (r.interrupted) {
     std::cerr << "fracopt simulate: interrupted at t = " << r.end_time_s << " s of "
               << scene.duration_s << " s; the summary" << (out ? " and results file" : "")
-              << " hold what was reached (status \"interrupted\")\n";
+              << " hold what was reached (status \"interrupted\")"
+              << (r.checkpoints > 0 && out ? "; --resume continues it from " +
+                                                 checkpoint.string()
+                                           : std::string())
+              << "\n";
     return interrupted_exit_code();
   }
   return kOk;

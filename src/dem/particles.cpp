@@ -7,6 +7,8 @@
 
 #include <omp.h>
 
+#include "fracopt/design/state_archive.hpp"
+
 namespace fracopt::dem {
 
 namespace {
@@ -72,6 +74,25 @@ void Particles::for_each_column(F&& f) {
   for (auto& w : wall_roll)
     for (auto& c : w) f(c);
 }
+
+template <class Ar>
+void Particles::checkpoint_fields(Ar& ar) {
+  std::uint64_t columns = 0;
+  for_each_column([&](auto&) { ++columns; });
+  ar.same("columns", columns, "particle columns:");
+  std::size_t k = 0;
+  for_each_column([&](auto& c) { ar("column" + std::to_string(k++), c); });
+  // Every column has the length of id; a damaged checkpoint that says otherwise is refused here
+  // rather than read past later.
+  const std::size_t n = size();
+  for_each_column([&](auto& c) {
+    if (c.size() != n)
+      throw InputError("checkpoint: particle columns of different lengths (" +
+                       std::to_string(c.size()) + " and " + std::to_string(n) + ")");
+  });
+}
+template void Particles::checkpoint_fields(state::StateWriter&);
+template void Particles::checkpoint_fields(state::StateReader&);
 
 void Particles::append(const ParticleInit& p, std::uint64_t new_id, double density) {
   const std::size_t n = size();

@@ -54,7 +54,7 @@ void append(H5::DataSet& ds, hsize_t row, const T& value, const H5::PredType& me
 // the same --out would empty the first one's file before failing. Test the lock first, on a
 // descriptor that truncates nothing; the window between this and HDF5's own lock is a run
 // starting within microseconds of another.
-void refuse_if_locked(const std::filesystem::path& file) {
+void refuse_if_file_locked(const std::filesystem::path& file) {
   const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) return;  // HDF5 will say why it cannot create it
   const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
@@ -98,7 +98,7 @@ ResultsWriter::ResultsWriter(std::filesystem::path path, const std::string& desi
     : path_(std::move(path)), state_(std::make_unique<State>()) {
   H5::Exception::dontPrint();  // errors travel as exceptions, never to the terminal
   const auto tmp = partial_path(path_);
-  refuse_if_locked(tmp);
+  refuse_if_file_locked(tmp);
   try {
     State& s = *state_;
     s.grid = grid;
@@ -119,6 +119,60 @@ ResultsWriter::ResultsWriter(std::filesystem::path path, const std::string& desi
     throw std::runtime_error(tmp.string() +
                              ": cannot create the results file: " + e.getDetailMsg());
   }
+}
+
+ResultsWriter::ResultsWriter(std::filesystem::path path, const ResultsWriterState& st)
+    : path_(std::move(path)), state_(std::make_unique<State>()) {
+  H5::Exception::dontPrint();
+  const auto tmp = partial_path(path_);
+  try {
+    State& s = *state_;
+    s.file = H5::H5File(tmp.string(), H5F_ACC_RDWR);
+    s.series = s.file.openGroup("/series");
+    for (std::size_t c = 0; c < kSeries.size(); ++c) {
+      s.columns[c] = s.series.openDataSet(kSeries[c].name);
+      hsize_t rows = 0;
+      s.columns[c].getSpace().getSimpleExtentDims(&rows);
+      if (rows != st.rows)
+        throw std::runtime_error(tmp.string() + ": /series/" + kSeries[c].name + " has " +
+                                 std::to_string(rows) + " rows, the checkpoint says " +
+                                 std::to_string(st.rows));
+    }
+    s.snapshots = s.file.openGroup("/snapshots");
+    if (s.snapshots.getNumObjs() != st.written.size())
+      throw std::runtime_error(tmp.string() + ": /snapshots has " +
+                               std::to_string(s.snapshots.getNumObjs()) +
+                               " snapshots, the checkpoint says " +
+                               std::to_string(st.written.size()));
+    s.rows = st.rows;
+    s.last_time_s = st.last_time_s;
+    s.written = st.written;
+    s.grid = st.grid;
+    s.has_summary = st.has_summary;
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(tmp.string() +
+                             ": cannot continue the results file: " + e.getDetailMsg());
+  }
+}
+
+void ResultsWriter::refuse_if_locked(const std::filesystem::path& path) {
+  refuse_if_file_locked(partial_path(path));
+}
+
+void ResultsWriter::flush() {
+  if (!state_) throw std::logic_error("ResultsWriter: already closed");
+  try {
+    state_->file.flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(partial_path(path_).string() +
+                             ": cannot write the results file: " + e.getDetailMsg());
+  }
+}
+
+ResultsWriterState ResultsWriter::state() const {
+  if (!state_) throw std::logic_error("ResultsWriter: already closed");
+  const State& s = *state_;
+  return {s.rows, s.last_time_s, s.written, s.grid, s.has_summary};
 }
 
 ResultsWriter::~ResultsWriter() {

@@ -8,6 +8,7 @@
 #include <H5Cpp.h>
 
 #include "fracopt/design/errors.hpp"
+#include "fracopt/design/state_archive.hpp"
 #include "fracopt/design/variables.hpp"
 #include "fracopt/io/atomic_file.hpp"
 #include "fracopt/metrics/transport_stages.hpp"
@@ -121,6 +122,28 @@ void ResultsObserver::on_snapshot(const sim::SnapshotView& s) {
   write_or_fail(path_, writer_, true, "cannot write a snapshot", [&] {
     writer_->write_snapshot(s.time_s, particles, s.has_fluid ? &fluid : nullptr);
   });
+}
+
+void ResultsObserver::save_state(state::StateWriter& w) {
+  if (!writer_) throw std::logic_error("ResultsObserver::save_state before the run started");
+  ResultsWriterState st;
+  write_or_fail(path_, writer_, true, "cannot flush the results file", [&] {
+    writer_->flush();
+    st = writer_->state();
+  });
+  w("results.writer", st);
+  w.file_bytes("results.file", partial_path(path_));
+}
+
+void ResultsObserver::load_state(state::StateReader& r) {
+  ResultsWriterState st;
+  r("results.writer", st);
+  write_or_fail(path_, writer_, false, "cannot restore the results file", [&] {
+    ResultsWriter::refuse_if_locked(path_);
+  });
+  r.file_bytes("results.file", partial_path(path_));
+  write_or_fail(path_, writer_, true, "cannot continue the results file",
+                [&] { writer_ = std::make_unique<ResultsWriter>(path_, st); });
 }
 
 void ResultsObserver::finish(const Summary& summary) {

@@ -9,6 +9,7 @@
 
 #include "fracopt/cfd/coupling.hpp"
 #include "fracopt/cfd/fluid.hpp"
+#include "fracopt/design/state_archive.hpp"
 #include "fracopt/dem/system.hpp"
 #include "fracopt/metrics/settle_tracker.hpp"
 #include "fracopt/sim/stop.hpp"
@@ -99,10 +100,12 @@ std::string describe_clusters(const metrics::ClusterStats& c) {
 
 class Loop {
  public:
-  Loop(const Scene& scene, Observer* observer, const std::function<void(const Progress&)>& cb)
+  Loop(const Scene& scene, Observer* observer, const std::function<void(const Progress&)>& cb,
+       const Checkpointing* checkpointing)
       : scene_(scene),
         observer_(observer),
         progress_(cb),
+        checkpointing_(checkpointing),
         system_(scene.dem),
         tracker_(scene.settle) {
     if (scene.fill) system_.fill_random(*scene.fill);
@@ -120,48 +123,131 @@ class Loop {
   }
 
   RunResult run() {
-    const auto start = Clock::now();
-    auto last_report = start;
-    double next_series = 0.0, next_snapshot = 0.0;
+    start_ = Clock::now();
+    auto last_report = start_;
+    last_checkpoint_ = start_;
     const double end = scene_.duration_s;
-    const dem::StepTimes dem_start = system_.step_times();
     auto& timing = result_.timing;
-    {
+    if (checkpointing_ && checkpointing_->resume) {
+      restore(*checkpointing_->resume);
+    } else {
+      dem_start_ = system_.step_times();
       PhaseTimer timer(timing.observers_s);
       if (observer_) observer_->on_start(fluid_ ? &fluid_->grid() : nullptr);
-      observe(next_series, next_snapshot);
+      observe();
     }
+    schedule_checkpoints();
     while (system_.time() < end - 0.5 * system_.dt()) {
       if (!coupled_step()) break;
       {
         PhaseTimer timer(timing.observers_s);
-        observe(next_series, next_snapshot);
+        observe();
       }
       PhaseTimer timer(timing.other_s);
+      // Steady before the signal: a checkpoint taken below is resumed at the next step, so
+      // everything this step decides comes before it.
+      if (steady()) {
+        result_.diagnostics.push_back("stopped early: bank steady" + at_time(system_.time()));
+        break;
+      }
       if (const int sig = stop_signal().load(); sig != 0) {
+        if (checkpointing_ && checkpointing_->on_signal) save_checkpoint();
         result_.interrupted = true;
         result_.diagnostics.push_back("interrupted by signal " + std::to_string(sig) +
                                       at_time(system_.time()));
         break;
       }
-      if (steady()) {
-        result_.diagnostics.push_back("stopped early: bank steady" + at_time(system_.time()));
-        break;
-      }
+      if (checkpoint_due()) save_checkpoint();
       const auto now = Clock::now();
       if (progress_ && now - last_report > std::chrono::seconds(1)) {
         last_report = now;
-        const double wall = std::chrono::duration<double>(now - start).count();
+        const double wall = wall_before_ + seconds(now - start_);
         const double t = system_.time();
         progress_({t, end, system_.particles().size(), wall, t > 0 ? wall * (end - t) / t : 0.0});
       }
     }
     const dem::StepTimes& dem_end = system_.step_times();
-    timing.dem_neighbour_s = dem_end.rebuild_s - dem_start.rebuild_s;
-    timing.dem_forces_s = dem_end.forces_s - dem_start.forces_s;
-    timing.dem_other_s = dem_end.other_s - dem_start.other_s;
-    finish(seconds(Clock::now() - start));
+    timing.dem_neighbour_s = dem_end.rebuild_s - dem_start_.rebuild_s;
+    timing.dem_forces_s = dem_end.forces_s - dem_start_.forces_s;
+    timing.dem_other_s = dem_end.other_s - dem_start_.other_s;
+    finish(wall_before_ + seconds(Clock::now() - start_));
     return std::move(result_);
+  }
+
+  /// Every member that the next step or the summary reads, for checkpoints
+  /// (design/state_archive.hpp). **A member added to the loop that outlives a step gets its line
+  /// here**; those left out are named with the reason below.
+  template <class Ar>
+  void checkpoint_fields(Ar& ar) {
+    ar("dem", system_);
+    ar.same("fluid", static_cast<std::uint8_t>(fluid_ ? 1 : 0), "fluid (1) or none (0):");
+    if (fluid_) ar("fluid", *fluid_);
+    ar("eps", eps_);
+    ar("terms", terms_);
+    ar("fields", fields_);
+    ar("correction", correction_);
+    ar("settle", tracker_);
+    ar("bank", bank_);
+    ar("next_series", next_series_);
+    ar("next_snapshot", next_snapshot_);
+    ar("dem_start", dem_start_);
+    ar("wall_s", wall_saved_);
+    ar("result", result_);
+    ar.same("observer", static_cast<std::uint8_t>(observer_ ? 1 : 0),
+            "a results file (1) or none (0):");
+    if (observer_) {
+      if constexpr (Ar::loading())
+        observer_->load_state(ar);
+      else
+        observer_->save_state(ar);
+    }
+    // Not stored: scene_, observer_, progress_, checkpointing_ (the caller's), coupling_ (built
+    // from the scene, no state), speed_limit_ (from the scene), ids_ and settled_ (scratch of
+    // record_series), the wall clocks start_, last_checkpoint_, next_checkpoint_s_.
+    static_assert(state::SizeIs<sizeof(Loop) - sizeof(dem::System) - sizeof(RunResult),
+                                kLoopSize>::value,
+                  "a member was added to Loop: list it in checkpoint_fields (or say there why "
+                  "not) and update kLoopSize");
+  }
+
+ private:
+  void restore(state::StateReader& reader) {
+    checkpoint_fields(reader);
+    wall_before_ = wall_saved_;
+    result_.resumed_from_s = system_.time();
+  }
+
+  void schedule_checkpoints() {
+    if (!checkpointing_ || checkpointing_->every_model_s <= 0) return;
+    const double every = checkpointing_->every_model_s;
+    const double t = system_.time() + 0.5 * system_.dt();
+    next_checkpoint_s_ = (std::floor(t / every) + 1.0) * every;
+  }
+
+  bool checkpoint_due() {
+    if (!checkpointing_ || !checkpointing_->save) return false;
+    const auto& c = *checkpointing_;
+    if (c.every_model_s > 0 && system_.time() + 0.5 * system_.dt() >= next_checkpoint_s_) {
+      schedule_checkpoints();
+      return true;
+    }
+    return c.every_wall_s > 0 && seconds(Clock::now() - last_checkpoint_) >= c.every_wall_s;
+  }
+
+  void save_checkpoint() {
+    if (!checkpointing_ || !checkpointing_->save) return;
+    wall_saved_ = wall_before_ + seconds(Clock::now() - start_);
+    // The DEM clocks are read at the end of run(); what this process spent so far is saved.
+    const dem::StepTimes& now = system_.step_times();
+    const PhaseTimes kept = result_.timing;
+    result_.timing.dem_neighbour_s = now.rebuild_s - dem_start_.rebuild_s;
+    result_.timing.dem_forces_s = now.forces_s - dem_start_.forces_s;
+    result_.timing.dem_other_s = now.other_s - dem_start_.other_s;
+    checkpointing_->save(system_.time(),
+                         [this](state::StateWriter& w) { checkpoint_fields(w); });
+    result_.timing = kept;
+    ++result_.checkpoints;
+    last_checkpoint_ = Clock::now();
   }
 
  private:
@@ -255,7 +341,9 @@ class Loop {
     return false;
   }
 
-  void observe(double& next_series, double& next_snapshot) {
+  void observe() {
+    double& next_series = next_series_;
+    double& next_snapshot = next_snapshot_;
     const double t = system_.time();
     const double eps_t = 0.5 * system_.dt();
     const bool last = t >= scene_.duration_s - eps_t || !result_.ok;
@@ -400,6 +488,7 @@ class Loop {
   const Scene& scene_;
   Observer* observer_;
   const std::function<void(const Progress&)>& progress_;
+  const Checkpointing* checkpointing_;
   dem::System system_;
   std::unique_ptr<cfd::Fluid> fluid_;
   std::unique_ptr<cfd::Coupling> coupling_;
@@ -413,13 +502,21 @@ class Loop {
   metrics::Sandbank bank_;
   RunResult result_;
   double speed_limit_ = 0.0;
+  double next_series_ = 0.0, next_snapshot_ = 0.0;
+  dem::StepTimes dem_start_{};  ///< the DEM clocks when the run began (t = 0)
+  double wall_before_ = 0.0;    ///< wall seconds of the processes before this one [s]
+  double wall_saved_ = 0.0;     ///< wall seconds at the checkpoint [s]
+  Clock::time_point start_{}, last_checkpoint_{};
+  double next_checkpoint_s_ = 0.0;
+  static constexpr std::size_t kLoopSize = 928;  // less System and RunResult
 };
 
 }  // namespace
 
 RunResult run_simulation(const Scene& scene, Observer* observer,
-                         const std::function<void(const Progress&)>& progress) {
-  Loop loop(scene, observer, progress);
+                         const std::function<void(const Progress&)>& progress,
+                         const Checkpointing* checkpointing) {
+  Loop loop(scene, observer, progress, checkpointing);
   return loop.run();
 }
 

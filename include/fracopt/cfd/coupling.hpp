@@ -59,6 +59,16 @@ struct ParticleTerms {
   std::vector<double> void_fraction;                  ///< ε_l at the particle [-]
 };
 
+/// @brief Its members for checkpoints (design/state_archive.hpp).
+template <class Ar>
+void checkpoint_fields(Ar& ar, ParticleTerms& t) {
+  ar("k", t.k);
+  ar("fluid_velocity", t.fluid_velocity);
+  ar("pressure_force", t.pressure_force);
+  ar("shape", t.shape);
+  ar("void_fraction", t.void_fraction);
+}
+
 /// @brief The coupling operator for one fluid grid.
 class Coupling {
  public:

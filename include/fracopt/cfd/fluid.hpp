@@ -52,6 +52,14 @@ struct ExchangeFields {
   void reset(int n);
 };
 
+/// @brief Its members for checkpoints (design/state_archive.hpp).
+template <class Ar>
+void checkpoint_fields(Ar& ar, ExchangeFields& f) {
+  ar("k", f.k);
+  ar("kv", f.kv);
+  ar("force", f.force);
+}
+
 /// @brief The fluid state at one point.
 struct FluidSample {
   std::array<double, 3> velocity{};  ///< [m/s] (depth-averaged: gap mean, no z reconstruction)
@@ -115,6 +123,12 @@ class Fluid {
   double face_flux_x(int i) const;
   /// @brief Velocity on an x-face [m/s] (i = 0..nx). For verification.
   double face_u(int i, int j, int k) const;
+
+  /// @brief The fields a step carries to the next, for checkpoints (design/state_archive.hpp):
+  /// a member added here or to Impl that outlives a step gets its line in fluid.cpp's
+  /// definition. Instantiated there for state::StateWriter and state::StateReader.
+  template <class Ar>
+  void checkpoint_fields(Ar& ar);
 
  private:
   struct Impl;

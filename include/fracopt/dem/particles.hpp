@@ -54,6 +54,12 @@ class Particles {
   /// @brief Sets the drag impulse accumulators to zero.
   void reset_drag_impulse();
 
+  /// @brief Every column, for checkpoints (design/state_archive.hpp): the columns of
+  /// for_each_column, so a column added there is saved and restored with no further line.
+  /// Instantiated in particles.cpp for state::StateWriter and state::StateReader.
+  template <class Ar>
+  void checkpoint_fields(Ar& ar);
+
  private:
   friend class System;
   void append(const ParticleInit& p, std::uint64_t new_id, double density);

@@ -157,6 +157,13 @@ class System {
   /// @brief Cumulative wall seconds of step() and rebuild() since construction.
   const StepTimes& step_times() const { return times_; }
 
+  /// @brief Every member that carries state from one step to the next, for checkpoints
+  /// (design/state_archive.hpp). **A member added to System that outlives a step gets its line
+  /// there** (system_checkpoint.cpp); the construction constants (params, dt, cell grid, law
+  /// constants) come from the same design and are checked, not stored.
+  template <class Ar>
+  void checkpoint_fields(Ar& ar);
+
  private:
   void rebuild(const std::vector<std::uint32_t>* drop);
   /// One parallel region per step: each thread computes its block's contact and wall forces,

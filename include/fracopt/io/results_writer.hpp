@@ -13,6 +13,7 @@
 
 #include "fracopt/io/results_types.hpp"
 #include "fracopt/io/summary.hpp"
+#include "fracopt/io/xdmf.hpp"
 
 namespace fracopt::io {
 
@@ -22,6 +23,25 @@ inline constexpr std::string_view kResultsSchema = "fracopt.results/1";
 /// @brief The sidecar's path: the results path with its extension replaced by ".xmf".
 std::filesystem::path xdmf_path_for(const std::filesystem::path& results_path);
 
+/// @brief What a writer keeps beside the file: restored with the file from a checkpoint.
+struct ResultsWriterState {
+  std::uint64_t rows = 0;
+  double last_time_s = 0.0;
+  std::vector<XdmfSnapshot> written;
+  GridInfo grid;
+  bool has_summary = false;
+};
+
+/// @brief Its members for checkpoints (design/state_archive.hpp).
+template <class Ar>
+void checkpoint_fields(Ar& ar, ResultsWriterState& s) {
+  ar("rows", s.rows);
+  ar("last_time_s", s.last_time_s);
+  ar("written", s.written);
+  ar("grid", s.grid);
+  ar("has_summary", s.has_summary);
+}
+
 /// @brief An open results file. Not copyable; one writer per file.
 class ResultsWriter {
  public:
@@ -29,6 +49,9 @@ class ResultsWriter {
   /// design_schema) and /grid. Throws std::runtime_error if it cannot be created.
   ResultsWriter(std::filesystem::path path, const std::string& design_json,
                 const std::string& design_schema, const GridInfo& grid);
+  /// @brief Continue `<path>.partial` (restored from a checkpoint): open it for writing, with
+  /// the counters it had. Throws std::runtime_error if it cannot be opened or lacks a dataset.
+  ResultsWriter(std::filesystem::path path, const ResultsWriterState& state);
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
   /// @brief Without close(): closes the HDF5 file and leaves it as `<path>.partial`.
@@ -48,6 +71,14 @@ class ResultsWriter {
   /// @brief Write the sidecar and rename both files into place. Throws std::logic_error if no
   /// summary was written (a file under the final name always has one).
   void close();
+
+  /// @brief Write everything HDF5 holds in memory to `<path>.partial`, so that a copy of the
+  /// file's bytes now is a complete HDF5 file (a checkpoint copies it).
+  void flush();
+  /// @brief The counters beside the file (for a checkpoint).
+  ResultsWriterState state() const;
+  /// @brief Throws std::runtime_error if another process holds `<path>.partial`'s lock.
+  static void refuse_if_locked(const std::filesystem::path& path);
 
   /// @brief Snapshots written so far.
   std::size_t snapshot_count() const;

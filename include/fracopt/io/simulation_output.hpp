@@ -26,6 +26,11 @@ class ResultsObserver : public sim::Observer {
   void on_start(const cfd::Grid* grid) override;
   void on_series(const sim::SeriesPoint& point) override;
   void on_snapshot(const sim::SnapshotView& snapshot) override;
+  /// @brief The writer's counters and the bytes of `<out>.partial` as flushed now.
+  void save_state(state::StateWriter& writer) override;
+  /// @brief Restore `<out>.partial` from the checkpoint (what was written after it is gone) and
+  /// continue it.
+  void load_state(state::StateReader& reader) override;
   /// @brief Store the summary and move the file to its final name.
   void finish(const Summary& summary);
 

@@ -74,6 +74,32 @@ struct Sandbank {
   std::vector<std::string> diagnostics;  ///< why C is 0 or out of [0, 1), particles off-grid
 };
 
+/// @brief Its members for checkpoints (design/state_archive.hpp): a member added to Sandbank
+/// gets its line here.
+template <class Ar>
+void checkpoint_fields(Ar& ar, Sandbank& b) {
+  ar("has_bank", b.has_bank);
+  ar("columns_x_m", b.columns_x_m);
+  ar("height_m", b.height_m);
+  ar("left_column", b.left_column);
+  ar("right_column", b.right_column);
+  ar("left_m", b.left_m);
+  ar("right_m", b.right_m);
+  ar("length_m", b.length_m);
+  ar("max_height_m", b.max_height_m);
+  ar("equilibrium_height_m", b.equilibrium_height_m);
+  ar("volume_m3", b.volume_m3);
+  ar("particle_volume_m3", b.particle_volume_m3);
+  ar("settled_volume_m3", b.settled_volume_m3);
+  ar("settled_count", b.settled_count);
+  ar("bank_particle_count", b.bank_particle_count);
+  ar("detached_count", b.detached_count);
+  ar("pore_volume_ratio", b.pore_volume_ratio);
+  ar("diameter_threshold_m", b.diameter_threshold_m);
+  ar("min_column_volume_m3", b.min_column_volume_m3);
+  ar("diagnostics", b.diagnostics);
+}
+
 /// @brief Evaluate the bank from the particles and their settled flags (1 = settled), e.g. from
 /// SettleTracker::update. Particles whose centre lies outside the columns are ignored and
 /// counted in a diagnostic. Throws std::invalid_argument on mismatched lengths or bad options.

@@ -53,6 +53,15 @@ class SettleTracker {
   /// @brief The criterion in use.
   const SettleCriterion& criterion() const { return criterion_; }
 
+  /// @brief The tracker's state, for checkpoints (design/state_archive.hpp).
+  template <class Ar>
+  void checkpoint_fields(Ar& ar) {
+    ar("criterion", criterion_);
+    ar("entries", entries_);
+    ar("updates", updates_);
+    ar("last_time_s", last_time_s_);
+  }
+
  private:
   template <class Id>
   std::size_t update_impl(double time_s, std::span<const Id> ids, std::span<const double> vx,

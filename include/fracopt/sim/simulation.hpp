@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "fracopt/cfd/grid.hpp"
+#include "fracopt/design/state_archive.hpp"
 #include "fracopt/metrics/clusters.hpp"
 #include "fracopt/metrics/sandbank.hpp"
 #include "fracopt/metrics/transport_stages.hpp"
@@ -50,6 +51,11 @@ class Observer {
   virtual void on_start(const cfd::Grid* grid) = 0;
   virtual void on_series(const SeriesPoint& point) = 0;
   virtual void on_snapshot(const SnapshotView& snapshot) = 0;
+  /// @brief Its state in a checkpoint, written after every observation the checkpoint covers
+  /// (the results writer: its counters and the file so far). The default has none.
+  virtual void save_state(state::StateWriter& /*writer*/) {}
+  /// @brief Continue from a checkpoint: called instead of on_start, with what save_state wrote.
+  virtual void load_state(state::StateReader& /*reader*/) {}
 };
 
 /// @brief What the progress line shows.
@@ -102,13 +108,63 @@ struct RunResult {
   double dem_dt_s = 0.0, cfd_dt_s = 0.0;
   std::uint64_t clamped_cell_steps = 0;  ///< fluid steps × cells where ε hit the floor
   std::vector<std::string> diagnostics;
+  /// Model time of the checkpoint this run continued from; negative for a run from t = 0. Not
+  /// part of the summary (a resumed run's summary is the uninterrupted run's).
+  double resumed_from_s = -1.0;
+  std::uint64_t checkpoints = 0;  ///< checkpoints this process wrote
+};
+
+/// @brief A run's result so far, for checkpoints (design/state_archive.hpp): a member added to
+/// RunResult gets its line here. bank, clusters and stages are left out: finish() computes them
+/// from the rest at the end. resumed_from_s and checkpoints belong to one process.
+inline constexpr std::size_t kRunResultSize = 648;  // see the static_assert below
+template <class Ar>
+void checkpoint_fields(Ar& ar, RunResult& r) {
+  ar("ok", r.ok);
+  ar("failure", r.failure);
+  ar("interrupted", r.interrupted);
+  ar("end_time_s", r.end_time_s);
+  ar("series", r.series);
+  ar("injected", r.injected);
+  ar("settled", r.settled);
+  ar("exited", r.exited);
+  ar("in_flight", r.in_flight);
+  ar("injected_volume_m3", r.injected_volume_m3);
+  ar("placed_fraction", r.placed_fraction);
+  ar("wall_time_s", r.wall_time_s);
+  ar("timing", r.timing);
+  ar("dem_steps", r.dem_steps);
+  ar("cfd_steps", r.cfd_steps);
+  ar("dem_dt_s", r.dem_dt_s);
+  ar("cfd_dt_s", r.cfd_dt_s);
+  ar("clamped_cell_steps", r.clamped_cell_steps);
+  ar("diagnostics", r.diagnostics);
+  static_assert(state::SizeIs<sizeof(RunResult), kRunResultSize>::value,
+                "a member was added to RunResult: list it above and update kRunResultSize");
+}
+
+/// @brief When a run writes checkpoints (docs/robustness.md "Checkpoints") and the one it
+/// continues from. A checkpoint is taken between fluid steps, after the observations of the step;
+/// taking one changes nothing in the run.
+struct Checkpointing {
+  double every_model_s = 0.0;  ///< each time model time reaches a multiple of this [s]; 0: never
+  double every_wall_s = 0.0;   ///< once this much wall time passed since the last [s]; 0: never
+  bool on_signal = true;       ///< a last one when sim::stop_signal() ends the run
+  /// Writes one checkpoint at model time t [s]: the envelope and identity, then `fields` (the
+  /// run's records).
+  std::function<void(double t, const std::function<void(state::StateWriter&)>& fields)> save;
+  /// Non-null: continue from this checkpoint (envelope and identity checked, the reader at the
+  /// run's first record) instead of from t = 0. Throws InputError if its records do not fit.
+  state::StateReader* resume = nullptr;
 };
 
 /// @brief Run the scene to its duration (or until it fails, or, with steady_stop, is steady, or
 /// sim::stop_signal() is set: then it ends after the fluid step in flight, `interrupted`).
 /// @param observer  may be null
 /// @param progress  may be empty; called about once per wall-clock second
+/// @param checkpointing  may be null: no checkpoints
 RunResult run_simulation(const Scene& scene, Observer* observer,
-                         const std::function<void(const Progress&)>& progress = {});
+                         const std::function<void(const Progress&)>& progress = {},
+                         const Checkpointing* checkpointing = nullptr);
 
 }  // namespace fracopt::sim

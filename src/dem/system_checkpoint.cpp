@@ -1,0 +1,99 @@
+// The engine's state in a checkpoint (docs/robustness.md "Checkpoints"). Everything that one
+// step hands to the next is here, so that a restored System takes the same next step bit for
+// bit: the particles in their sorted order with their wall histories and rebuild reference
+// positions (x_ref), the half neighbour list with its tangential and rolling histories, the
+// thread blocks of the last build, the softening ratios, the injector's schedule and random
+// engine, the counters. Rebuild and per-step scratch is not: every build and every step writes
+// it before reading it.
+#include <stdexcept>
+
+#include "fracopt/design/state_archive.hpp"
+#include "fracopt/dem/system.hpp"
+
+namespace fracopt::dem {
+
+namespace {
+constexpr std::size_t kSystemSize = 7240;
+}  // namespace
+
+template <class Ar>
+void System::checkpoint_fields(Ar& ar) {
+  // What the construction derived from the design: a checkpoint of another engine set-up is
+  // refused here, before anything is read into this one.
+  ar.same("dt", dt_, "DEM time step");
+  ar.same("threads", p_.threads, "threads:");
+  ar.same("cells", static_cast<std::int64_t>(ncell_[0]) * ncell_[1] * ncell_[2],
+          "neighbour cells:");
+
+  ar("particles", pa_);
+  ar("time", time_);
+  ar("steps", steps_);
+  ar("next_id", next_id_);
+  ar("coupling", coupling_);
+  ar("stale", stale_);
+  ar("need_rebuild", need_rebuild_);
+  ar("outlet_watch", outlet_watch_);
+  ar("parked", parked_);
+  ar("parked_flag", parked_flag_);
+  ar("list_builds", list_builds_);
+  ar("rebuilds_since_sort", rebuilds_since_sort_);
+  ar("last_contacts", last_contacts_);
+  ar("last_wall_contacts", last_wall_contacts_);
+  ar("last_max_overlap", last_max_overlap_);
+  ar("times", times_);  // profiling clocks: cumulative over the resumed run too
+  ar("nb_start", nb_start_);
+  ar("nb_j", nb_j_);
+  ar("hxi", hxi_);
+  ar("hroll", hroll_);
+  ar("nb_i", nb_i_);
+  ar("nb_live", nb_live_);
+  ar("block", block_);
+  ar("block_reach", block_reach_);
+  ar("foreign", foreign_);  // sized by the last build; zeroed where used each step
+  ar("p_ratio", p_ratio_);
+  ar("has_injector", has_injector_);
+  ar("injector", inj_);
+  ar("inj_owed", inj_owed_);
+  ar("inj_next_batch", inj_next_batch_);
+  ar("inj_rng", inj_rng_);
+  ar("flow", flow_);
+
+  // Not stored: p_ and the constants derived from it (dt_, skin_, cell_, ncell_, law_pp_,
+  // law_pw_: the same design builds them), and the scratch of rebuild() and of a step
+  // (cell_start_, cell_pos_, old_*, cell_of_, order_, member_, range_total_, parts_, work_,
+  // scratch_): each writes it before it reads it.
+  static_assert(state::SizeIs<sizeof(System), kSystemSize>::value,
+                "a member was added to System: list it above (or say why not) and update "
+                "kSystemSize");
+
+  if constexpr (Ar::loading()) {
+    // What the next step indexes with these: a damaged checkpoint must not send it out of range.
+    const std::size_t n = pa_.size();
+    const auto bad = [](const std::string& what) {
+      throw InputError("checkpoint: the engine's state is inconsistent: " + what);
+    };
+    if (p_ratio_.size() != n) bad("softening ratios");
+    if (parked_flag_.size() > n) bad("parked flags");
+    for (auto i : parked_)
+      if (i >= n) bad("a parked particle index");
+    for (auto i : outlet_watch_)
+      if (i >= n) bad("an outlet particle index");
+    if (!nb_start_.empty()) {
+      if (nb_start_.back() != nb_j_.size() || nb_i_.size() != nb_j_.size() ||
+          nb_live_.size() != nb_j_.size())
+        bad("neighbour list lengths");
+      for (int c = 0; c < 3; ++c)
+        if (hxi_[c].size() != nb_j_.size() || hroll_[c].size() != nb_j_.size())
+          bad("contact history lengths");
+    }
+    if (block_.size() != static_cast<std::size_t>(p_.threads) + 1 ||
+        block_reach_.size() != static_cast<std::size_t>(p_.threads) ||
+        foreign_.size() != static_cast<std::size_t>(p_.threads))
+      if (!(block_.empty() && block_reach_.empty())) bad("thread blocks");
+  }
+}
+
+template void System::checkpoint_fields(state::StateWriter&);
+template void System::checkpoint_fields(state::StateReader&);
+
+}  // namespace fracopt::dem
