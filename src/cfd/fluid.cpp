@@ -487,8 +487,7 @@ void Fluid::checkpoint_fields(Ar& ar) {
     ar(face + ".diag", fs.diag);
     ar(face + ".k", fs.k);
     if constexpr (Ar::loading()) {
-      if (fs.value.size() != nf || fs.eps.size() != nu || fs.diag.size() != nu ||
-          fs.k.size() != nu)
+      if (fs.value.size() != nf || fs.eps.size() != nu || fs.diag.size() != nu || fs.k.size() != nu)
         throw InputError("checkpoint: the fluid's face fields have the wrong size");
     }
   }

@@ -94,7 +94,8 @@ int cmd_simulate(int argc, char** argv) {
     if (!(*every >= 0) || !std::isfinite(*every))
       throw InputError("--checkpoint-every: must be a number of model seconds >= 0, got " +
                        std::to_string(*every));
-    if (!out) throw InputError("--checkpoint-every: needs --out (the checkpoint is <out>.checkpoint)");
+    if (!out)
+      throw InputError("--checkpoint-every: needs --out (the checkpoint is <out>.checkpoint)");
   }
   if (resume && !out) throw InputError("--resume: needs --out (it continues <out>.checkpoint)");
 
@@ -136,14 +137,14 @@ int cmd_simulate(int argc, char** argv) {
   }
   install_stop_handler();  // the run ends at its next step; what it reached is written below
   ProgressLine line(args.count("quiet") == 0);
-  const sim::RunResult r =
-      sim::run_simulation(scene, results ? &*results : nullptr,
-                          [&](const sim::Progress& p) { line.show(p); }, &checkpointing);
+  const sim::RunResult r = sim::run_simulation(
+      scene, results ? &*results : nullptr, [&](const sim::Progress& p) { line.show(p); },
+      &checkpointing);
   line.clear();
   if (from) {
     from->finish();
-    std::cerr << "fracopt simulate: continued from " << checkpoint.string() << " at t = "
-              << r.resumed_from_s << " s\n";
+    std::cerr << "fracopt simulate: continued from " << checkpoint.string()
+              << " at t = " << r.resumed_from_s << " s\n";
   }
 
   const io::Summary summary = io::make_summary(scene, r);
@@ -164,8 +165,7 @@ int cmd_simulate(int argc, char** argv) {
     std::cerr << "fracopt simulate: interrupted at t = " << r.end_time_s << " s of "
               << scene.duration_s << " s; the summary" << (out ? " and results file" : "")
               << " hold what was reached (status \"interrupted\")"
-              << (r.checkpoints > 0 && out ? "; --resume continues it from " +
-                                                 checkpoint.string()
+              << (r.checkpoints > 0 && out ? "; --resume continues it from " + checkpoint.string()
                                            : std::string())
               << "\n";
     return interrupted_exit_code();

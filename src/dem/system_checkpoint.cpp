@@ -7,8 +7,8 @@
 // it before reading it.
 #include <stdexcept>
 
-#include "fracopt/design/state_archive.hpp"
 #include "fracopt/dem/system.hpp"
+#include "fracopt/design/state_archive.hpp"
 
 namespace fracopt::dem {
 

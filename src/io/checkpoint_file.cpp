@@ -13,8 +13,8 @@ namespace fracopt::io {
 
 namespace {
 
-constexpr std::array<char, 16> kMagic = {'F', 'R', 'A',  'C',  'O',    'P',  'T', ' ',
-                                         'C', 'K', 'P',  'T',  '\r',   '\n', '\x1a', '\n'};
+constexpr std::array<char, 16> kMagic = {'F', 'R', 'A', 'C', 'O',  'P',  'T',    ' ',
+                                         'C', 'K', 'P', 'T', '\r', '\n', '\x1a', '\n'};
 constexpr std::uint64_t kHeaderBytes = 16 + 4 + 4 + 8;
 constexpr std::uint64_t kTrailerBytes = 8;
 
@@ -41,8 +41,7 @@ std::uint64_t open_envelope(const std::filesystem::path& path, std::FILE*& file)
   if (std::filesystem::is_directory(path, ec))
     throw InputError(name + ": is a directory; expected a fracopt checkpoint");
   file = std::fopen(path.c_str(), "rb");
-  if (!file)
-    throw InputError(name + ": cannot open the checkpoint (" + std::strerror(errno) + ")");
+  if (!file) throw InputError(name + ": cannot open the checkpoint (" + std::strerror(errno) + ")");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(name + ": cannot read the checkpoint's size");
   std::array<char, 16> magic{};
@@ -56,7 +55,8 @@ std::uint64_t open_envelope(const std::filesystem::path& path, std::FILE*& file)
                      "(truncated?)");
   }
   if (magic != kMagic)
-    throw InputError(name + ": not a fracopt checkpoint (its first bytes are not \"FRACOPT CKPT\")");
+    throw InputError(name +
+                     ": not a fracopt checkpoint (its first bytes are not \"FRACOPT CKPT\")");
   if (version != kCheckpointVersion)
     throw InputError(name + ": checkpoint format version " + std::to_string(version) +
                      "; this fracopt reads version " + std::to_string(kCheckpointVersion) +
@@ -81,8 +81,9 @@ std::uint64_t open_envelope(const std::filesystem::path& path, std::FILE*& file)
   if (std::fread(&stored, 8, 1, file) != 1)
     throw InputError(name + ": the checkpoint ends before its checksum (truncated?)");
   if (stored != sum.value())
-    throw InputError(name + ": checksum mismatch; expected an undamaged checkpoint (the file "
-                            "was changed or damaged after it was written)");
+    throw InputError(name +
+                     ": checksum mismatch; expected an undamaged checkpoint (the file "
+                     "was changed or damaged after it was written)");
   if (std::fseek(file, static_cast<long>(kHeaderBytes), SEEK_SET) != 0)
     throw InputError(name + ": cannot read the checkpoint");
   return kHeaderBytes + length;
@@ -178,8 +179,8 @@ void CheckpointReader::check(const CheckpointIdentity& expected) const {
                      "; expected a checkpoint of this run (remove it to start afresh)");
   };
   if (got.design_hash != expected.design_hash || got.design_name != expected.design_name)
-    refuse("design", quoted(got.design_name) + " (text hash " + std::to_string(got.design_hash) +
-                         ")",
+    refuse("design",
+           quoted(got.design_name) + " (text hash " + std::to_string(got.design_hash) + ")",
            "design " + quoted(expected.design_name) + " (text hash " +
                std::to_string(expected.design_hash) + ")");
   if (got.fidelity != expected.fidelity)

@@ -140,10 +140,9 @@ ResultsWriter::ResultsWriter(std::filesystem::path path, const ResultsWriterStat
     }
     s.snapshots = s.file.openGroup("/snapshots");
     if (s.snapshots.getNumObjs() != st.written.size())
-      throw std::runtime_error(tmp.string() + ": /snapshots has " +
-                               std::to_string(s.snapshots.getNumObjs()) +
-                               " snapshots, the checkpoint says " +
-                               std::to_string(st.written.size()));
+      throw std::runtime_error(
+          tmp.string() + ": /snapshots has " + std::to_string(s.snapshots.getNumObjs()) +
+          " snapshots, the checkpoint says " + std::to_string(st.written.size()));
     s.rows = st.rows;
     s.last_time_s = st.last_time_s;
     s.written = st.written;

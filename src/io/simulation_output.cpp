@@ -138,9 +138,8 @@ void ResultsObserver::save_state(state::StateWriter& w) {
 void ResultsObserver::load_state(state::StateReader& r) {
   ResultsWriterState st;
   r("results.writer", st);
-  write_or_fail(path_, writer_, false, "cannot restore the results file", [&] {
-    ResultsWriter::refuse_if_locked(path_);
-  });
+  write_or_fail(path_, writer_, false, "cannot restore the results file",
+                [&] { ResultsWriter::refuse_if_locked(path_); });
   r.file_bytes("results.file", partial_path(path_));
   write_or_fail(path_, writer_, true, "cannot continue the results file",
                 [&] { writer_ = std::make_unique<ResultsWriter>(path_, st); });

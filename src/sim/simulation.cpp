@@ -9,8 +9,8 @@
 
 #include "fracopt/cfd/coupling.hpp"
 #include "fracopt/cfd/fluid.hpp"
-#include "fracopt/design/state_archive.hpp"
 #include "fracopt/dem/system.hpp"
+#include "fracopt/design/state_archive.hpp"
 #include "fracopt/metrics/settle_tracker.hpp"
 #include "fracopt/sim/stop.hpp"
 
@@ -204,10 +204,10 @@ class Loop {
     // Not stored: scene_, observer_, progress_, checkpointing_ (the caller's), coupling_ (built
     // from the scene, no state), speed_limit_ (from the scene), ids_ and settled_ (scratch of
     // record_series), the wall clocks start_, last_checkpoint_, next_checkpoint_s_.
-    static_assert(state::SizeIs<sizeof(Loop) - sizeof(dem::System) - sizeof(RunResult),
-                                kLoopSize>::value,
-                  "a member was added to Loop: list it in checkpoint_fields (or say there why "
-                  "not) and update kLoopSize");
+    static_assert(
+        state::SizeIs<sizeof(Loop) - sizeof(dem::System) - sizeof(RunResult), kLoopSize>::value,
+        "a member was added to Loop: list it in checkpoint_fields (or say there why "
+        "not) and update kLoopSize");
   }
 
  private:
@@ -243,8 +243,7 @@ class Loop {
     result_.timing.dem_neighbour_s = now.rebuild_s - dem_start_.rebuild_s;
     result_.timing.dem_forces_s = now.forces_s - dem_start_.forces_s;
     result_.timing.dem_other_s = now.other_s - dem_start_.other_s;
-    checkpointing_->save(system_.time(),
-                         [this](state::StateWriter& w) { checkpoint_fields(w); });
+    checkpointing_->save(system_.time(), [this](state::StateWriter& w) { checkpoint_fields(w); });
     result_.timing = kept;
     ++result_.checkpoints;
     last_checkpoint_ = Clock::now();

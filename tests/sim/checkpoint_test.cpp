@@ -50,10 +50,10 @@ double checkpoint_time(const fs::path& cp) {
 class Checkpoint : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fracopt-checkpoint-" +
-            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("fracopt-checkpoint-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ifstream in(std::string(FRACOPT_SOURCE_DIR) + "/tests/sim/data/tiny-coupled.json");
@@ -72,9 +72,8 @@ class Checkpoint : public ::testing::Test {
 
   std::vector<std::string> args(const fs::path& design, const fs::path& out,
                                 std::vector<std::string> more = {}) const {
-    std::vector<std::string> a = {exe_,         "simulate", design.string(), "--quiet",
-                                  "--out",      out.string(), "--summary",
-                                  out.string() + ".json"};
+    std::vector<std::string> a = {exe_,    "simulate",   design.string(), "--quiet",
+                                  "--out", out.string(), "--summary",     out.string() + ".json"};
     a.insert(a.end(), more.begin(), more.end());
     return a;
   }
@@ -163,8 +162,8 @@ TEST_F(Checkpoint, KilledRunResumedIsIdenticalToTheUninterruptedOne) {
   const auto a = args(design_, out, {"--checkpoint-every", "0.01"});
   // Killed once the checkpoint of t = 0.06 s or later exists: about half way through 0.12 s,
   // with results rows and snapshots written after it that the resume must drop.
-  const int rc = interrupt(a, [&] { return checkpoint_time(cp) >= 0.06; }, SIGKILL,
-                           std::chrono::milliseconds(100));
+  const int rc = interrupt(
+      a, [&] { return checkpoint_time(cp) >= 0.06; }, SIGKILL, std::chrono::milliseconds(100));
   ASSERT_EQ(rc, 128 + SIGKILL);
   ASSERT_TRUE(fs::exists(cp));
   ASSERT_TRUE(fs::exists(out.string() + ".partial"));
@@ -223,7 +222,8 @@ TEST_F(Checkpoint, DamagedCheckpointIsExitTwoWithTheFileAndWhatWasExpected) {
       {"truncated", good.substr(0, good.size() / 3), "expected a complete checkpoint (truncated?)"},
       {"one bit flipped", flipped, "checksum mismatch; expected an undamaged checkpoint"},
       {"another version", version, "checkpoint format version 7; this fracopt reads version 1"},
-      {"not a checkpoint", "{\"schema\": \"fracopt.design/1\"}\n", "not a fracopt checkpoint"},
+      {"not a checkpoint", "{\"schema\": \"fracopt.design/1\", \"name\": \"not-a-checkpoint\"}\n",
+       "not a fracopt checkpoint"},
       {"empty", "", "shorter than a checkpoint's header"},
   };
   for (const auto& c : cases) {

@@ -60,25 +60,41 @@ enum class Type : std::uint8_t {
 inline std::string type_name(Type t, std::uint64_t size) {
   const char* base = "bytes";
   switch (t) {
-    case Type::kFloat: base = "f"; break;
-    case Type::kSigned: base = "i"; break;
-    case Type::kUnsigned: base = "u"; break;
-    case Type::kChar: return "text";
-    case Type::kBool: return "bool";
-    case Type::kBytes: return "struct of " + std::to_string(size) + " bytes";
+    case Type::kFloat:
+      base = "f";
+      break;
+    case Type::kSigned:
+      base = "i";
+      break;
+    case Type::kUnsigned:
+      base = "u";
+      break;
+    case Type::kChar:
+      return "text";
+    case Type::kBool:
+      return "bool";
+    case Type::kBytes:
+      return "struct of " + std::to_string(size) + " bytes";
   }
   return base + std::to_string(8 * size);
 }
 
 template <class T>
 constexpr Type type_of() {
-  if constexpr (std::is_same_v<T, bool>) return Type::kBool;
-  else if constexpr (std::is_same_v<T, char>) return Type::kChar;
-  else if constexpr (std::is_floating_point_v<T>) return Type::kFloat;
-  else if constexpr (std::is_enum_v<T>) return type_of<std::underlying_type_t<T>>();
-  else if constexpr (std::is_integral_v<T> && std::is_signed_v<T>) return Type::kSigned;
-  else if constexpr (std::is_integral_v<T>) return Type::kUnsigned;
-  else return Type::kBytes;
+  if constexpr (std::is_same_v<T, bool>)
+    return Type::kBool;
+  else if constexpr (std::is_same_v<T, char>)
+    return Type::kChar;
+  else if constexpr (std::is_floating_point_v<T>)
+    return Type::kFloat;
+  else if constexpr (std::is_enum_v<T>)
+    return type_of<std::underlying_type_t<T>>();
+  else if constexpr (std::is_integral_v<T> && std::is_signed_v<T>)
+    return Type::kSigned;
+  else if constexpr (std::is_integral_v<T>)
+    return Type::kUnsigned;
+  else
+    return Type::kBytes;
 }
 
 /// @brief A 64-bit checksum of a byte stream, fed in pieces (the same value for any split).
@@ -162,7 +178,8 @@ concept FlatArray = requires(C& c) {
   c.data();
   c.size();
   c.resize(std::size_t{});
-} && std::is_trivially_copyable_v<std::remove_cvref_t<decltype(*std::declval<C&>().data())>>;
+}
+&&std::is_trivially_copyable_v<std::remove_cvref_t<decltype(*std::declval<C&>().data())>>;
 
 /// @brief What StateWriter and StateReader share: the scope prefix and the dispatch by type.
 template <class Derived>
@@ -220,8 +237,10 @@ class Archive {
   void same(std::string_view name, T expected, const char* what) {
     Derived& self = static_cast<Derived&>(*this);
     T stored = expected;
-    if constexpr (FlatArray<T>) self.flat(name, stored);
-    else self.scalar(name, stored);
+    if constexpr (FlatArray<T>)
+      self.flat(name, stored);
+    else
+      self.scalar(name, stored);
     if constexpr (Derived::loading()) {
       if (stored != expected) {
         std::ostringstream e, f;
