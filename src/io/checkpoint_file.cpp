@@ -68,7 +68,7 @@ std::uint64_t open_envelope(const std::filesystem::path& path, std::FILE*& file)
                      "; expected a complete checkpoint (truncated?)");
   // The checksum first: a damaged record is reported as damage, not as a strange value.
   state::Checksum sum;
-  std::vector<char> buf(1 << 20);
+  std::vector<char> buf(1 << 16);
   std::uint64_t left = length;
   while (left > 0) {
     const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(left, buf.size()));
