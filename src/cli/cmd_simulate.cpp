@@ -142,7 +142,6 @@ int cmd_simulate(int argc, char** argv) {
       &checkpointing);
   line.clear();
   if (from) {
-    from->finish();
     std::cerr << "fracopt simulate: continued from " << checkpoint.string()
               << " at t = " << r.resumed_from_s << " s\n";
   }

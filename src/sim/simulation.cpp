@@ -213,6 +213,7 @@ class Loop {
  private:
   void restore(state::StateReader& reader) {
     checkpoint_fields(reader);
+    reader.finish();  // nothing left over: a checkpoint of another fracopt is refused here
     wall_before_ = wall_saved_;
     result_.resumed_from_s = system_.time();
   }

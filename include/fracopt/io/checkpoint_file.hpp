@@ -57,9 +57,8 @@ class CheckpointReader {
   ~CheckpointReader();
   CheckpointReader(const CheckpointReader&) = delete;
   CheckpointReader& operator=(const CheckpointReader&) = delete;
+  /// @brief The records after the identity; the run reads them and calls finish() on it.
   state::StateReader& reader() { return *reader_; }
-  /// @brief Throws InputError unless every record was read.
-  void finish() const { reader_->finish(); }
 
  private:
   std::string name_;
