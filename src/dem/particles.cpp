@@ -50,7 +50,15 @@ Particles::Particles()
       z_ref(g_stagger++),
       wall_touch(g_stagger++),
       drag_relax(g_stagger++),
-      drag_relax_k(g_stagger++) {
+      drag_relax_k(g_stagger++),
+      quiet_steps(g_stagger++),
+      restless(g_stagger++),
+      fref_x(g_stagger++),
+      fref_y(g_stagger++),
+      fref_z(g_stagger++),
+      flref_x(g_stagger++),
+      flref_y(g_stagger++),
+      flref_z(g_stagger++) {
   for (auto& f : wall_xi)
     for (auto& c : f) c = Column<double>(g_stagger++);
   for (auto& f : wall_roll)
@@ -60,12 +68,16 @@ Particles::Particles()
 template <class F>
 void Particles::for_each_column(F&& f) {
   f(id);
-  for (auto* c : {&x,      &y,     &z,     &vx,    &vy,         &vz,          &wx,     &wy,   &wz,
-                  &fx,     &fy,    &fz,    &tx,    &ty,         &tz,          &radius, &mass, &age,
-                  &drag_k, &ufx,   &ufy,   &ufz,   &fext_x,     &fext_y,      &fext_z, &jx,   &jy,
-                  &jz,     &x_ref, &y_ref, &z_ref, &drag_relax, &drag_relax_k})
+  for (auto* c :
+       {&x,       &y,       &z,      &vx,    &vy,         &vz,           &wx,     &wy,     &wz,
+        &fx,      &fy,      &fz,     &tx,    &ty,         &tz,           &radius, &mass,   &age,
+        &drag_k,  &ufx,     &ufy,    &ufz,   &fext_x,     &fext_y,       &fext_z, &jx,     &jy,
+        &jz,      &x_ref,   &y_ref,  &z_ref, &drag_relax, &drag_relax_k, &fref_x, &fref_y, &fref_z,
+        &flref_x, &flref_y, &flref_z})
     f(*c);
   f(sleeping);
+  f(quiet_steps);
+  f(restless);
   f(wall_touch);
   for (auto& w : wall_xi)
     for (auto& c : w) f(c);

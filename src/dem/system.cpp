@@ -23,6 +23,8 @@ System::System(Params params) : p_(params) {
   for (int d = 0; d < 3; ++d)
     ncell_[d] = std::max(1, static_cast<int>(std::floor(p_.box[d] / cell_)));
   update_pair_constants();
+  set_sleep(p_.sleep);
+  wake_foreign_.resize(p_.threads);
   for (int c = 0; c < 3; ++c) {
     hxi_[c] = Column<double>(40 + c);
     hroll_[c] = Column<double>(43 + c);
@@ -69,6 +71,27 @@ void System::remove_particles(std::vector<std::uint32_t> indices) {
   std::sort(indices.begin(), indices.end());
   indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
   rebuild(&indices);
+}
+
+void System::set_sleep(const Sleep& sleep) {
+  p_.sleep = sleep;
+  dwell_steps_ = static_cast<std::uint32_t>(std::max(1.0, std::ceil(sleep.dwell_s / dt_ - 1e-9)));
+  sleep_rebase_ = true;
+  if (sleep.enabled) return;
+  for (std::size_t i = 0, n = pa_.size(); i < n; ++i) {
+    if (pa_.sleeping[i] == kAsleep) {
+      pa_.sleeping[i] = kAwake;
+      ++wakes_;
+    }
+    pa_.quiet_steps[i] = 0;
+    pa_.restless[i] = 0;
+  }
+}
+
+std::size_t System::asleep_count() const {
+  std::size_t c = 0;
+  for (std::size_t i = 0, n = pa_.size(); i < n; ++i) c += pa_.sleeping[i] == kAsleep ? 1 : 0;
+  return c;
 }
 
 std::size_t System::leaving_count() const {
@@ -179,9 +202,12 @@ bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {
       const double v1x = awake ? fx1 : 0.0;
       const double v1y = awake ? fy1 : 0.0;
       const double v1z = awake ? fz1 : 0.0;
-      jx[i] += awake ? mi * (v1x - v0x) - Fx * dt : 0.0;
-      jy[i] += awake ? mi * (v1y - v0y) - Fy * dt : 0.0;
-      jz[i] += awake ? mi * (v1z - v0z) - Fz * dt : 0.0;
+      // A sleeper (kAsleep) at rest feels the drag k u_f, which the bed under it carries: that
+      // impulse goes to the fluid as an awake grain at rest would give it. Parked grains give none.
+      const double slept = sleep[i] == kAsleep ? ki * dt : 0.0;
+      jx[i] += awake ? mi * (v1x - v0x) - Fx * dt : slept * ux[i];
+      jy[i] += awake ? mi * (v1y - v0y) - Fy * dt : slept * uy[i];
+      jz[i] += awake ? mi * (v1z - v0z) - Fz * dt : slept * uz[i];
       vx[i] = v1x;
       vy[i] = v1y;
       vz[i] = v1z;
@@ -223,6 +249,102 @@ bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {
     }
   }
   return moved != 0;
+}
+
+void System::sleep_block(std::uint32_t i0, std::uint32_t i1, std::uint64_t& slept,
+                         std::uint64_t& woken) {
+  const Sleep& sp = p_.sleep;
+  const double gx = p_.gravity[0], gy = p_.gravity[1], gz = p_.gravity[2];
+  const double g = std::sqrt(gx * gx + gy * gy + gz * gz);
+  const double vs2 = sp.speed * sp.speed, vw2 = sp.wake_speed * sp.wake_speed;
+  const double aw2 = sp.wake_accel * g * sp.wake_accel * g;
+  std::uint8_t* st = pa_.sleeping.data();
+  std::uint8_t* restless = pa_.restless.data();
+  std::uint32_t* quiet = pa_.quiet_steps.data();
+  double* v[3] = {pa_.vx.data(), pa_.vy.data(), pa_.vz.data()};
+  double* pos[3] = {pa_.x.data(), pa_.y.data(), pa_.z.data()};
+  double* w[3] = {pa_.wx.data(), pa_.wy.data(), pa_.wz.data()};
+  const double* f[3] = {pa_.fx.data(), pa_.fy.data(), pa_.fz.data()};
+  double* fref[3] = {pa_.fref_x.data(), pa_.fref_y.data(), pa_.fref_z.data()};
+  double* flref[3] = {pa_.flref_x.data(), pa_.flref_y.data(), pa_.flref_z.data()};
+  const double* uf[3] = {pa_.ufx.data(), pa_.ufy.data(), pa_.ufz.data()};
+  const double* ext[3] = {pa_.fext_x.data(), pa_.fext_y.data(), pa_.fext_z.data()};
+  const double* k = pa_.drag_k.data();
+  const double* m = pa_.mass.data();
+  const double* rad = pa_.radius.data();
+  const auto norm2 = [](double a, double b, double c) { return a * a + b * b + c * c; };
+  for (std::uint32_t i = i0; i < i1; ++i) {
+    if (st[i] == kHeld) {
+      restless[i] = 0;
+      continue;
+    }
+    const double mg = m[i] * g;
+    const double fi[3] = {f[0][i], f[1][i], f[2][i]};
+    const double df2 = norm2(fi[0] - fref[0][i], fi[1] - fref[1][i], fi[2] - fref[2][i]);
+    // The fluid force on the grain at rest, drag_k u_f + f_ext (zero in dry scenes).
+    double fl[3] = {0.0, 0.0, 0.0};
+    if (coupling_)
+      for (int c = 0; c < 3; ++c) fl[c] = k[i] * uf[c][i] + ext[c][i];
+    if (st[i] == kAsleep) {
+      // Only the pairs with awake partners are evaluated on a sleeper: their force changes only
+      // when such a partner moves. After a step in which grains fell asleep or woke, the set of
+      // evaluated pairs changed and the reference is taken again.
+      bool wake = wake_[i] != 0;
+      if (sleep_rebase_) {
+        for (int c = 0; c < 3; ++c) fref[c][i] = fi[c];
+      } else {
+        wake |= df2 > sp.wake_force * mg * sp.wake_force * mg;
+      }
+      if (coupling_) {
+        const double dl2 = norm2(fl[0] - flref[0][i], fl[1] - flref[1][i], fl[2] - flref[2][i]);
+        wake |= dl2 > sp.drag_fraction * mg * sp.drag_fraction * mg;
+      }
+      restless[i] = 0;
+      if (wake) {
+        // Integrated from the next step on, with every pair evaluated. This step it was held:
+        // it resting in balance with the references, what it missed is the step of the force
+        // change since (contacts of awake partners, fluid), symplectic Euler from rest. Without
+        // it a grain woken by a neighbour's push answers one step late (docs/dem.md).
+        for (int c = 0; c < 3; ++c) {
+          const double dF = (fi[c] - fref[c][i]) + (coupling_ ? fl[c] - flref[c][i] : 0.0);
+          v[c][i] = dF * dt_ / m[i];
+          pos[c][i] += v[c][i] * dt_;
+          fref[c][i] = fi[c];
+        }
+        st[i] = kAwake;
+        quiet[i] = 0;
+        ++woken;
+      }
+      continue;
+    }
+    const double v2 = norm2(v[0][i], v[1][i], v[2][i]);
+    const double wr2 = norm2(w[0][i], w[1][i], w[2][i]) * rad[i] * rad[i];
+    // Net force: contacts, weight and, coupled, the fluid's drag at the new velocity.
+    double a[3] = {fi[0] + m[i] * gx, fi[1] + m[i] * gy, fi[2] + m[i] * gz};
+    if (coupling_)
+      for (int c = 0; c < 3; ++c) a[c] += fl[c] - k[i] * v[c][i];
+    const double a2 = norm2(a[0], a[1], a[2]) / (m[i] * m[i]);
+    // Spin is left out: a grain resting on one contact can spin about its normal for ever
+    // (nothing resists twisting), and what its spin does to a sleeper it touches goes through
+    // the tangential spring, a change of contact force that the sleeper's own test sees.
+    restless[i] = (v2 > vw2 || a2 > aw2) ? 1 : 0;
+    const bool still = v2 < vs2 && wr2 < vs2 && df2 < sp.force_change * mg * sp.force_change * mg;
+    if (!still) {
+      quiet[i] = 0;
+      for (int c = 0; c < 3; ++c) fref[c][i] = fi[c];
+      continue;
+    }
+    if (++quiet[i] < dwell_steps_) continue;
+    st[i] = kAsleep;
+    quiet[i] = 0;
+    restless[i] = 0;
+    for (int c = 0; c < 3; ++c) {
+      v[c][i] = 0.0;
+      w[c][i] = 0.0;
+      flref[c][i] = fl[c];
+    }
+    ++slept;
+  }
 }
 
 void System::check_coupling_arrays_zero() const {
@@ -322,7 +444,7 @@ void System::park(std::uint32_t i, int face) {
   pa_.z[i] = pa_.z_ref[i] = pos[2];
   pa_.vx[i] = pa_.vy[i] = pa_.vz[i] = 0.0;
   pa_.wx[i] = pa_.wy[i] = pa_.wz[i] = 0.0;
-  pa_.sleeping[i] = 1;
+  pa_.sleeping[i] = kHeld;
 }
 
 void System::flush_removals() {

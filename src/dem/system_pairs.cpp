@@ -104,6 +104,11 @@ void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* cons
   double* __restrict sdz = sc.dz.data();
   std::uint32_t nt = 0;
   std::uint32_t kc = k0;
+  std::size_t frozen = 0;
+  if (p_.sleep.enabled) {
+    nt = pair_check_sleeping(t, i0, i1, h, nh, frozen);
+    kc = k1;
+  }
 #if defined(__AVX512F__) && defined(__AVX512VL__)
   // Eight entries at a time: gather both partners, compare, compress the touching entry indices
   // (GCC does not vectorise a compaction by itself). Same test and order as the scalar loop.
@@ -154,7 +159,7 @@ void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* cons
       for (int c = 0; c < nh; ++c) h[c][kc] = 0.0;
     live[kc] = touching ? 1 : 0;
   }
-  contacts = nt;
+  contacts = nt + frozen;
 
   // (B) the contact law over the touching entries.
   for (auto* c : {&sc.f0, &sc.f1, &sc.f2, &sc.ti0, &sc.ti1, &sc.ti2, &sc.tj0, &sc.tj1, &sc.tj2})
@@ -204,6 +209,61 @@ void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* cons
     dst[4][j] += b1[q];
     dst[5][j] += b2[q];
   }
+}
+
+std::uint32_t System::pair_check_sleeping(int t, std::uint32_t i0, std::uint32_t i1,
+                                          double* const* h, int nh, std::size_t& frozen) {
+  PairScratch& sc = scratch_[t];
+  const double* x = pa_.x.data();
+  const double* y = pa_.y.data();
+  const double* z = pa_.z.data();
+  const double* rad = pa_.radius.data();
+  const std::uint32_t* nbi = nb_i_.data();
+  const std::uint32_t* nbj = nb_j_.data();
+  const std::uint8_t* st = pa_.sleeping.data();
+  const std::uint8_t* restless = pa_.restless.data();
+  std::uint8_t* live = nb_live_.data();
+  std::uint8_t* wake = wake_.data();
+  std::uint8_t* wake_far = wake_foreign_[t].data();
+  std::uint32_t* tl = sc.touch.data();
+  double* __restrict sdx = sc.dx.data();
+  double* __restrict sdy = sc.dy.data();
+  double* __restrict sdz = sc.dz.data();
+  const double margin = p_.sleep.wake_margin * skin_;
+  const std::uint32_t k0 = nb_start_[i0], k1 = nb_start_[i1];
+  std::uint32_t nt = 0;
+  std::size_t fr = 0;
+  for (std::uint32_t kc = k0; kc < k1; ++kc) {
+    const std::uint32_t i = nbi[kc], j = nbj[kc];
+    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+    const double rs = rad[i] + rad[j];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const std::uint8_t si = st[i], sj = st[j];
+    // Two sleepers: neither moves, so the pair's force is the one it had when the second fell
+    // asleep; it is not evaluated and its history and live flag stay as they are.
+    if (si == kAsleep && sj == kAsleep) {
+      fr += live[kc];
+      continue;
+    }
+    const bool touching = d2 < rs * rs;
+    tl[nt] = kc;
+    sdx[nt] = dx;
+    sdy[nt] = dy;
+    sdz[nt] = dz;
+    nt += touching ? 1u : 0u;
+    const unsigned ended = live[kc] & (touching ? 0u : 1u);
+    if (ended)
+      for (int c = 0; c < nh; ++c) h[c][kc] = 0.0;
+    live[kc] = touching ? 1 : 0;
+    // A sleeper with a restless awake partner at (or about to be at) contact wakes.
+    const double near = rs + margin;
+    if ((si == kAsleep || sj == kAsleep) && d2 < near * near) {
+      if (si == kAsleep && sj == kAwake && restless[j]) wake[i] = 1;
+      if (sj == kAsleep && si == kAwake && restless[i]) (j < i1 ? wake : wake_far)[j] = 1;
+    }
+  }
+  frozen = fr;
+  return nt;
 }
 
 }  // namespace fracopt::dem

@@ -80,13 +80,18 @@ void System::wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t&
   }
   // (W1) which particles touch which face.
   std::uint32_t i = i0;
+  // With sleeping on the scalar loop below runs: a sleeper's wall contacts are skipped (its
+  // force from the wall cannot change while it is at rest), their histories and touch bits kept.
+  const bool sleep_on = p_.sleep.enabled;
+  const std::uint8_t* st = pa_.sleeping.data();
+  std::size_t frozen = 0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
   // Eight at a time: compare, compress the touching indices per face (GCC does not vectorise a
   // compaction by itself), reset the history of contacts that just ended.
   {
     const __m512d zero = _mm512_setzero_pd();
     const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    for (; i + 8 <= i1; i += 8) {
+    for (; !sleep_on && i + 8 <= i1; i += 8) {
       const __m512d r = _mm512_loadu_pd(rad + i);
       const __m512i was =
           _mm512_cvtepu8_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(wtouch + i)));
@@ -124,12 +129,26 @@ void System::wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t&
       const bool lower = f % 2 == 0;
       std::uint32_t* out = sc.wall[f].data();
       std::uint32_t m = nw[f];
-      for (std::uint32_t k = i; k < i1; ++k) {
-        const double dist = lower ? pd[k] : box - pd[k];
-        const std::uint32_t touch = rad[k] - dist > 0.0 ? 1u : 0u;
-        out[m] = k;
-        m += touch;
-        now[k - i0] |= static_cast<std::uint8_t>(touch << f);
+      if (!sleep_on) {
+        for (std::uint32_t k = i; k < i1; ++k) {
+          const double dist = lower ? pd[k] : box - pd[k];
+          const std::uint32_t touch = rad[k] - dist > 0.0 ? 1u : 0u;
+          out[m] = k;
+          m += touch;
+          now[k - i0] |= static_cast<std::uint8_t>(touch << f);
+        }
+      } else {
+        std::uint32_t fr = 0;
+        for (std::uint32_t k = i; k < i1; ++k) {
+          const double dist = lower ? pd[k] : box - pd[k];
+          const std::uint32_t touch = rad[k] - dist > 0.0 ? 1u : 0u;
+          const std::uint32_t awake = st[k] != kAsleep ? 1u : 0u;
+          out[m] = k;
+          m += touch & awake;
+          fr += touch & (awake ^ 1u);
+          now[k - i0] |= static_cast<std::uint8_t>(touch << f);
+        }
+        frozen += fr;
       }
       nw[f] = m;
     }
@@ -166,7 +185,7 @@ void System::wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t&
     });
     ov = std::max(ov, face_ov);
   }
-  contacts = count;
+  contacts = count + frozen;
   max_ov = ov;
 }
 

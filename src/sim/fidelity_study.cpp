@@ -39,6 +39,9 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
   f.stiffness_scale = screening.stiffness_scale;
   v.push_back({"reference+soft_contacts",
                "contact stiffness of screening, adhesion rescaled to keep the pull-off force", f});
+  f = ref;
+  f.sleeping = true;
+  v.push_back({"reference+sleeping", "grains at rest in the bank sleep (docs/dem.md)", f});
   if (ref.fluid_model == design::FluidModel::kDepthAveraged) {
     f = ref;
     f.fluid_model = design::FluidModel::k3d;

@@ -78,6 +78,7 @@ int differing_knobs(const Fidelity& a, const Fidelity& b) {
   n += a.rayleigh_fraction != b.rayleigh_fraction || a.steps_per_contact != b.steps_per_contact;
   n += a.cfd_dt_s != b.cfd_dt_s;
   n += a.fluid_model != b.fluid_model;
+  n += a.sleeping != b.sleeping;
   return n;
 }
 

@@ -39,6 +39,25 @@ struct Adhesion {
 /// 4 z=0, 5 z=Lz.
 enum class Face : int { kXMin = 0, kXMax, kYMin, kYMax, kZMin, kZMax };
 
+/// @brief Sleeping of grains at rest (docs/dem.md "Sleeping"). A grain whose speed, angular speed
+/// × radius and change of net contact force stay below the thresholds for the dwell stops being
+/// integrated (Particles::sleeping = kAsleep) and its contacts with other sleepers and the walls
+/// are skipped, their histories frozen. It wakes when an awake grain that is moving or
+/// accelerating comes within `wake_margin` of contact, when the contact force its awake partners
+/// apply changes, or when the fluid force on it (drag_k·u_f + f_ext at rest) changes, each beyond
+/// its threshold; a woken grain is integrated from the next step on.
+struct Sleep {
+  bool enabled = false;
+  double speed = 1e-4;         ///< v_sleep: |v| and |ω|R below this [m/s]
+  double dwell_s = 5e-4;       ///< for this long [s] (rounded up to whole steps)
+  double force_change = 0.1;   ///< |ΔF_contact| below this × m|g| over the dwell
+  double wake_speed = 1e-4;    ///< an awake partner faster than this [m/s] wakes
+  double wake_accel = 1.0;     ///< ... or accelerating faster than this × |g|
+  double wake_margin = 0.1;    ///< ... within this × skin of contact
+  double wake_force = 0.1;     ///< |ΔF| from awake partners beyond this × m|g| wakes
+  double drag_fraction = 0.1;  ///< |Δ(drag_k u_f + f_ext)| beyond this × m|g| wakes
+};
+
 /// @brief Everything the engine needs besides the particles.
 struct Params {
   std::array<double, 3> box{0.3, 0.06, 0.002};     ///< slot extent Lx, Ly, Lz [m]
@@ -60,6 +79,7 @@ struct Params {
   int sort_every = 1;  ///< re-sort by cell every this many list rebuilds (1: every one, which
                        ///< lets the build use the forward half stencil; docs/dem.md)
   int softening_update_steps = 100;  ///< steps between refreshes of each particle's P/P_max
+  Sleep sleep{};                     ///< sleeping of grains at rest (off by default)
 };
 
 }  // namespace fracopt::dem

@@ -20,6 +20,9 @@ struct ParticleInit {
   double age_s = 0;
 };
 
+/// @brief Values of Particles::sleeping.
+inline constexpr std::uint8_t kAwake = 0, kHeld = 1, kAsleep = 2;
+
 /// @brief The particle arrays. Every per-particle quantity is one contiguous double array.
 class Particles {
  public:
@@ -27,16 +30,20 @@ class Particles {
 
   std::size_t size() const { return id.size(); }
 
-  Column<std::uint64_t> id;       ///< permanent particle id
-  Column<double> x, y, z;         ///< position [m]
-  Column<double> vx, vy, vz;      ///< velocity [m/s]
-  Column<double> wx, wy, wz;      ///< angular velocity [rad/s]
-  Column<double> fx, fy, fz;      ///< contact + adhesion force of the last step [N]
-  Column<double> tx, ty, tz;      ///< contact torque of the last step [N m]
-  Column<double> radius;          ///< [m]
-  Column<double> mass;            ///< [kg]
-  Column<double> age;             ///< wetted age [s] (advances with model time)
-  Column<std::uint8_t> sleeping;  ///< 1: not integrated (velocity held at zero)
+  Column<std::uint64_t> id;   ///< permanent particle id
+  Column<double> x, y, z;     ///< position [m]
+  Column<double> vx, vy, vz;  ///< velocity [m/s]
+  Column<double> wx, wy, wz;  ///< angular velocity [rad/s]
+  Column<double> fx, fy, fz;  ///< contact + adhesion force of the last step [N]
+  Column<double> tx, ty, tz;  ///< contact torque of the last step [N m]
+  Column<double> radius;      ///< [m]
+  Column<double> mass;        ///< [kg]
+  Column<double> age;         ///< wetted age [s] (advances with model time)
+  /// 0 (kAwake): integrated. kHeld (1): not integrated, velocity held at zero, woken only by the
+  /// caller (the exits parked until the next build, anchors in tests). kAsleep (2): put to sleep
+  /// by the engine (Params::sleep), also held at rest, its contacts with other sleepers and the
+  /// walls skipped with their histories frozen; the engine wakes it.
+  Column<std::uint8_t> sleeping;
   // Coupling arrays, zero in dry scenes (set by the fluid coupling before each step).
   Column<double> drag_k;                  ///< drag exchange coefficient V_p β/(1−ε) [kg/s]
   Column<double> ufx, ufy, ufz;           ///< fluid velocity at the particle [m/s]
@@ -50,6 +57,14 @@ class Particles {
   // The drag relaxation 1 − e^{−k dt/m} and the drag_k it was computed for (internal to the
   // System): drag_k changes once per fluid step, the DEM takes many steps in between.
   Column<double> drag_relax, drag_relax_k;
+  // Sleeping state (internal to the System, all zero while Params::sleep is off): steps the grain
+  // has been quiet; 1 when it moved or accelerated beyond the wake thresholds in the last step;
+  // the contact force the quiet dwell (awake) or the wake test (asleep) compares against; the
+  // fluid force drag_k u_f + f_ext when it fell asleep.
+  Column<std::uint32_t> quiet_steps;
+  Column<std::uint8_t> restless;
+  Column<double> fref_x, fref_y, fref_z;
+  Column<double> flref_x, flref_y, flref_z;
 
   /// @brief Sets the drag impulse accumulators to zero.
   void reset_drag_impulse();

@@ -133,6 +133,14 @@ class System {
   /// scenes skip those arrays); while off, every 1000th step checks that they are all zero and
   /// throws std::logic_error if not, so a coupling that forgot to switch this on fails loudly.
   void set_coupling(bool on) { coupling_ = on; }
+  /// @brief Switch sleeping on or off, or change its thresholds (Params::sleep), between steps.
+  /// Switching it off wakes every grain the engine put to sleep (kAsleep); kHeld grains stay.
+  void set_sleep(const Sleep& sleep);
+  /// @brief Grains the engine has put to sleep (Particles::sleeping == kAsleep).
+  std::size_t asleep_count() const;
+  /// @brief Grains put to sleep and woken since construction.
+  std::uint64_t sleeps() const { return sleeps_; }
+  std::uint64_t wakes() const { return wakes_; }
   bool coupling() const { return coupling_; }
 
   /// @brief Advance one DEM step.
@@ -167,11 +175,20 @@ class System {
   /// to `foreign`.
   void pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* const* foreign,
                    std::size_t& contacts, double& max_ov);
+  /// Pass (A) of pair_forces with sleeping on: pairs of two sleepers are skipped (history and
+  /// live flag kept), a sleeper near a restless awake partner is marked to wake. Returns the
+  /// touching entries to evaluate; `frozen` counts the skipped ones that touch.
+  std::uint32_t pair_check_sleeping(int t, std::uint32_t i0, std::uint32_t i1, double* const* h,
+                                    int nh, std::size_t& frozen);
   /// The particle–wall contacts of block [i0, i1).
   void wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t& contacts,
                    double& max_ov);
   /// Symplectic Euler for particles [i0, i1); true if one moved more than skin/2 since the build.
   bool integrate_block(std::uint32_t i0, std::uint32_t i1);
+  /// Sleeping (Params::sleep) after the block's update: counts the quiet steps, puts grains to
+  /// sleep, wakes sleepers; flags the grains that move beyond the wake thresholds. Adds the
+  /// sleeps and wakes to the counters given.
+  void sleep_block(std::uint32_t i0, std::uint32_t i1, std::uint64_t& slept, std::uint64_t& woken);
   void remove_outside();
   void park(std::uint32_t i, int face);
   /// Whether any particle not parked is beyond an open face.
@@ -192,6 +209,15 @@ class System {
   bool coupling_ = false;
   bool stale_ = true;
   bool need_rebuild_ = true;
+  // Sleeping: whether grains fell asleep or woke in the last step (the sleepers then take their
+  // force reference again: the set of pairs evaluated on them changed); the dwell in steps;
+  // per particle, whether a restless partner came near (this step); the same for partners
+  // beyond a thread's block, per thread, merged in thread order.
+  bool sleep_rebase_ = true;
+  std::uint32_t dwell_steps_ = 1;
+  std::uint64_t sleeps_ = 0, wakes_ = 0;
+  std::vector<std::uint8_t> wake_;
+  std::vector<std::vector<std::uint8_t>> wake_foreign_;
   std::vector<std::uint32_t> outlet_watch_;
   std::vector<std::uint32_t> parked_;      ///< left through an open face since the last build
   std::vector<std::uint8_t> parked_flag_;  ///< per particle: 1 when in parked_

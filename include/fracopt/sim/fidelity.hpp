@@ -33,6 +33,11 @@ struct Fidelity {
   /// Stop early once the bank height and pore volume ratio have stayed within steady_tolerance
   /// for steady_window_s after the injection schedule has ended.
   bool steady_stop = false;
+  /// Grains at rest in the bank sleep: not integrated, their contacts with other sleepers and
+  /// the walls skipped until a moving neighbour, a change of contact force or the fluid wakes
+  /// them (dem::Sleep, docs/dem.md "Sleeping"). Off in every preset (measured in
+  /// docs/profile.md); the design's /numerics/sleeping switches it on except in `reference`.
+  bool sleeping = false;
   double steady_tolerance = 0.01;
   double steady_window_s = 0.25;
 };
