@@ -54,6 +54,7 @@ int cmd_simulate(int argc, char** argv) {
     ("threads", "OpenMP threads, 0 = all cores (default: the design's)", cxxopts::value<int>())
     ("out", "results file (HDF5, with an .xmf sidecar for ParaView)", cxxopts::value<std::string>())
     ("summary", "write the summary JSON to this file as well as to stdout", cxxopts::value<std::string>())
+    ("sleeping", "grains at rest in the bank sleep (docs/dem.md; not with --fidelity reference)")
     ("quiet", "no progress line")
     ("h,help", "show this help");
   // clang-format on
@@ -79,7 +80,13 @@ int cmd_simulate(int argc, char** argv) {
     check_output_path("summary", *(summary_path = args["summary"].as<std::string>()));
   }
 
-  const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, preset), seed, threads);
+  sim::Fidelity fidelity = sim::make_fidelity(d, preset);
+  if (args.count("sleeping")) {
+    if (preset == design::FidelityPreset::kReference)
+      throw InputError("--sleeping: the reference preset never sleeps");
+    fidelity.sleeping = true;
+  }
+  const sim::Scene scene = sim::make_scene(d, fidelity, seed, threads);
   std::optional<io::ResultsObserver> results;
   if (out) results.emplace(*out, d);
   install_stop_handler();  // the run ends at its next step; what it reached is written below

@@ -185,10 +185,6 @@ void add_model_keys(KeyBuilder& b) {
   b.optional_number("/numerics/coarse_grain", ge(1), kNone,
                     "parcel size ratio k (>= 1); null: none. Weak in a 2 mm slot, see DESIGN.md",
                     FRACOPT_ACC(numerics.coarse_grain));
-  b.boolean("/numerics/sleeping", false,
-            "grains at rest in the bank sleep until disturbed (docs/dem.md); ignored by the "
-            "reference preset",
-            FRACOPT_ACC(numerics.sleeping));
   b.integer("/numerics/seed", 1, closed(0, kSeedMax), "random seed of injection and fill",
             FRACOPT_ACC(numerics.seed));
   b.integer("/numerics/threads", 0, closed(0, 4096), "OpenMP threads; 0: all cores",

@@ -42,8 +42,6 @@ Fidelity make_fidelity(const design::Design& design, design::FidelityPreset pres
   f.cell_m = n.cell_m;
   if (n.dem_dt_s) f.dem_dt_s = *n.dem_dt_s;
   if (n.cfd_dt_s) f.cfd_dt_s = *n.cfd_dt_s;
-  // The reference preset is what the others are measured against: it never sleeps.
-  if (preset != design::FidelityPreset::kReference) f.sleeping = n.sleeping;
   return f;
 }
 

@@ -392,6 +392,12 @@ class Loop {
       result_.diagnostics.push_back("void fraction clamped to the floor in " +
                                     std::to_string(result_.clamped_cell_steps) + " cell-steps");
     }
+    if (scene_.dem.sleep.enabled) {
+      result_.diagnostics.push_back("sleeping: " + std::to_string(system_.asleep_count()) + " of " +
+                                    std::to_string(pa.size()) + " asleep at the end; " +
+                                    std::to_string(system_.sleeps()) + " sleeps, " +
+                                    std::to_string(system_.wakes()) + " wakes");
+    }
     if (!result_.ok) result_.diagnostics.push_back("failed: " + result_.failure);
   }
 

@@ -197,5 +197,24 @@ TEST(Fidelity, StiffnessReductionKeepsTheAdhesiveEquilibriumForce) {
   EXPECT_GT(soft.dem.dt, full.dem.dt) << "a softer contact allows a longer step";
 }
 
+TEST(Fidelity, SleepingIsOffInEveryPresetAndNeverInReference) {
+  const auto d = flowing_design(true);
+  for (auto preset : {design::FidelityPreset::kReference, design::FidelityPreset::kStandard,
+                      design::FidelityPreset::kScreening}) {
+    const Fidelity f = make_fidelity(d, preset);
+    EXPECT_FALSE(f.sleeping);
+    EXPECT_EQ(to_json(f).at("sleeping"), false);
+    EXPECT_FALSE(make_scene(d, f, 1, 1).dem.sleep.enabled);
+  }
+  Fidelity on = make_fidelity(d, design::FidelityPreset::kStandard);
+  on.sleeping = true;
+  EXPECT_EQ(to_json(on).at("sleeping"), true);
+  const Scene sc = make_scene(d, on, 1, 1);
+  EXPECT_TRUE(sc.dem.sleep.enabled);
+  // A tenth of the settle speed, 20 resolved contact times.
+  EXPECT_NEAR(sc.dem.sleep.speed, 0.1 * d.bank.settle_speed_m_s, 1e-15);
+  EXPECT_NEAR(sc.dem.sleep.dwell_s, 20.0 * on.steps_per_contact * sc.dem.dt, 1e-15);
+}
+
 }  // namespace
 }  // namespace fracopt::sim

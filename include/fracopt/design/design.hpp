@@ -127,7 +127,6 @@ struct Numerics {
   std::optional<double> cfd_dt_s;  ///< nullopt: from stability limits
   std::optional<double> dem_dt_s;  ///< nullopt: from the Rayleigh and Hertz times
   std::optional<double> coarse_grain;
-  bool sleeping = false;  ///< grains at rest sleep (not in the reference preset)
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0: all cores
 };

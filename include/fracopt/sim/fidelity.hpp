@@ -36,7 +36,8 @@ struct Fidelity {
   /// Grains at rest in the bank sleep: not integrated, their contacts with other sleepers and
   /// the walls skipped until a moving neighbour, a change of contact force or the fluid wakes
   /// them (dem::Sleep, docs/dem.md "Sleeping"). Off in every preset (measured in
-  /// docs/profile.md); the design's /numerics/sleeping switches it on except in `reference`.
+  /// docs/profile.md); `fracopt simulate --sleeping` switches it on, except in `reference`
+  /// (the baseline the others are measured against never sleeps).
   bool sleeping = false;
   double steady_tolerance = 0.01;
   double steady_window_s = 0.25;
