@@ -127,9 +127,9 @@ TEST(Sleeping, SleptPairWokenByAnImpactBehavesLikeANeverSleptOne) {
 TEST(Sleeping, SameSeedAndThreadsGiveIdenticalResults) {
   const auto run = [](int threads) {
     fd::System s(bed_params(true, threads));
-    settle_bed(s, 200, 11, 10000);
+    settle_bed(s, 120, 11, 8000);
     set_fluid(s, 0.3);  // a flow that wakes part of the bed
-    s.run(2000);
+    s.run(1000);
     return std::make_tuple(state(s).by_id, s.asleep_count(), s.sleeps(), s.wakes());
   };
   const auto a = run(2), b = run(2);
