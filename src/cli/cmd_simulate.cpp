@@ -62,6 +62,7 @@ int cmd_simulate(int argc, char** argv) {
     ("summary", "write the summary JSON to this file as well as to stdout", cxxopts::value<std::string>())
     ("checkpoint-every", "write <out>.checkpoint each time model time passes a multiple of S seconds; 0: no checkpoints (default: one every 10 wall minutes, and on SIGINT/SIGTERM)", cxxopts::value<double>(), "S")
     ("resume", "continue from <out>.checkpoint (from t = 0 if there is none)")
+    ("sleeping", "grains at rest in the bank sleep (docs/dem.md; not with --fidelity reference)")
     ("quiet", "no progress line")
     ("h,help", "show this help");
   // clang-format on
@@ -100,6 +101,13 @@ int cmd_simulate(int argc, char** argv) {
   if (resume && !out) throw InputError("--resume: needs --out (it continues <out>.checkpoint)");
 
   const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, preset), seed, threads);
+  sim::Fidelity fidelity = sim::make_fidelity(d, preset);
+  if (args.count("sleeping")) {
+    if (preset == design::FidelityPreset::kReference)
+      throw InputError("--sleeping: the reference preset never sleeps");
+    fidelity.sleeping = true;
+  }
+  const sim::Scene scene = sim::make_scene(d, fidelity, seed, threads);
   std::optional<io::ResultsObserver> results;
   if (out) results.emplace(*out, d);
 

@@ -63,6 +63,7 @@ nlohmann::json to_json(const Fidelity& f) {
       {"steady_stop", f.steady_stop},
       {"steady_tolerance", f.steady_tolerance},
       {"steady_window_s", f.steady_window_s},
+      {"sleeping", f.sleeping},
   };
 }
 
