@@ -495,6 +495,7 @@ void Fluid::checkpoint_fields(Ar& ar) {
   ar("pressure", pressure_);
   ar("cell_velocity", cell_velocity_);
   ar("cell_gradient", cell_gradient_);
+  ar("cell_viscous", cell_viscous_);
   ar("implicit_exchange", implicit_exchange_);
   Impl& m = *impl_;
   for (int a = 0; a < m.components; ++a) {
@@ -517,6 +518,7 @@ void Fluid::checkpoint_fields(Ar& ar) {
     bool ok = eps_.size() == n && eps_old_.size() == n && pressure_.size() == n;
     for (int a = 0; a < 3; ++a)
       ok = ok && cell_velocity_[a].size() == n && cell_gradient_[a].size() == n &&
+           cell_viscous_[a].size() == n &&
            implicit_exchange_[a].size() == n;
     if (!ok) throw InputError("checkpoint: the fluid's cell fields have the wrong size");
   }

@@ -100,7 +100,6 @@ int cmd_simulate(int argc, char** argv) {
   }
   if (resume && !out) throw InputError("--resume: needs --out (it continues <out>.checkpoint)");
 
-  const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, preset), seed, threads);
   sim::Fidelity fidelity = sim::make_fidelity(d, preset);
   if (args.count("sleeping")) {
     if (preset == design::FidelityPreset::kReference)

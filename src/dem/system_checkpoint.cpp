@@ -13,7 +13,7 @@
 namespace fracopt::dem {
 
 namespace {
-constexpr std::size_t kSystemSize = 7240;
+constexpr std::size_t kSystemSize = 7696;
 }  // namespace
 
 template <class Ar>
@@ -57,11 +57,17 @@ void System::checkpoint_fields(Ar& ar) {
   ar("inj_next_batch", inj_next_batch_);
   ar("inj_rng", inj_rng_);
   ar("flow", flow_);
+  ar.same("sleep", static_cast<std::uint8_t>(p_.sleep.enabled ? 1 : 0),
+          "sleeping on (1) or off (0):");
+  ar("sleep_rebase", sleep_rebase_);
+  ar("sleeps", sleeps_);
+  ar("wakes", wakes_);
 
   // Not stored: p_ and the constants derived from it (dt_, skin_, cell_, ncell_, law_pp_,
   // law_pw_: the same design builds them), and the scratch of rebuild() and of a step
-  // (cell_start_, cell_pos_, old_*, cell_of_, order_, member_, range_total_, parts_, work_,
-  // scratch_): each writes it before it reads it.
+  // (dwell_steps_ from p_.sleep; wake_ and wake_foreign_, zeroed
+  // at the start of every force pass; cell_start_, cell_pos_, old_*, cell_of_, order_, member_,
+  // range_total_, parts_, work_, scratch_): each writes it before it reads it.
   static_assert(state::SizeIs<sizeof(System), kSystemSize>::value,
                 "a member was added to System: list it above (or say why not) and update "
                 "kSystemSize");

@@ -188,6 +188,7 @@ class Loop {
     ar("correction", correction_);
     ar("settle", tracker_);
     ar("bank", bank_);
+    ar("average", average_);
     ar("next_series", next_series_);
     ar("next_snapshot", next_snapshot_);
     ar("dem_start", dem_start_);
@@ -203,7 +204,7 @@ class Loop {
     }
     // Not stored: scene_, observer_, progress_, checkpointing_ (the caller's), coupling_ (built
     // from the scene, no state), speed_limit_ (from the scene), ids_ and settled_ (scratch of
-    // record_series), the wall clocks start_, last_checkpoint_, next_checkpoint_s_.
+    // record_series; settled_count_ too, set by update_bank for the same step), the wall clocks start_, last_checkpoint_, next_checkpoint_s_.
     static_assert(
         state::SizeIs<sizeof(Loop) - sizeof(dem::System) - sizeof(RunResult), kLoopSize>::value,
         "a member was added to Loop: list it in checkpoint_fields (or say there why "
@@ -552,7 +553,7 @@ class Loop {
   double wall_saved_ = 0.0;     ///< wall seconds at the checkpoint [s]
   Clock::time_point start_{}, last_checkpoint_{};
   double next_checkpoint_s_ = 0.0;
-  static constexpr std::size_t kLoopSize = 928;  // less System and RunResult
+  static constexpr std::size_t kLoopSize = 1152;  // less System and RunResult
 };
 
 }  // namespace

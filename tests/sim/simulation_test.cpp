@@ -268,6 +268,7 @@ TEST(Fidelity, StiffnessReductionKeepsTheRestingReadingsForceAndPullOff) {
   };
   EXPECT_NEAR(resting_force(full) / 1e-4, 1.0, 1e-3);  // the reading's definition
   EXPECT_NEAR(resting_force(soft) / 1e-4, 1.0, 2e-3);  // kept to O(s^{-2/3} δ/R*)
+}
 
 TEST(Fidelity, SleepingIsOffInEveryPresetAndNeverInReference) {
   const auto d = flowing_design(true);

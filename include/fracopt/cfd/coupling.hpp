@@ -71,7 +71,7 @@ template <class Ar>
 void checkpoint_fields(Ar& ar, ParticleTerms& t) {
   ar("k", t.k);
   ar("fluid_velocity", t.fluid_velocity);
-  ar("pressure_force", t.pressure_force);
+  ar("fluid_force", t.fluid_force);
   ar("shape", t.shape);
   ar("void_fraction", t.void_fraction);
 }

@@ -94,6 +94,7 @@ template <>
 std::optional<TimeScaleRule> from_string<TimeScaleRule>(std::string_view name);
 template <>
 std::optional<InletAgeRule> from_string<InletAgeRule>(std::string_view name);
+template <>
 std::optional<BankOutline> from_string<BankOutline>(std::string_view name);
 template <>
 std::optional<SettleRule> from_string<SettleRule>(std::string_view name);

@@ -110,13 +110,18 @@ void checkpoint_fields(Ar& ar, Sandbank& b) {
   ar("length_m", b.length_m);
   ar("max_height_m", b.max_height_m);
   ar("equilibrium_height_m", b.equilibrium_height_m);
+  ar("outline_m", b.outline_m);
   ar("volume_m3", b.volume_m3);
+  ar("column_volume_m3", b.column_volume_m3);
+  ar("pore_volume_m3", b.pore_volume_m3);
+  ar("reference_volume_m3", b.reference_volume_m3);
   ar("particle_volume_m3", b.particle_volume_m3);
   ar("settled_volume_m3", b.settled_volume_m3);
   ar("settled_count", b.settled_count);
   ar("bank_particle_count", b.bank_particle_count);
   ar("detached_count", b.detached_count);
   ar("pore_volume_ratio", b.pore_volume_ratio);
+  ar("pore_score", b.pore_score);
   ar("diameter_threshold_m", b.diameter_threshold_m);
   ar("min_column_volume_m3", b.min_column_volume_m3);
   ar("diagnostics", b.diagnostics);

@@ -97,6 +97,10 @@ class SettleTracker {
     ar("entries", entries_);
     ar("updates", updates_);
     ar("last_time_s", last_time_s_);
+    ar("cp_time_s", cp_time_s_);
+    ar("cp_head", cp_head_);
+    ar("cp_count", cp_count_);
+    ar("cp_position", cp_position_);
   }
 
  private:

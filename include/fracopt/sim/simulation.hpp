@@ -120,9 +120,10 @@ struct RunResult {
 };
 
 /// @brief A run's result so far, for checkpoints (design/state_archive.hpp): a member added to
-/// RunResult gets its line here. bank, clusters and stages are left out: finish() computes them
-/// from the rest at the end. resumed_from_s and checkpoints belong to one process.
-inline constexpr std::size_t kRunResultSize = 648;  // see the static_assert below
+/// RunResult gets its line here. bank, clusters, stages and average are left out: finish()
+/// computes them from the rest at the end (average from the loop's ObjectiveAverageState); plan
+/// is the scene's. resumed_from_s and checkpoints belong to one process.
+inline constexpr std::size_t kRunResultSize = 872;  // see the static_assert below
 template <class Ar>
 void checkpoint_fields(Ar& ar, RunResult& r) {
   ar("ok", r.ok);
