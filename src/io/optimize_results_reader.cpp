@@ -8,6 +8,7 @@
 #include <H5Cpp.h>
 
 #include "fracopt/design/errors.hpp"
+#include "fracopt/io/global_heap_check.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 
 namespace fracopt::io {
@@ -133,6 +134,7 @@ OptimizeResults read_optimize_results(const std::filesystem::path& path) {
   } catch (const H5::Exception&) {
   }
   if (!hdf5) throw InputError(fname + ": not an HDF5 file");
+  check_global_heaps(fname);  // HDF5 would crash or hang on a damaged one
   H5::H5File file;
   try {
     file = H5::H5File(fname, H5F_ACC_RDONLY);

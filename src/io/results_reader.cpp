@@ -7,6 +7,7 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/json_text.hpp"
+#include "fracopt/io/global_heap_check.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/results_writer.hpp"
 
@@ -46,6 +47,7 @@ ResultsReader::ResultsReader(const std::filesystem::path& path)
   } catch (const H5::Exception&) {
   }
   if (!hdf5) throw InputError(name_ + ": not an HDF5 file");
+  check_global_heaps(path);  // HDF5 would crash or hang on a damaged one
   try {
     state_->file = H5::H5File(name_, H5F_ACC_RDONLY);
   } catch (const H5::Exception& e) {

@@ -8,6 +8,7 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/io/atomic_file.hpp"
+#include "fracopt/io/global_heap_check.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/optimize_results_reader.hpp"
 #include "fracopt/io/results_reader.hpp"
@@ -256,6 +257,38 @@ TEST_F(ResultsFile, DamagedAttributeHeaderIsInputError) {
         r.read_series();
       },
       InputError);
+}
+
+// Found by fuzz_results: a damaged global heap collection (where HDF5 keeps variable-length
+// strings) made HDF5 1.10's H5HG_read copy an object of 2e11 bytes (a SEGV in memcpy), and a
+// free-space object of size 0 made its collection walk loop forever. io::check_global_heaps
+// refuses both before HDF5 reads them, naming the byte offset.
+TEST_F(ResultsFile, DamagedGlobalHeapIsInputErrorNotACrashOrAHang) {
+  for (const char* name : {"global-heap-overread.h5", "global-heap-hang.h5"}) {
+    const fs::path file = fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs" / name;
+    ASSERT_TRUE(fs::exists(file)) << file;
+    for (int reader = 0; reader < 2; ++reader) {
+      try {
+        if (reader == 0)
+          (void)read_optimize_results(file);
+        else
+          (void)ResultsReader(file);
+        ADD_FAILURE() << name << ": no InputError";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("damaged HDF5 global heap"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+// A results file fracopt wrote passes the check: its collections tile exactly.
+TEST_F(ResultsFile, GlobalHeapsOfAWrittenFilePassTheCheck) {
+  const fs::path file = fs::path(FRACOPT_SOURCE_DIR) / "reports/well-x-stage/optimize.h5";
+  ASSERT_TRUE(fs::exists(file));
+  EXPECT_NO_THROW(check_global_heaps(file));
+  EXPECT_NO_THROW((void)read_optimize_results(file));
 }
 
 // Found by fuzz_results: a snapshot dataset whose damaged header claims 2^47 values used to end
