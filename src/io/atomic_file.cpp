@@ -17,15 +17,16 @@ std::filesystem::path partial_path(const std::filesystem::path& path) {
   return p;
 }
 
+void discard_partial(const std::filesystem::path& tmp, const std::string& what) {
+  const std::string reason = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);
+  throw OutputError(what + reason);
+}
+
 void write_text_atomically(const std::filesystem::path& path, std::string_view text) {
   const auto tmp = partial_path(path);
-  // On any failure the partial file goes: a full disk is not left fuller.
-  const auto fail = [&](const std::string& what) {
-    const std::string reason = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw OutputError(what + reason);
-  };
+  const auto fail = [&](const std::string& what) { discard_partial(tmp, what); };
   errno = 0;
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) fail(tmp.string() + ": cannot open for writing");

@@ -110,12 +110,7 @@ std::uint64_t text_hash(std::string_view text) {
 void write_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& identity,
                       double time_s, const std::function<void(state::StateWriter&)>& fields) {
   const auto tmp = partial_path(path);
-  const auto fail = [&](const std::string& what) {
-    const std::string reason = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw OutputError(what + reason);
-  };
+  const auto fail = [&](const std::string& what) { discard_partial(tmp, what); };
   errno = 0;
   std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
   if (!f) fail(tmp.string() + ": cannot open for writing");

@@ -5,6 +5,7 @@ if(FRACOPT_MPI)
 endif()
 fracopt_module(optimize
   SOURCES
+    acquisition_peak.cpp
     algorithm.cpp
     evaluation_pool.cpp
     evaluation_session.cpp

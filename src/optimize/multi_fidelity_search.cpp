@@ -12,15 +12,13 @@
 #include "fracopt/optimize/latin_hypercube.hpp"
 #include "fracopt/optimize/multi_fidelity_gp.hpp"
 
+#include "acquisition_peak.hpp"
 #include "searches.hpp"
 
 namespace fracopt::optimize::detail {
 namespace {
 
 constexpr int kLow = 0, kHigh = 1;
-// As the single-tier surrogate: a proposal this close (normalised) to a point already evaluated
-// at the chosen tier would be a cache hit.
-constexpr double kDuplicateDistance = 1e-3;
 // The stop rule must hold at this many proposals in a row (one low value can be a refit's
 // accident).
 constexpr int kStopPatience = 3;
@@ -84,52 +82,19 @@ double expected_improvement_at(const std::vector<double>& u, std::vector<double>
   return expected_improvement(a->gp->predict(v), a->best, a->xi);
 }
 
-// Maximise EI over the box (DIRECT-L, then a BOBYQA polish); a peak on a point already evaluated
-// at the high tier is replaced by the best of a seeded Latin hypercube away from such points.
+// EI's peak over the box; one on a point already evaluated at the high tier is replaced by the
+// best point away from such points (maximise_acquisition).
 std::pair<std::vector<double>, double> propose(const Acquisition& acq, const EvaluationSession& s,
                                                const OptimizerOptions& o, int iteration) {
-  const int d = s.dimension();
   auto* data = const_cast<Acquisition*>(&acq);
-  std::vector<double> u(d, 0.5);
-  double f = 0;
-  {
-    nlopt::opt global(nlopt::GN_DIRECT_L, d);
-    global.set_lower_bounds(std::vector<double>(d, 0.0));
-    global.set_upper_bounds(std::vector<double>(d, 1.0));
-    global.set_max_objective(expected_improvement_at, data);
-    global.set_maxeval(o.acquisition_evaluations);
-    try {
-      global.optimize(u, f);
-    } catch (const std::exception&) {
-    }
-  }
-  {
-    nlopt::opt polish(nlopt::LN_BOBYQA, d);
-    polish.set_lower_bounds(std::vector<double>(d, 0.0));
-    polish.set_upper_bounds(std::vector<double>(d, 1.0));
-    polish.set_max_objective(expected_improvement_at, data);
-    polish.set_maxeval(40 * d);
-    polish.set_xtol_rel(1e-6);
-    polish.set_initial_step(0.02);
-    std::vector<double> v = u;
-    double g = f;
-    try {
-      polish.optimize(v, g);
-      if (g >= f) u = v, f = g;
-    } catch (const std::exception&) {
-    }
-  }
-  if (min_distance(u, s, kHigh) >= kDuplicateDistance) return {u, f};
-  const auto cands = latin_hypercube(256, d, o.seed + 7919u * static_cast<unsigned>(iteration));
-  double best_a = -1;
-  std::vector<double> pick = cands.front();
-  for (const auto& c : cands) {
-    if (min_distance(c, s, kHigh) < kDuplicateDistance) continue;
-    std::vector<double> unused;
-    const double a = expected_improvement_at(c, unused, data);
-    if (a > best_a) best_a = a, pick = c;
-  }
-  return {pick, std::max(best_a, 0.0)};
+  const auto peak = maximise_acquisition(
+      s.dimension(),
+      [data](const std::vector<double>& u) {
+        std::vector<double> unused;
+        return expected_improvement_at(u, unused, data);
+      },
+      [&s](const std::vector<double>& u) { return min_distance(u, s, kHigh); }, o, iteration);
+  return {peak.u, peak.value};
 }
 
 // Given costs, or the measured mean wall times once both tiers have one (1 : 1 before).
@@ -152,11 +117,7 @@ std::string format(const char* fmt, double a, double b, double c) {
 
 SearchOutcome run_multi_fidelity_search(EvaluationSession& s, const OptimizerOptions& o) {
   const int d = s.dimension();
-  const int per_point = o.screen_replicas;
-  const int n_lo =
-      o.initial_points > 0
-          ? o.initial_points
-          : std::max(2, std::min(std::max(2 * d + 2, 8), o.max_evaluations / (2 * per_point)));
+  const int n_lo = initial_design_size(o, d);
   const int n_hi = o.initial_high_points > 0 ? o.initial_high_points : std::max(d + 1, 3);
   SearchOutcome out;
   out.nlopt_result = "n/a (multi_fidelity; NLopt maximises the acquisition)";

@@ -8,14 +8,11 @@
 #include "fracopt/optimize/gaussian_process.hpp"
 #include "fracopt/optimize/latin_hypercube.hpp"
 
+#include "acquisition_peak.hpp"
 #include "searches.hpp"
 
 namespace fracopt::optimize::detail {
 namespace {
-
-// Points closer than this (normalised, per the box diagonal) are one point to the GP: proposing
-// one again would waste an evaluation on a cache hit, so the next-best acquisition is taken.
-constexpr double kDuplicateDistance = 1e-3;
 
 struct Models {
   GaussianProcess objective;
@@ -93,62 +90,22 @@ std::vector<Candidate> model_ranking(const Models& m, const EvaluationSession& s
 
 std::vector<double> propose(const Models& m, double best, const EvaluationSession& s,
                             const OptimizerOptions& o, int iteration) {
-  const int d = s.dimension();
   AcquisitionData data{&m, best, o.ei_xi * m.y_std};
-  std::vector<double> u(d, 0.5);
-  double f = 0;
-  {
-    nlopt::opt global(nlopt::GN_DIRECT_L, d);
-    global.set_lower_bounds(std::vector<double>(d, 0.0));
-    global.set_upper_bounds(std::vector<double>(d, 1.0));
-    global.set_max_objective(acquisition, &data);
-    global.set_maxeval(o.acquisition_evaluations);
-    try {
-      global.optimize(u, f);
-    } catch (const std::exception&) {
-      // DIRECT-L's best-so-far stays in u; a failed polish is no reason to stop the run.
-    }
-  }
-  {
-    nlopt::opt polish(nlopt::LN_BOBYQA, d);
-    polish.set_lower_bounds(std::vector<double>(d, 0.0));
-    polish.set_upper_bounds(std::vector<double>(d, 1.0));
-    polish.set_max_objective(acquisition, &data);
-    polish.set_maxeval(40 * d);
-    polish.set_xtol_rel(1e-6);
-    polish.set_initial_step(0.02);
-    std::vector<double> v = u;
-    double g = f;
-    try {
-      polish.optimize(v, g);
-      if (g >= f) u = v;
-    } catch (const std::exception&) {
-    }
-  }
-  if (min_distance(u, s) >= kDuplicateDistance) return u;
-  // The acquisition's peak sits on an evaluated point (EI ~ 0 everywhere): take the best of a
-  // seeded Latin hypercube away from the evaluated points instead.
-  const auto cands = latin_hypercube(256, d, o.seed + 7919u * static_cast<unsigned>(iteration));
-  double best_a = -1;
-  std::vector<double> pick = cands.front();
-  for (const auto& c : cands) {
-    if (min_distance(c, s) < kDuplicateDistance) continue;
-    std::vector<double> unused;
-    const double a = acquisition(c, unused, &data);
-    if (a > best_a) best_a = a, pick = c;
-  }
-  return pick;
+  return maximise_acquisition(
+             s.dimension(),
+             [&data](const std::vector<double>& u) {
+               std::vector<double> unused;
+               return acquisition(u, unused, &data);
+             },
+             [&s](const std::vector<double>& u) { return min_distance(u, s); }, o, iteration)
+      .u;
 }
 
 }  // namespace
 
 SearchOutcome run_surrogate_search(EvaluationSession& s, const OptimizerOptions& o) {
   const int d = s.dimension();
-  const int per_point = o.screen_replicas;
-  const int n0 =
-      o.initial_points > 0
-          ? o.initial_points
-          : std::max(2, std::min(std::max(2 * d + 2, 8), o.max_evaluations / (2 * per_point)));
+  const int n0 = initial_design_size(o, d);
   SearchOutcome out;
   out.nlopt_result = "n/a (surrogate; NLopt maximises the acquisition)";
   out.termination = "evaluation budget reached (" + std::to_string(o.max_evaluations) + ")";
