@@ -35,6 +35,7 @@ int cmd_optimize(int argc, char** argv) {
     ("confirm-candidates", "distinct best points confirmed at the ladder's next level (default 3)", cxxopts::value<int>())
     ("confirm-replicas", "seeds per confirmed point (default: the design's replicas, at least 3)", cxxopts::value<int>())
     ("threads", "OpenMP threads per evaluation, 0 = all cores", cxxopts::value<int>()->default_value("0"))
+    ("checkpoint-every", "each evaluation writes OUT.journal.eval-<key>.checkpoint each time model time passes a multiple of S seconds; 0: none (default: one every 10 wall minutes, and on SIGINT/SIGTERM); --resume continues it", cxxopts::value<double>(), "S")
     ("report", "write the stage-design report into this folder", cxxopts::value<std::string>())
     ("eval-timeout", "seconds after which a running evaluation is recorded as failed and not waited for (0 = none; docs/mpi.md)", cxxopts::value<double>()->default_value("0"))
     ("quiet", "no progress lines")
@@ -61,7 +62,8 @@ int cmd_optimize(int argc, char** argv) {
   const double timeout = eval_timeout(args);
   std::vector<std::string> names;
   for (const auto& v : vars) names.push_back(v.name);
-  const auto simulate = optimize::make_simulation_evaluator(d, names, threads);
+  const auto simulate =
+      optimize::make_simulation_evaluator(d, names, threads, evaluation_checkpoints(args, files));
   // Under mpirun every rank has checked the same input; rank 0 runs the optimizer, the others
   // evaluate what it sends them.
   optimize::parallel::World world;

@@ -35,6 +35,7 @@ int cmd_sweep(int argc, char** argv) {
     ("seeds", "replica seeds, e.g. 1,2 (default: the design's sweep/seeds, else 1,2)", cxxopts::value<std::string>())
     ("threads", "OpenMP threads per evaluation, 0 = all cores", cxxopts::value<int>()->default_value("0"))
     ("resume", "continue a killed sweep from its journal")
+    ("checkpoint-every", "each evaluation writes OUT.journal.eval-<key>.checkpoint each time model time passes a multiple of S seconds; 0: none (default: one every 10 wall minutes, and on SIGINT/SIGTERM); --resume continues it", cxxopts::value<double>(), "S")
     ("eval-timeout", "seconds after which a running evaluation is recorded as failed and not waited for (0 = none; docs/mpi.md)", cxxopts::value<double>()->default_value("0"))
     ("report", "write sweep.csv, points.csv and charts into this folder", cxxopts::value<std::string>())
     ("plan", "print the points and seeds the sweep would run, and exit (nothing is run or written)")
@@ -82,7 +83,8 @@ int cmd_sweep(int argc, char** argv) {
   // sweep and the others evaluate what it sends them.
   optimize::parallel::World world;
   const auto names = plan.variable_names();
-  const auto simulate = optimize::make_simulation_evaluator(d, names, threads);
+  const auto simulate =
+      optimize::make_simulation_evaluator(d, names, threads, evaluation_checkpoints(args, files));
   if (world.rank() != 0) {
     optimize::parallel::serve(world, simulate);
     return world.finish(kOk);

@@ -1,5 +1,6 @@
 #include "command_args.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -58,6 +59,19 @@ optimize::RunFiles run_files(const cxxopts::ParseResult& args, const std::string
     throw InputError("--resume: no journal " + files.journal_path + " to resume from");
   }
   return files;
+}
+
+optimize::EvaluationCheckpoints evaluation_checkpoints(const cxxopts::ParseResult& args,
+                                                       const optimize::RunFiles& files) {
+  optimize::EvaluationCheckpoints c{files.journal_path, files.resume, std::nullopt};
+  if (args.count("checkpoint-every")) {
+    const double every = args["checkpoint-every"].as<double>();
+    if (!(every >= 0) || !std::isfinite(every))
+      throw InputError("--checkpoint-every: must be a number of model seconds >= 0, got " +
+                       std::to_string(every));
+    c.every_model_s = every;
+  }
+  return c;
 }
 
 double eval_timeout(const cxxopts::ParseResult& args) {

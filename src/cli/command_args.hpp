@@ -10,6 +10,7 @@
 #include <cxxopts.hpp>
 
 #include "fracopt/design/design.hpp"
+#include "fracopt/optimize/evaluation_checkpoint.hpp"
 #include "fracopt/optimize/optimizer.hpp"
 
 namespace fracopt::cli {
@@ -47,6 +48,11 @@ RunPaths run_paths(const cxxopts::ParseResult& args, const std::string& in_repor
 /// The journal beside `out`, and whether --resume re-uses it.
 /// @throws fracopt::InputError for --resume without a journal.
 optimize::RunFiles run_files(const cxxopts::ParseResult& args, const std::string& out);
+
+/// Where and how often each evaluation checkpoints (beside the journal), from
+/// --checkpoint-every and --resume. @throws fracopt::InputError for a negative interval.
+optimize::EvaluationCheckpoints evaluation_checkpoints(const cxxopts::ParseResult& args,
+                                                       const optimize::RunFiles& files);
 
 /// --eval-timeout [s]. @throws fracopt::InputError when negative.
 double eval_timeout(const cxxopts::ParseResult& args);

@@ -88,8 +88,10 @@ void System::checkpoint_fields(Ar& ar) {
       if (nb_start_.back() != nb_j_.size() || nb_i_.size() != nb_j_.size() ||
           nb_live_.size() != nb_j_.size())
         bad("neighbour list lengths");
+      // The rolling history is kept only under epsd2 rolling (rebuild() sizes it 0 otherwise).
+      const bool epsd2 = p_.rolling == physics::RollingModel::kEpsd2;
       for (int c = 0; c < 3; ++c)
-        if (hxi_[c].size() != nb_j_.size() || hroll_[c].size() != nb_j_.size())
+        if (hxi_[c].size() != nb_j_.size() || hroll_[c].size() != (epsd2 ? nb_j_.size() : 0))
           bad("contact history lengths");
     }
     if (block_.size() != static_cast<std::size_t>(p_.threads) + 1 ||

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "fracopt/design/errors.hpp"
+#include "fracopt/optimize/evaluation_checkpoint.hpp"
 #include "fracopt/optimize/evaluation_pool.hpp"
 
 namespace fracopt::optimize::detail {
@@ -38,6 +39,7 @@ EvaluationSession::EvaluationSession(const std::vector<Variable>& variables,
                                      const std::function<void(const Progress&)>& progress)
     : variables_(variables), options_(options), evaluate_(evaluate), progress_(progress) {
   if (files.journal_path.empty()) return;
+  journal_path_ = files.journal_path;
   const bool exists = std::filesystem::exists(files.journal_path);
   if (files.resume && exists) {
     io::JournalContents j = io::read_journal(files.journal_path);
@@ -141,6 +143,8 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
     // A failure is scored where the run reaches it (the serial run's score); a batched run
     // journals the score known when the evaluation finished (docs/mpi.md).
     if (!rec->ok) rec->objective = penalty();
+    // Journalled before its checkpoint was removed (killed in between): it is done.
+    remove_evaluation_checkpoint(journal_path_, {x, fidelity, seed});
     ++replayed_;
   } else if (auto pf = prefetched_.find(key); pf != prefetched_.end()) {
     rec = std::make_unique<io::EvaluationRecord>(std::move(pf->second));
@@ -154,6 +158,7 @@ const io::EvaluationRecord& EvaluationSession::evaluate_one(const std::vector<do
     rec = std::make_unique<io::EvaluationRecord>(
         new_record(req, evaluate_guarded(evaluate_, req), phase));
     if (journal_) journal_->append(*rec);
+    remove_evaluation_checkpoint(journal_path_, req);  // journalled: its checkpoint is spent
     ++new_;
   }
   if (!rec->ok) ++failed_;
@@ -187,6 +192,7 @@ void EvaluationSession::prefetch(const std::vector<EvaluationRequest>& requests,
   pool_->evaluate(todo, [&](std::size_t i, const EvaluationResult& res) {
     io::EvaluationRecord rec = new_record(todo[i], res, phase);
     if (journal_) journal_->append(rec);
+    remove_evaluation_checkpoint(journal_path_, todo[i]);
     prefetched_.emplace(Key{rec.x, rec.fidelity, rec.seed}, std::move(rec));
   });
 }

@@ -120,6 +120,7 @@ class EvaluationSession {
   std::map<Key, std::unique_ptr<io::EvaluationRecord>> used_;  // this run's evaluations
   std::vector<const io::EvaluationRecord*> order_;
   std::optional<io::JournalWriter> journal_;
+  std::string journal_path_;  // empty: no journal (and no evaluation checkpoints)
   std::map<std::pair<std::vector<double>, int>, std::size_t> screened_index_;
   std::vector<Screened> screened_;
   int screen_used_ = 0;

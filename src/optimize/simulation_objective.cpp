@@ -1,12 +1,17 @@
 #include "fracopt/optimize/simulation_objective.hpp"
 
 #include <algorithm>
+#include <cinttypes>
+#include <cstdio>
+#include <iostream>
 #include <optional>
 #include <sstream>
+#include <system_error>
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/variables.hpp"
 #include "fracopt/field/similarity.hpp"
+#include "fracopt/io/checkpoint_file.hpp"
 #include "fracopt/io/simulation_output.hpp"
 #include "fracopt/io/summary.hpp"
 #include "fracopt/sim/fidelity.hpp"
@@ -71,11 +76,37 @@ OptimizerOptions options_from_design(const design::Design& d) {
   return o;
 }
 
+std::filesystem::path evaluation_checkpoint_path(const std::string& journal_path,
+                                                 const EvaluationRequest& request) {
+  // The variables by their bits (%a is exact), then the fidelity and seed: the key is the
+  // session's cache key, so two requests share a file only when they are the same evaluation.
+  std::string text;
+  char buf[64];
+  for (double v : request.x) {
+    std::snprintf(buf, sizeof buf, "%a,", v);
+    text += buf;
+  }
+  text += "|" + request.fidelity + "|" + std::to_string(request.seed);
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, io::text_hash(text));
+  return journal_path + ".eval-" + buf + ".checkpoint";
+}
+
+void remove_evaluation_checkpoint(const std::string& journal_path,
+                                  const EvaluationRequest& request) {
+  if (journal_path.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove(evaluation_checkpoint_path(journal_path, request), ec);
+}
+
 namespace {
+
+// The default checkpoint interval without --checkpoint-every: 10 wall minutes (as simulate).
+constexpr double kDefaultCheckpointWallS = 600.0;
 
 EvaluationResult run_one(const design::Design& design, const std::vector<std::string>& names,
                          const EvaluationRequest& req, int threads,
-                         const std::filesystem::path* results_path) {
+                         const std::filesystem::path* results_path,
+                         const EvaluationCheckpoints* checkpoints = nullptr) {
   EvaluationResult out;
   design::Design d = design;
   try {
@@ -92,12 +123,55 @@ EvaluationResult run_one(const design::Design& design, const std::vector<std::st
   const sim::Scene scene = sim::make_scene(d, sim::make_fidelity(d, *preset), req.seed, threads);
   std::optional<io::ResultsObserver> observer;
   if (results_path) observer.emplace(*results_path, d);
-  const sim::RunResult r = sim::run_simulation(scene, observer ? &*observer : nullptr);
+  // Checkpoints (docs/robustness.md): as simulate's, one file per evaluation beside the journal;
+  // its identity holds the design with this point's variables, the fidelity and the seed.
+  sim::Checkpointing checkpointing;
+  std::optional<io::CheckpointReader> from;
+  std::filesystem::path checkpoint;
+  const bool checkpointed = checkpoints && !checkpoints->journal_path.empty();
+  if (checkpointed) {
+    checkpoint = evaluation_checkpoint_path(checkpoints->journal_path, req);
+    const io::CheckpointIdentity identity{
+        scene.name, io::text_hash(design::design_json_with_variables(d).dump()), req.fidelity,
+        req.seed, scene.dem.threads};
+    if (checkpoints->every_model_s) {
+      checkpointing.every_model_s = *checkpoints->every_model_s;
+      checkpointing.on_signal = *checkpoints->every_model_s > 0;
+    } else {
+      checkpointing.every_wall_s = kDefaultCheckpointWallS;
+    }
+    if (checkpointing.every_model_s > 0 || checkpointing.every_wall_s > 0 ||
+        checkpointing.on_signal) {
+      checkpointing.save = [checkpoint, identity](double t, const auto& fields) {
+        io::write_checkpoint(checkpoint, identity, t, fields);
+      };
+    }
+    std::error_code ec;
+    if (std::filesystem::exists(checkpoint, ec)) {
+      if (checkpoints->resume) {
+        from.emplace(checkpoint);
+        from->check(identity);  // another design under this journal: exit 2, the file kept
+        checkpointing.resume = &from->reader();
+      } else {
+        std::filesystem::remove(checkpoint, ec);  // a run started afresh owes it nothing
+      }
+    }
+  }
+  const sim::RunResult r = sim::run_simulation(scene, observer ? &*observer : nullptr, {},
+                                               checkpointed ? &checkpointing : nullptr);
+  if (from) {
+    std::cerr << "fracopt: evaluation (" << req.fidelity << ", seed " << req.seed
+              << ") continued from " << checkpoint.string() << " at t = " << r.resumed_from_s
+              << " s\n";
+  }
   // A run a signal cut short is no evaluation of this point: the journal must not record it
-  // (a resumed run evaluates the point again), and its results file stays <path>.partial.
+  // (a resumed run continues it from its checkpoint, or evaluates the point again), and its
+  // results file stays <path>.partial.
   if (r.interrupted) {
     throw StopRun("interrupted by signal " + std::to_string(sim::stop_signal().load()) +
-                  " during an evaluation; that evaluation is not journalled");
+                  " during an evaluation; that evaluation is not journalled" +
+                  (r.checkpoints > 0 ? "; --resume continues it from " + checkpoint.string()
+                                     : std::string()));
   }
   const io::Summary summary = io::make_summary(scene, r);
   if (observer) observer->finish(summary);
@@ -114,9 +188,10 @@ EvaluationResult run_one(const design::Design& design, const std::vector<std::st
 }  // namespace
 
 Evaluator make_simulation_evaluator(const design::Design& design, std::vector<std::string> names,
-                                    int threads) {
-  return [design, names = std::move(names), threads](const EvaluationRequest& req) {
-    return run_one(design, names, req, threads, nullptr);
+                                    int threads, EvaluationCheckpoints checkpoints) {
+  return [design, names = std::move(names), threads,
+          checkpoints = std::move(checkpoints)](const EvaluationRequest& req) {
+    return run_one(design, names, req, threads, nullptr, &checkpoints);
   };
 }
 

@@ -19,6 +19,7 @@
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/journal_file.hpp"
 #include "fracopt/io/results_extras.hpp"
+#include "fracopt/optimize/evaluation_checkpoint.hpp"
 #include "fracopt/optimize/variable.hpp"
 
 namespace fracopt::optimize {
@@ -187,6 +188,8 @@ SweepOutcome run_sweep(const SweepPlan& plan, EvaluationPool& pool, const RunFil
     }
     io::EvaluationRecord r = std::move(it->second);
     journaled.erase(it);
+    // Journalled before its checkpoint was removed (killed in between): it is done.
+    remove_evaluation_checkpoint(files.journal_path, q);
     r.index = i;  // the plan position, whatever order the journal holds it in
     slots[i] = std::move(r);
     ++out.evaluations_from_journal;
@@ -200,6 +203,7 @@ SweepOutcome run_sweep(const SweepPlan& plan, EvaluationPool& pool, const RunFil
       const std::size_t i = todo_index[k];
       slots[i] = make_record(i, requests[i], res, plan.objective);
       if (journal) journal->append(*slots[i]);
+      remove_evaluation_checkpoint(files.journal_path, requests[i]);  // journalled: spent
       ++out.evaluations_new;
       ++done;
       if (progress) progress({done, total, false, &*slots[i]});

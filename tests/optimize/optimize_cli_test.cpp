@@ -1,17 +1,22 @@
 // End-to-end check of `fracopt optimize` on the real (coupled) objective at CI size: the results
 // file, the journal, --resume repeating nothing, the report, and bad input.
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "fracopt/io/journal_file.hpp"
 #include "fracopt/io/optimize_results_reader.hpp"
 
+#include "../common/child_process.hpp"
 #include "../common/run_command.hpp"
 
 namespace {
@@ -93,6 +98,98 @@ TEST_F(OptimizeCli, ResumeWithoutJournalIsBadInput) {
   EXPECT_EQ(
       run(exe_ + " optimize " + design_ + " --resume --out " + (dir_ / "y.h5").string(), &text), 2);
   EXPECT_NE(text.find("no journal"), std::string::npos) << text;
+}
+
+// The journal's lines less the wall times (the record's and its summary's).
+std::vector<nlohmann::json> journal_without_wall_times(const std::string& journal) {
+  std::ifstream j(journal);
+  std::vector<nlohmann::json> out;
+  for (std::string l; std::getline(j, l);) {
+    auto rec = nlohmann::json::parse(l);
+    if (rec.contains("summary_json")) {
+      rec.erase("wall_time_s");
+      auto summary = nlohmann::json::parse(rec.at("summary_json").get<std::string>());
+      summary.erase("wall_time_s");
+      summary.erase("timing");
+      rec["summary_json"] = summary;
+    }
+    out.push_back(std::move(rec));
+  }
+  return out;
+}
+
+std::vector<fs::path> evaluation_checkpoints(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".eval-") != std::string::npos && name.size() > 11 &&
+        name.compare(name.size() - 11, 11, ".checkpoint") == 0)
+      out.push_back(e.path());
+  }
+  return out;
+}
+
+// SIGTERM once the first screening evaluation has written a checkpoint: it writes a last one,
+// is not journalled, and the run exits 143; --resume continues that evaluation from its
+// checkpoint, and the journal and the optimum are those of a run nobody interrupted.
+TEST_F(OptimizeCli, SignalledEvaluationContinuesFromItsCheckpointOnResume) {
+  const std::vector<std::string> small = {
+      "--quiet", "--threads",          "1", "--max-evals", "2", "--confirm-candidates",
+      "1",       "--confirm-replicas", "1"};
+  std::string flags;
+  for (const auto& a : small) flags += " " + a;
+  const fs::path ref = dir_ / "ref.h5", out = dir_ / "cut.h5", log = dir_ / "log.txt";
+  std::string text;
+  ASSERT_EQ(run(exe_ + " optimize " + design_ + flags + " --out " + ref.string(), &text), 0)
+      << text;
+
+  std::vector<std::string> argv = {exe_, "optimize", design_};
+  argv.insert(argv.end(), small.begin(), small.end());
+  for (const char* a : {"--checkpoint-every", "0.02", "--out"}) argv.emplace_back(a);
+  argv.push_back(out.string());
+  const pid_t pid = fracopt::testing::spawn_child(argv, log.string());
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(fracopt::testing::wait_until([&] { return !evaluation_checkpoints(dir_).empty(); },
+                                           std::chrono::seconds(120)));
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(fracopt::testing::wait_child(pid), 143);
+  const std::string journal = out.string() + ".journal";
+  ASSERT_EQ(journal_without_wall_times(journal).size(), 1u) << "nothing but the header";
+  ASSERT_EQ(evaluation_checkpoints(dir_).size(), 1u);
+
+  ASSERT_EQ(run(exe_ + " optimize " + design_ + flags + " --checkpoint-every 0.02 --resume --out " +
+                    out.string(),
+                &text),
+            0)
+      << text;
+  const auto at = text.find("continued from ");
+  ASSERT_NE(at, std::string::npos) << text;
+  const auto t_at = text.find(" at t = ", at);
+  ASSERT_NE(t_at, std::string::npos) << text;
+  EXPECT_GT(std::stod(text.substr(t_at + 8)), 0.0) << text;
+  EXPECT_TRUE(evaluation_checkpoints(dir_).empty()) << "journalled: the checkpoint is removed";
+  EXPECT_EQ(journal_without_wall_times(journal),
+            journal_without_wall_times(ref.string() + ".journal"));
+  const auto a = fracopt::io::read_optimize_results(ref);
+  const auto b = fracopt::io::read_optimize_results(out);
+  ASSERT_TRUE(a.evaluations && b.evaluations);
+  EXPECT_EQ(a.evaluations->x, b.evaluations->x);
+  EXPECT_EQ(a.evaluations->seed, b.evaluations->seed);
+  EXPECT_EQ(a.evaluations->pore_volume_ratio, b.evaluations->pore_volume_ratio);
+  ASSERT_TRUE(a.optimum && b.optimum);
+  EXPECT_EQ(a.optimum->at("x"), b.optimum->at("x"));
+}
+
+// --checkpoint-every must be a number of model seconds >= 0 (exit 2, nothing run).
+TEST_F(OptimizeCli, NegativeCheckpointIntervalIsBadInput) {
+  std::string text;
+  EXPECT_EQ(run(exe_ + " optimize " + design_ + " --checkpoint-every -1 --out " +
+                    (dir_ / "z.h5").string(),
+                &text),
+            2)
+      << text;
+  EXPECT_NE(text.find("--checkpoint-every"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(dir_ / "z.h5.journal"));
 }
 
 }  // namespace

@@ -220,6 +220,113 @@ TEST_F(SweepCli, SignalStopsTheEvaluationInFlightAndJournalsNothingFalse) {
   EXPECT_EQ(journal_lines().size(), 5u);  // the header and all four evaluations, once each
 }
 
+// The journal's lines less the wall times (the record's and its summary's): what a resumed
+// run must reproduce of the uninterrupted one, in order.
+std::vector<nlohmann::json> journal_without_wall_times(const fs::path& journal) {
+  std::ifstream j(journal);
+  std::vector<nlohmann::json> out;
+  for (std::string l; std::getline(j, l);) {
+    auto rec = nlohmann::json::parse(l);
+    if (rec.contains("summary_json")) {
+      rec.erase("wall_time_s");
+      rec["summary_json"] = without_wall_time(rec.at("summary_json").get<std::string>());
+    }
+    out.push_back(std::move(rec));
+  }
+  return out;
+}
+
+std::vector<fs::path> evaluation_checkpoints(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".eval-") != std::string::npos && name.size() > 11 &&
+        name.compare(name.size() - 11, 11, ".checkpoint") == 0)
+      out.push_back(e.path());
+  }
+  return out;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {(std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()};
+}
+
+// A sweep of one point and two seeds: the first evaluation is stopped once it has written a
+// checkpoint (by `signal`: SIGTERM writes a last one and exits 143; SIGKILL leaves the periodic
+// one), then --resume continues it from that checkpoint; the journal and the sweep's results are
+// those of a run nobody interrupted, and no checkpoint is left.
+void interrupt_and_resume(const std::string& exe, const fs::path& dir, const std::string& base,
+                          int signal) {
+  std::ifstream in(base);
+  auto d = nlohmann::json::parse(in);
+  d["sweep"]["vary"]["velocity_m_s"] = {0.05};
+  const fs::path design = dir / "one-point.json";
+  std::ofstream(design) << d.dump();
+  const std::string common = " sweep " + design.string() + " --quiet --threads 1";
+
+  const fs::path ref = dir / "ref.h5";
+  std::string text;
+  ASSERT_EQ(run(exe + common + " --out " + ref.string(), &text), 0) << text;
+
+  const fs::path out = dir / "cut.h5", log = dir / "log.txt";
+  const pid_t pid =
+      fracopt::testing::spawn_child({exe, "sweep", design.string(), "--quiet", "--threads", "1",
+                                     "--checkpoint-every", "0.02", "--out", out.string()},
+                                    log.string());
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(fracopt::testing::wait_until([&] { return !evaluation_checkpoints(dir).empty(); },
+                                           std::chrono::seconds(120)));
+  ::kill(pid, signal);
+  const int rc = fracopt::testing::wait_child(pid);
+  if (signal == SIGTERM) {
+    EXPECT_EQ(rc, 143) << read_text(log);
+    EXPECT_NE(read_text(log).find("--resume continues it from"), std::string::npos)
+        << read_text(log);
+  }
+  const std::string journal = out.string() + ".journal";
+  ASSERT_EQ(journal_without_wall_times(journal).size(), 1u) << "nothing but the header";
+  ASSERT_EQ(evaluation_checkpoints(dir).size(), 1u);
+  EXPECT_FALSE(fs::exists(out));
+
+  ASSERT_EQ(run(exe + common + " --checkpoint-every 0.02 --resume --out " + out.string(), &text), 0)
+      << text;
+  const auto at = text.find("continued from ");
+  ASSERT_NE(at, std::string::npos) << text;
+  EXPECT_NE(text.find(".eval-", at), std::string::npos) << text;
+  const auto t_at = text.find(" at t = ", at);
+  ASSERT_NE(t_at, std::string::npos) << text;
+  EXPECT_GT(std::stod(text.substr(t_at + 8)), 0.0) << text;
+  EXPECT_TRUE(evaluation_checkpoints(dir).empty()) << "journalled: the checkpoint is removed";
+
+  EXPECT_EQ(journal_without_wall_times(journal),
+            journal_without_wall_times(ref.string() + ".journal"));
+  const SweepFile a = read_file(ref), b = read_file(out);
+  ASSERT_EQ(a.table.records.size(), 2u);
+  ASSERT_EQ(b.table.records.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(a.table.records[i].pore_volume_ratio, b.table.records[i].pore_volume_ratio);
+    EXPECT_EQ(a.table.records[i].placed_fraction, b.table.records[i].placed_fraction);
+    EXPECT_EQ(without_wall_time(a.table.records[i].summary_json),
+              without_wall_time(b.table.records[i].summary_json));
+  }
+  auto sa = a.sweep, sb = b.sweep;
+  for (auto* sw : {&sa, &sb})
+    for (auto& pt : (*sw)["points"]) pt.erase("mean_wall_time_s");
+  EXPECT_EQ(sa, sb);
+}
+
+// SIGTERM mid-evaluation: the evaluation in flight writes a last checkpoint and is not
+// journalled; --resume continues it from there to the uninterrupted run's journal and results.
+TEST_F(SweepCli, SignalledEvaluationContinuesFromItsCheckpointOnResume) {
+  interrupt_and_resume(exe_, dir_, design_, SIGTERM);
+}
+
+// kill -9 after a periodic checkpoint: --resume continues from it, the same.
+TEST_F(SweepCli, KilledEvaluationContinuesFromItsPeriodicCheckpoint) {
+  interrupt_and_resume(exe_, dir_, design_, SIGKILL);
+}
+
 TEST_F(SweepCli, EvaluationsPastTheTimeoutAreRecordedFailed) {
   const fs::path out = dir_ / "t.h5";
   std::string text;

@@ -203,6 +203,24 @@ TEST_F(Checkpoint, TerminatedRunWritesALastCheckpointAndResumesIdentically) {
       << resumed;
 }
 
+// Without epsd2 rolling the engine keeps no rolling history (its columns are empty): such a
+// checkpoint resumes too, identically (it was refused as "contact history lengths", exit 2,
+// which stopped every optimize/sweep evaluation of the tiny CI scene from resuming).
+TEST_F(Checkpoint, SceneWithoutRollingHistoryResumesIdentically) {
+  auto d = nlohmann::json::parse(read_text(design_));
+  d["contact"].erase("rolling_model");
+  design_ = dir_ / "no-rolling.json";
+  std::ofstream(design_) << d.dump(2);
+  const fs::path out = dir_ / "run.h5";
+  const fs::path cp = signal_checkpoint(out);
+  EXPECT_GT(checkpoint_time(cp), 0.0);
+  std::string resumed;
+  ASSERT_EQ(run(args(design_, out, {"--resume"}), &resumed), 0) << resumed;
+  EXPECT_NE(resumed.find("continued from " + cp.string()), std::string::npos) << resumed;
+  EXPECT_FALSE(fs::exists(cp));
+  expect_identical_to_reference(out);
+}
+
 // A damaged checkpoint is exit 2 naming the file and what was expected; nothing is run.
 TEST_F(Checkpoint, DamagedCheckpointIsExitTwoWithTheFileAndWhatWasExpected) {
   const fs::path out = dir_ / "run.h5";

@@ -9,6 +9,7 @@
 
 #include "fracopt/design/design.hpp"
 #include "fracopt/optimize/evaluation.hpp"
+#include "fracopt/optimize/evaluation_checkpoint.hpp"
 #include "fracopt/optimize/options.hpp"
 #include "fracopt/optimize/variable.hpp"
 
@@ -28,9 +29,12 @@ OptimizerOptions options_from_design(const design::Design& design);
 /// @brief Runs `fracopt simulate` in-process for each request: the variables set on a copy of
 /// the design, the request's fidelity preset and seed, `threads` OpenMP threads (0: all).
 /// A failed simulation is an EvaluationResult with status failed and its diagnostic; bad
-/// variable values (outside a key's range) are failed evaluations too.
+/// variable values (outside a key's range) are failed evaluations too. With
+/// `checkpoints.journal_path` set, each evaluation keeps a checkpoint beside the journal
+/// (evaluation_checkpoint.hpp) and, with `checkpoints.resume`, continues from one it finds.
 Evaluator make_simulation_evaluator(const design::Design& design,
-                                    std::vector<std::string> variable_names, int threads);
+                                    std::vector<std::string> variable_names, int threads,
+                                    EvaluationCheckpoints checkpoints = {});
 
 /// @brief One evaluation as make_simulation_evaluator runs it, also written as a full simulate
 /// results file (/series, /snapshots, /grid, /summary; DESIGN.md §6) at `results_path` — the
