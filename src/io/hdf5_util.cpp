@@ -1,12 +1,6 @@
 #include "fracopt/io/hdf5_util.hpp"
 
-#include <cstdint>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
-
-#include "fracopt/design/errors.hpp"
 
 namespace fracopt::io::h5 {
 namespace {
@@ -137,55 +131,6 @@ std::vector<std::int32_t> read_int32s(const H5::Group& group, const std::string&
 std::vector<std::uint64_t> read_uint64s(const H5::Group& group, const std::string& name,
                                         std::vector<hsize_t>* dims) {
   return read_any<std::uint64_t>(group, name, dims, H5::PredType::NATIVE_UINT64);
-}
-
-void check_global_heaps(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto u64 = [&](std::size_t at) {
-    std::uint64_t v = 0;
-    std::memcpy(&v, b.data() + at, 8);  // little-endian files and hosts (fracopt writes them)
-    return v;
-  };
-  const auto u16 = [&](std::size_t at) {
-    std::uint16_t v = 0;
-    std::memcpy(&v, b.data() + at, 2);
-    return v;
-  };
-  const auto bad = [&](std::size_t at, const std::string& what) {
-    throw InputError(path + ": global heap collection at byte " + std::to_string(at) + ": " + what +
-                     " (damaged file)");
-  };
-  // A collection (HDF5 file format, "Global Heap"): "GCOL", version 1, 3 reserved zero bytes,
-  // the collection size (8 bytes, >= 4096, header included), then objects: index (2), reference
-  // count (2), 4 reserved, size (8), the data padded to 8 bytes; index 0 is the free space, last.
-  constexpr std::size_t kHeader = 16, kObject = 16, kMinSize = 4096;
-  for (std::size_t at = b.find("GCOL"); at != std::string::npos; at = b.find("GCOL", at + 1)) {
-    if (at + kHeader > b.size() || b[at + 4] != 1 || b[at + 5] != 0 || b[at + 6] != 0 ||
-        b[at + 7] != 0)
-      continue;  // not a collection header: the bytes happen to spell GCOL
-    const std::uint64_t size = u64(at + 8);
-    if (size < kMinSize || size > b.size() - at)
-      bad(at, "its size " + std::to_string(size) + " does not fit the file's " +
-                  std::to_string(b.size()) + " bytes; expected 4096 or more, inside the file");
-    const std::size_t end = at + size;
-    for (std::size_t p = at + kHeader; p + kObject <= end;) {
-      const std::uint16_t index = u16(p);
-      const std::uint64_t n = u64(p + 8);
-      if (index == 0) {
-        if (n > end - p)
-          bad(at, "its free space claims " + std::to_string(n) + " bytes, " +
-                      std::to_string(end - p) + " are left; expected the rest of the collection");
-        break;
-      }
-      const std::uint64_t room = end - p - kObject;
-      if (n > room || ((n + 7) & ~std::uint64_t{7}) > room)
-        bad(at, "object " + std::to_string(index) + " claims " + std::to_string(n) +
-                    " bytes, the collection holds " + std::to_string(room) +
-                    " more; expected an object inside its collection");
-      p += kObject + ((n + 7) & ~std::uint64_t{7});
-    }
-  }
 }
 
 }  // namespace fracopt::io::h5

@@ -133,7 +133,6 @@ OptimizeResults read_optimize_results(const std::filesystem::path& path) {
   } catch (const H5::Exception&) {
   }
   if (!hdf5) throw InputError(fname + ": not an HDF5 file");
-  h5::check_global_heaps(fname);  // HDF5 1.10.8 over-reads a damaged one (SEGV)
   H5::H5File file;
   try {
     file = H5::H5File(fname, H5F_ACC_RDONLY);

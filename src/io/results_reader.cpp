@@ -46,7 +46,6 @@ ResultsReader::ResultsReader(const std::filesystem::path& path)
   } catch (const H5::Exception&) {
   }
   if (!hdf5) throw InputError(name_ + ": not an HDF5 file");
-  h5::check_global_heaps(name_);  // HDF5 1.10.8 over-reads a damaged one (SEGV)
   try {
     state_->file = H5::H5File(name_, H5F_ACC_RDONLY);
   } catch (const H5::Exception& e) {

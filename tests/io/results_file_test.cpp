@@ -272,31 +272,6 @@ TEST_F(ResultsFile, DatasetClaimingMoreThanTheFileHoldsIsInputError) {
       InputError);
 }
 
-// Found by fuzz_results (was tests/fuzz/open-findings/results-segv-memcpy.h5): a global heap
-// object whose damaged size (210 GB) overruns its 4096-byte collection made HDF5 1.10.8 copy past
-// its buffer (SEGV in H5HG_read under H5Aread of the root "schema" string). The collections are
-// checked before HDF5 reads them: InputError naming the byte.
-TEST_F(ResultsFile, GlobalHeapObjectOverrunningItsCollectionIsInputErrorNotACrash) {
-  const fs::path file =
-      fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/global-heap-object-overrun.h5";
-  try {
-    const ResultsReader r(file);
-    FAIL() << "read a damaged global heap";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("global heap collection at byte 2048: object 1 claims"),
-              std::string::npos)
-        << e.what();
-  }
-  EXPECT_THROW(read_optimize_results(file), InputError);
-  // Undamaged files pass the check: written here, and every results seed of the fuzz corpus.
-  const auto good = dir_ / "good.h5";
-  write_sample(good);
-  EXPECT_NO_THROW(fracopt::io::h5::check_global_heaps(good.string()));
-  for (const auto& e :
-       fs::directory_iterator(fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/corpus/results"))
-    EXPECT_NO_THROW(fracopt::io::h5::check_global_heaps(e.path().string())) << e.path();
-}
-
 // A summary stored in the results file is read like a summary file: its text's defects are
 // reported at "<file>:/summary:<line>:<column>".
 TEST_F(ResultsFile, StoredSummaryTextDefectsHaveAPosition) {

@@ -13,13 +13,6 @@
 
 namespace fracopt::io::h5 {
 
-/// @brief Check the file's global heap collections (where variable-length strings live) before
-/// HDF5 reads them: HDF5 1.10.8 trusts a heap object's size and copies past the collection when
-/// it is damaged (a SEGV in H5HG_read, docs/robustness.md "Fuzzing"). Every collection header
-/// ("GCOL", version 1) must lie in the file and every object in its collection.
-/// @throws fracopt::InputError naming the file, the byte offset and what was expected.
-void check_global_heaps(const std::string& path);
-
 /// @brief Write (or replace) a variable-length string attribute.
 void write_string_attribute(H5::H5Object& object, const std::string& name,
                             const std::string& value);
