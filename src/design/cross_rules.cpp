@@ -15,6 +15,69 @@ bool present(const json& root, const std::string& pointer) {
   return root.contains(json::json_pointer(pointer));
 }
 
+// multi_fidelity (optimize/options.cpp refuses the same at run time; here `validate` says it
+// with the pointer): two distinct tiers, no constraint, a budget for its initial designs, and
+// its own keys only with it.
+template <class Ok>
+void check_multi_fidelity(const Optimization& o, const json& root, const Ok& ok,
+                          std::vector<Issue>& out) {
+  if (!ok({"/optimization/algorithm"})) return;
+  const bool mf = o.algorithm == "multi_fidelity";
+  if (!mf) {
+    // A value other than the default: the resolved echo (results files) writes every default,
+    // and it must read back whatever the algorithm.
+    const Optimization defaults;
+    const std::pair<const char*, bool> given[] = {
+        {"/optimization/fidelity_costs", o.fidelity_costs.has_value()},
+        {"/optimization/initial_high_points",
+         o.initial_high_points != defaults.initial_high_points},
+        {"/optimization/stop_ei_noise", o.stop_ei_noise != defaults.stop_ei_noise}};
+    for (const auto& [p, set] : given) {
+      if (set && present(root, p)) {
+        out.push_back({p, "applies only to /optimization/algorithm \"multi_fidelity\", got \"" +
+                              o.algorithm + "\" (remove it or choose multi_fidelity)"});
+      }
+    }
+  }
+  if (ok({"/optimization/ladder"})) {
+    if (mf && o.ladder.size() < 2) {
+      out.push_back({"/optimization/ladder",
+                     "must have at least 2 levels (low, high) for /optimization/algorithm "
+                     "\"multi_fidelity\", got " +
+                         std::to_string(o.ladder.size()) +
+                         " (e.g. [\"screening\", \"standard\"])"});
+    } else if (mf && o.ladder[0] == o.ladder[1]) {
+      out.push_back({"/optimization/ladder",
+                     "must start with two different levels for /optimization/algorithm "
+                     "\"multi_fidelity\" (its tiers are told apart by their fidelity), got \"" +
+                         std::string(to_string(o.ladder[0])) + "\" twice"});
+    }
+    if (o.fidelity_costs && ok({"/optimization/fidelity_costs"}) &&
+        o.fidelity_costs->size() != o.ladder.size()) {
+      out.push_back(
+          {"/optimization/fidelity_costs", "must give one cost per /optimization/ladder level (" +
+                                               std::to_string(o.ladder.size()) + "), got " +
+                                               std::to_string(o.fidelity_costs->size())});
+    }
+  }
+  if (!mf) return;
+  if (ok({"/optimization/constraints/min_placed_fraction"}) && o.min_placed_fraction > 0) {
+    out.push_back({"/optimization/constraints/min_placed_fraction",
+                   "must be 0 (absent) with /optimization/algorithm \"multi_fidelity\": the "
+                   "search has no constraint model (\"surrogate\" has one), got " +
+                       format_number(o.min_placed_fraction)});
+  }
+  if (ok({"/optimization/max_evaluations"}) && o.max_evaluations < 4) {
+    out.push_back({"/optimization/max_evaluations",
+                   "must be >= 4 for /optimization/algorithm \"multi_fidelity\", got " +
+                       std::to_string(o.max_evaluations)});
+  }
+  if (ok({"/optimization/initial_high_points"}) && o.initial_high_points == 1) {
+    out.push_back({"/optimization/initial_high_points",
+                   "must be 0 (auto) or >= 2 (the co-kriging needs two high-tier points), got 1"});
+  }
+}
+
 }  // namespace
 
 void check_cross_rules(const Design& d, const json& root, const std::set<std::string>& invalid,
@@ -155,6 +218,7 @@ void check_cross_rules(const Design& d, const json& root, const std::set<std::st
                      "must give [lo, hi] for at least one of velocity_m_s, viscosity_mPa_s, "
                      "concentration, gap_s"});
     }
+    check_multi_fidelity(*d.optimization, root, ok, out);
   }
   if (d.sweep) {
     bool any = false;

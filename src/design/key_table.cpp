@@ -260,19 +260,35 @@ void add_optimization_keys(KeyBuilder& b) {
            "least settled / injected particle volume an accepted design places",
            FRACOPT_ACC(optimization->min_placed_fraction));
   b.choice("/optimization/algorithm", "auto",
-           {"auto", "surrogate", "GN_DIRECT", "GN_DIRECT_L", "GN_DIRECT_L_RAND", "GN_CRS2_LM",
-            "GN_ISRES", "GN_ESCH", "GN_MLSL_LDS", "LN_BOBYQA", "LN_COBYLA", "LN_SBPLX",
-            "LN_NELDERMEAD", "LN_NEWUOA_BOUND", "LN_PRAXIS"},
-           "search algorithm: auto, a surrogate (Gaussian process), or an NLopt name",
+           {"auto", "surrogate", "multi_fidelity", "GN_DIRECT", "GN_DIRECT_L", "GN_DIRECT_L_RAND",
+            "GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "GN_MLSL_LDS", "LN_BOBYQA", "LN_COBYLA",
+            "LN_SBPLX", "LN_NELDERMEAD", "LN_NEWUOA_BOUND", "LN_PRAXIS"},
+           "search algorithm: auto, a surrogate (Gaussian process), multi_fidelity "
+           "(co-kriging over the first two ladder levels), or an NLopt name",
            FRACOPT_ACC(optimization->algorithm));
   b.integer("/optimization/max_evaluations", 60, closed(1, kIntMax),
-            "simulations the search may spend (replicas count once each)",
+            "simulations the search may spend (replicas count once each); multi_fidelity: "
+            "its cost in evaluations at the second ladder level",
             FRACOPT_ACC(optimization->max_evaluations));
   b.integer("/optimization/replicas", 1, closed(1, 1000),
             "seeds per design point (DEM results are noisy)", FRACOPT_ACC(optimization->replicas));
   b.names<FidelityPreset>("/optimization/ladder", json::array({"screening", "standard"}),
-                          "fidelity presets: screen with the first, confirm with the last",
+                          "fidelity presets: screen with the first, confirm with the last "
+                          "(multi_fidelity: screens with the first two)",
                           FRACOPT_ACC(optimization->ladder));
+  // multi_fidelity's own options (optimize/options.hpp); refused with any other algorithm.
+  b.numbers("/optimization/fidelity_costs", nullptr, 0, gt(0), kNone,
+            "multi_fidelity: relative cost of one evaluation at each ladder level, one per "
+            "level; absent: measured, each tier's mean wall time",
+            FRACOPT_ACC(optimization->fidelity_costs));
+  b.integer("/optimization/initial_high_points", 0, closed(0, kIntMax),
+            "multi_fidelity: initial Latin-hypercube points at the second ladder level; 0: auto "
+            "= max(variables + 1, 3), else >= 2",
+            FRACOPT_ACC(optimization->initial_high_points));
+  b.number("/optimization/stop_ei_noise", 1.0, ge(0), kNone,
+           "multi_fidelity: stop when the expected improvement is below this many times the "
+           "high tier's noise std-dev at three proposals in a row; 0: only the budget stops",
+           FRACOPT_ACC(optimization->stop_ei_noise));
 }
 
 void add_sweep_keys(KeyBuilder& b) {

@@ -96,6 +96,13 @@ EvaluationRows read_evaluations(const H5::H5File& file, const std::string& fname
   t.status = read_string_column(ds, rows, "status");
   t.pore_volume_ratio =
       read_number_column<double>(ds, rows, "pore_volume_ratio", H5::PredType::NATIVE_DOUBLE);
+  if (has_member(type, "objective")) {
+    t.objective = read_number_column<double>(ds, rows, "objective", H5::PredType::NATIVE_DOUBLE);
+  } else {
+    t.objective = t.pore_volume_ratio;
+    for (std::size_t r = 0; r < rows; ++r)
+      if (t.status[r] != "ok") t.objective[r] = std::numeric_limits<double>::quiet_NaN();
+  }
   const auto strings_or_empty = [&](const char* name) {
     return has_member(type, name) ? read_string_column(ds, rows, name)
                                   : std::vector<std::string>(rows);

@@ -295,6 +295,12 @@ void EvaluationSession::fill_counts(RunSummary* s) const {
   s->evaluations_from_journal = replayed_;
   s->evaluations_failed = failed_;
   s->cache_hits = hits_;
+  s->screen_cost = screen_cost_;
+  s->tiers.clear();
+  if (tier_cost_.size() < 2) return;  // one tier: the counts above say it all
+  for (std::size_t t = 0; t < tier_cost_.size(); ++t)
+    s->tiers.push_back(
+        {options_.ladder.at(t), tier_used_[t], tier_cost_[t], mean_wall_time(static_cast<int>(t))});
 }
 
 std::vector<io::EvaluationRecord> EvaluationSession::records() const {

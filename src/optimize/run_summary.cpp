@@ -56,29 +56,41 @@ nlohmann::json RunSummary::to_json() const {
   }
   nlohmann::json bounds = nlohmann::json::object();
   for (const auto& v : variables) bounds[v.name] = {v.lo, v.hi};
-  return {{"schema", "fracopt.optimum/1"},
-          {"completed", completed},
-          {"algorithm", algorithm},
-          {"termination", termination},
-          {"nlopt_result", nlopt_result},
-          {"failure_policy", failure_policy},
-          {"bounds", bounds},
-          {"x", named(variables, best_x)},
-          {"pore_volume_ratio",
-           {{"mean", best_value},
-            {"std_dev", best_std_dev},
-            {"replicas", best_replicas},
-            {"fidelity", best_fidelity}}},
-          {"feasible", best_feasible},
-          {"candidates", cands},
-          {"screen_best", {{"x", named(variables, screen_best_x)}, {"value", screen_best_value}}},
-          {"evaluations",
-           {{"new", evaluations_new},
-            {"from_journal", evaluations_from_journal},
-            {"failed", evaluations_failed},
-            {"cache_hits", cache_hits},
-            {"total", evaluations_new + evaluations_from_journal}}},
-          {"wall_time_s", wall_time_s}};
+  nlohmann::json j = {
+      {"schema", "fracopt.optimum/1"},
+      {"completed", completed},
+      {"algorithm", algorithm},
+      {"termination", termination},
+      {"nlopt_result", nlopt_result},
+      {"failure_policy", failure_policy},
+      {"bounds", bounds},
+      {"x", named(variables, best_x)},
+      {"pore_volume_ratio",
+       {{"mean", best_value},
+        {"std_dev", best_std_dev},
+        {"replicas", best_replicas},
+        {"fidelity", best_fidelity}}},
+      {"feasible", best_feasible},
+      {"candidates", cands},
+      {"screen_best", {{"x", named(variables, screen_best_x)}, {"value", screen_best_value}}},
+      {"evaluations",
+       {{"new", evaluations_new},
+        {"from_journal", evaluations_from_journal},
+        {"failed", evaluations_failed},
+        {"cache_hits", cache_hits},
+        {"total", evaluations_new + evaluations_from_journal}}},
+      {"wall_time_s", wall_time_s}};
+  if (!tiers.empty()) {
+    nlohmann::json t = nlohmann::json::array();
+    for (const auto& u : tiers)
+      t.push_back({{"fidelity", u.fidelity},
+                   {"evaluations", u.evaluations},
+                   {"relative_cost", u.relative_cost},
+                   {"mean_wall_time_s", u.mean_wall_time_s}});
+    j["tiers"] = t;
+    j["screen_cost"] = screen_cost;
+  }
+  return j;
 }
 
 }  // namespace fracopt::optimize

@@ -67,6 +67,9 @@ OptimizerOptions options_from_design(const design::Design& d) {
   o.screen_replicas = 1;
   o.confirm_replicas = std::max(opt.replicas, 3);
   o.min_placed_fraction = opt.min_placed_fraction;
+  if (opt.fidelity_costs) o.fidelity_costs = *opt.fidelity_costs;
+  o.initial_high_points = opt.initial_high_points;
+  o.stop_ei_noise = opt.stop_ei_noise;
   o.seed = d.numerics.seed;
   return o;
 }

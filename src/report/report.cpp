@@ -7,6 +7,7 @@
 #include <map>
 
 #include "fracopt/io/atomic_file.hpp"
+#include "fracopt/report/surrogate_report.hpp"
 
 #include "charts.hpp"
 #include "sections.hpp"
@@ -44,6 +45,7 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
   if (in.optimize) {
     doc.sections.push_back(sections::stage_and_well(in));
     doc.sections.push_back(sections::optimum(in));
+    doc.sections.push_back(sections::search(in));
     Section hist{"Optimization history", {}};
     if (in.extra.evaluations) {
       const auto& rows = *in.extra.evaluations;
@@ -75,6 +77,20 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
       hist.blocks.push_back(Paragraph{"The file holds no /evaluations table.", true});
     }
     doc.sections.push_back(std::move(hist));
+    // The surrogate refitted to the evaluations: partial dependence and bound warnings.
+    Section sur{"Surrogate: partial dependence and bounds", {}};
+    const RunAnalysis analysis = analyse_run(in);
+    sur.blocks = sections::surrogate_text(in, analysis);
+    const bool score = in.design.optimization &&
+                       in.design.optimization->objective == design::Objective::kMaxPoreScore;
+    const std::string objective = score ? "pore score S" : "pore volume ratio C";
+    for (std::size_t v = 0; v < analysis.partial_dependence.size(); ++v) {
+      const auto label = charts::variable_label(analysis.variables[v].name);
+      draw(charts::partial_dependence(analysis, v, objective),
+           "Partial dependence on " + (label ? *label : analysis.variables[v].name),
+           sections::partial_dependence_caption(analysis, v), sur.blocks);
+    }
+    doc.sections.push_back(std::move(sur));
   }
   // An optimize report leads with the field design; a simulate report with its simulation.
   const auto field_sections = [&] {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fracopt/report/report.hpp"
+#include "fracopt/report/surrogate_report.hpp"
 
 namespace fracopt::report::sections {
 
@@ -28,5 +29,13 @@ Section design_inputs(const ReportInput& in);
 Section fidelity(const ReportInput& in);
 Section assumptions(const ReportInput& in, const nlohmann::json& stage);
 Section limitations(const ReportInput& in);
+
+// surrogate_report.cpp (issue 17):
+/// The termination reason and, for multi_fidelity, each tier's evaluations and cost.
+Section search(const ReportInput& in);
+/// The surrogate's model, the bound warnings (highlighted) or that there are none.
+std::vector<Block> surrogate_text(const ReportInput& in, const RunAnalysis& analysis);
+/// Caption of variable v's partial-dependence chart: which model, what the band is.
+std::string partial_dependence_caption(const RunAnalysis& analysis, std::size_t v);
 
 }  // namespace fracopt::report::sections

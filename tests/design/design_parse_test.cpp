@@ -1,4 +1,5 @@
 // Parsing and validation of design text: defaults, SI conversion, every error at once, echoes.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -332,6 +333,91 @@ TEST(DesignParse, StageRulesWithoutAStageAreErrors) {
   EXPECT_TRUE(errors_of(with_coating(R"({"softening": {"time_scale": "auto"}})")).empty());
   // A given overlap must stay below the diameter; a rule is not checked against it.
   EXPECT_EQ(errors_of(with_coating(R"({"reference_overlap_um": 400})")).size(), 1u);
+}
+
+// multi_fidelity (issue 17): its keys parse with their defaults, need their algorithm, and the
+// algorithm needs two distinct tiers and no constraint.
+std::string with_optimization(const std::string& block) {
+  std::string t = kMinimal;
+  t.insert(t.size() - 1, R"(, "optimization": )" + block);
+  return t;
+}
+
+TEST(DesignParse, MultiFidelityKeysParseWithTheirDefaults) {
+  const Design plain = parse_design(
+      with_optimization(R"({"variables": {"gap_s": [0.1, 1]}, "algorithm": "multi_fidelity"})"),
+      "x.json");
+  EXPECT_EQ(plain.optimization->algorithm, "multi_fidelity");
+  EXPECT_FALSE(plain.optimization->fidelity_costs.has_value());
+  EXPECT_EQ(plain.optimization->initial_high_points, 0);
+  EXPECT_EQ(plain.optimization->stop_ei_noise, 1.0);
+  const Design d = parse_design(
+      with_optimization(R"({"variables": {"gap_s": [0.1, 1]}, "algorithm": "multi_fidelity",
+                            "fidelity_costs": [0.1, 1], "initial_high_points": 4,
+                            "stop_ei_noise": 0.5})"),
+      "x.json");
+  ASSERT_TRUE(d.optimization->fidelity_costs.has_value());
+  EXPECT_EQ(*d.optimization->fidelity_costs, (std::vector<double>{0.1, 1.0}));
+  EXPECT_EQ(d.optimization->initial_high_points, 4);
+  EXPECT_EQ(d.optimization->stop_ei_noise, 0.5);
+  // The echo carries them and reads back the same.
+  const auto echo = resolved_design_json(d);
+  EXPECT_EQ(echo["optimization"]["fidelity_costs"], nlohmann::json::parse("[0.1, 1.0]"));
+  EXPECT_EQ(resolved_design_json(parse_design(echo.dump(), "echo")), echo);
+}
+
+TEST(DesignParse, MultiFidelityCrossRulesSayWhatIsWrong) {
+  const std::string var = R"("variables": {"gap_s": [0.1, 1]}, )";
+  EXPECT_EQ(errors_of(with_optimization(
+                "{" + var + R"("algorithm": "multi_fidelity", "ladder": ["standard"]})")),
+            std::vector<std::string>{
+                "x.json: /optimization/ladder: must have at least 2 levels (low, high) for "
+                "/optimization/algorithm \"multi_fidelity\", got 1 (e.g. [\"screening\", "
+                "\"standard\"])"});
+  EXPECT_EQ(
+      errors_of(with_optimization(
+          "{" + var + R"("algorithm": "multi_fidelity", "ladder": ["screening", "screening"]})")),
+      std::vector<std::string>{
+          "x.json: /optimization/ladder: must start with two different levels for "
+          "/optimization/algorithm \"multi_fidelity\" (its tiers are told apart by their "
+          "fidelity), got \"screening\" twice"});
+  EXPECT_EQ(errors_of(with_optimization(
+                "{" + var +
+                R"("algorithm": "multi_fidelity", "constraints": {"min_placed_fraction": 0.5}})")),
+            std::vector<std::string>{
+                "x.json: /optimization/constraints/min_placed_fraction: must be 0 (absent) with "
+                "/optimization/algorithm \"multi_fidelity\": the search has no constraint model "
+                "(\"surrogate\" has one), got 0.5"});
+  // Its keys with another algorithm (auto included) are refused, each at its pointer.
+  const auto e = errors_of(with_optimization(
+      "{" + var + R"("fidelity_costs": [0.1, 1], "initial_high_points": 3, "stop_ei_noise": 2})"));
+  ASSERT_EQ(e.size(), 3u);
+  for (const char* k : {"fidelity_costs", "initial_high_points", "stop_ei_noise"})
+    EXPECT_NE(std::find_if(e.begin(), e.end(),
+                           [&](const std::string& m) {
+                             return m == std::string("x.json: /optimization/") + k +
+                                             ": applies only to /optimization/algorithm "
+                                             "\"multi_fidelity\", got \"auto\" (remove it or "
+                                             "choose multi_fidelity)";
+                           }),
+              e.end())
+        << k;
+  // Value rules: one cost per level, each > 0; 1 high point is too few; the budget >= 4.
+  const std::string mf = "{" + var + R"("algorithm": "multi_fidelity", )";
+  EXPECT_EQ(errors_of(with_optimization(mf + R"("fidelity_costs": [0.1]})")),
+            std::vector<std::string>{"x.json: /optimization/fidelity_costs: must give one cost "
+                                     "per /optimization/ladder level (2), got 1"});
+  EXPECT_EQ(errors_of(with_optimization(mf + R"("fidelity_costs": [0, 1]})")),
+            std::vector<std::string>{"x.json: /optimization/fidelity_costs/0: must be > 0, got 0"});
+  EXPECT_EQ(errors_of(with_optimization(mf + R"("initial_high_points": 1})")),
+            std::vector<std::string>{"x.json: /optimization/initial_high_points: must be 0 (auto) "
+                                     "or >= 2 (the co-kriging needs two high-tier points), got 1"});
+  EXPECT_EQ(errors_of(with_optimization(mf + R"("stop_ei_noise": -1})")),
+            std::vector<std::string>{"x.json: /optimization/stop_ei_noise: must be >= 0, got -1"});
+  EXPECT_EQ(errors_of(with_optimization(mf + R"("max_evaluations": 3})")),
+            std::vector<std::string>{"x.json: /optimization/max_evaluations: must be >= 4 for "
+                                     "/optimization/algorithm \"multi_fidelity\", got 3"});
+  EXPECT_TRUE(errors_of(with_optimization(mf + R"("max_evaluations": 4})")).empty());
 }
 
 TEST(DesignEnums, NamesRoundTrip) {

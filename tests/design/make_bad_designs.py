@@ -73,6 +73,12 @@ case("key-at-wrong-level", lambda d: setp(d, "/density_kg_m3", 1000), "/density_
 case("bad-ladder-entry", lambda d: setp(d, "/optimization", {"variables": {"gap_s": [0.1, 1]}, "ladder": ["screening", "fast"]}), "/optimization/ladder/1", 'must be one of "screening", "standard", "reference", got "fast"')
 case("pulse-fills-duration", lambda d: setp(d, "/injection/schedule/pulse_s", 5), "/injection/schedule/pulse_s", "must be < /injection/schedule/duration_s (5)")
 case("cell-size-two-values", lambda d: setp(d, "/numerics/cell_mm", [3, 2]), "/numerics/cell_mm", "must be an array of 3 numbers, got [3,2]")
+MF = {"variables": {"gap_s": [0.1, 1]}, "algorithm": "multi_fidelity"}
+case("multi-fidelity-one-level", lambda d: setp(d, "/optimization", dict(MF, ladder=["standard"])), "/optimization/ladder", "must have at least 2 levels (low, high)")
+case("multi-fidelity-constrained", lambda d: setp(d, "/optimization", dict(MF, constraints={"min_placed_fraction": 0.5})), "/optimization/constraints/min_placed_fraction", "no constraint model")
+case("stop-ei-noise-without-multi-fidelity", lambda d: setp(d, "/optimization", {"variables": {"gap_s": [0.1, 1]}, "algorithm": "surrogate", "stop_ei_noise": 0.5}), "/optimization/stop_ei_noise", 'applies only to /optimization/algorithm "multi_fidelity", got "surrogate"')
+case("fidelity-costs-count", lambda d: setp(d, "/optimization", dict(MF, fidelity_costs=[0.1])), "/optimization/fidelity_costs", "one cost per /optimization/ladder level (2), got 1")
+case("fidelity-cost-zero", lambda d: setp(d, "/optimization", dict(MF, fidelity_costs=[0, 1])), "/optimization/fidelity_costs/0", "must be > 0, got 0")
 case("no-optimization-variable", lambda d: setp(d, "/optimization", {"max_evaluations": 10}), "/optimization/variables", "at least one of")
 case("overlap-not-below-diameter", lambda d: setp(d, "/proppant/coating/reference_overlap_um", 500), "/proppant/coating/reference_overlap_um", "must be < /proppant/diameter_mm (400 um)")
 case("similarity-clock-without-stage", lambda d: setp(d, "/proppant/coating/softening/time_scale", "similarity"), "/proppant/coating/softening/time_scale", "but the design has no /stage")

@@ -1,4 +1,5 @@
 fracopt_test(report_test SOURCES report_test.cpp DEPS fracopt_report)
+fracopt_test(report_surrogate_test SOURCES surrogate_report_test.cpp DEPS fracopt_report)
 # The command-line contract: a bad results file is exit 2 with the reason, nothing written.
 set(work ${CMAKE_CURRENT_BINARY_DIR}/cli)
 foreach(case IN ITEMS "missing|${work}_missing/none.h5|no such results file|missing"

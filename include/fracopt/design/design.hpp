@@ -193,10 +193,15 @@ struct Optimization {
   Objective objective = Objective::kMaxPoreVolumeRatio;
   PerVariable<std::array<double, 2>> variables;  ///< [lo, hi] in file units; at least one set
   double min_placed_fraction = 0.0;              ///< settled / injected particle volume
-  std::string algorithm = "auto";  ///< "auto", "surrogate" or an NLopt name ("LN_BOBYQA")
+  /// "auto", "surrogate", "multi_fidelity" or an NLopt name ("LN_BOBYQA")
+  std::string algorithm = "auto";
   int max_evaluations = 60;
   int replicas = 1;
   std::vector<FidelityPreset> ladder{FidelityPreset::kScreening, FidelityPreset::kStandard};
+  /// multi_fidelity: relative cost of one evaluation per ladder level; absent: measured
+  std::optional<std::vector<double>> fidelity_costs;
+  int initial_high_points = 0;  ///< multi_fidelity: high-tier initial points; 0: auto
+  double stop_ei_noise = 1.0;   ///< multi_fidelity: stop when EI < this x the high tier's noise
 };
 
 struct Sweep {

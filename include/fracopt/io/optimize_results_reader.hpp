@@ -27,6 +27,9 @@ struct EvaluationRows {
   std::vector<std::string> fidelity, status;
   std::vector<std::uint64_t> seed;
   std::vector<double> pore_volume_ratio;  ///< NaN where a failed row measured nothing
+  /// What the optimizer saw: the objective measured, or a failed row's penalty. Tables written
+  /// before the column existed: pore_volume_ratio where ok, NaN where failed.
+  std::vector<double> objective;
   std::vector<double> wall_time_s;
   std::vector<std::string> summary_json;  ///< "" when absent
   /// @brief Number of rows.

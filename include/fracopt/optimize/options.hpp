@@ -76,7 +76,7 @@ struct OptimizerOptions {
   /// surrogate's).
   int initial_high_points = 0;
   /// multi_fidelity: stop when the largest expected improvement on the high tier is below this
-  /// many times the high tier's fitted noise std-dev, at two proposals in a row; >= 0 (0: off,
+  /// many times the high tier's fitted noise std-dev, at three proposals in a row; >= 0 (0: off,
   /// only the budget stops).
   double stop_ei_noise = 1.0;
   /// Candidates closer than this (normalised distance) count as one in the confirmation; >= 0.

@@ -36,6 +36,14 @@ struct TracePoint {
   double cost = 0.0;         ///< screening cost so far, units of one top-tier evaluation
 };
 
+/// @brief One tier of a multi-fidelity search's screening phase.
+struct TierUse {
+  std::string fidelity;      ///< the ladder level of the tier
+  int evaluations = 0;       ///< screening evaluations made at it (replays count, cache hits not)
+  double relative_cost = 0;  ///< cost of one of them, units of one top-tier evaluation (last used)
+  double mean_wall_time_s = 0;  ///< mean evaluator wall time of those evaluations, s
+};
+
 /// @brief Summary of a run (Ceres-style): a few numbers, BriefReport and JSON.
 struct RunSummary {
   bool completed = false;      ///< false: stopped by the evaluator; no confirmed optimum
@@ -62,13 +70,18 @@ struct RunSummary {
   std::uint64_t cache_hits = 0;                ///< repeated requests served from the cache
   double wall_time_s = 0.0;                    ///< wall time of this process's run, s
 
+  /// multi_fidelity: each tier's screening use, low first; empty for single-tier searches.
+  std::vector<TierUse> tiers;
+  double screen_cost = 0.0;  ///< screening cost spent, units of one top-tier evaluation
+
   std::vector<io::EvaluationRecord> records;  ///< every evaluation of the run, in order
   std::vector<TracePoint> trace;
 
   /// @brief A few lines for the terminal.
   std::string brief_report() const;
   /// @brief The `/optimum` JSON: best point by name with mean, std-dev, replicas, fidelity,
-  /// candidates, counts, termination, NLopt result, failure policy.
+  /// candidates, counts, termination, NLopt result, failure policy; for multi_fidelity also
+  /// `tiers` (fidelity, evaluations, relative_cost, mean_wall_time_s) and `screen_cost`.
   nlohmann::json to_json() const;
   /// @brief The confirmed optimum's replica: the first successful record at the best point and
   /// the confirming fidelity that carries its summary; null when the run confirmed nothing.
