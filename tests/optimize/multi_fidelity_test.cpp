@@ -99,6 +99,19 @@ TEST(MultiFidelity, RecordsTheTierOfEveryEvaluationAndSpendsTheCostBudget) {
   ASSERT_FALSE(s.trace.empty());
   EXPECT_EQ(s.trace.back().high_evaluations, high);
   EXPECT_NEAR(s.trace.back().cost, high + 0.1 * low, 1e-9);
+  // The summary's tiers (the report's table, /optimum "tiers") say the same.
+  ASSERT_EQ(s.tiers.size(), 2u);
+  EXPECT_EQ(s.tiers[0].fidelity, "low");
+  EXPECT_EQ(s.tiers[0].evaluations, low);
+  EXPECT_NEAR(s.tiers[0].relative_cost, 0.1, 1e-12);
+  EXPECT_EQ(s.tiers[1].fidelity, "high");
+  EXPECT_EQ(s.tiers[1].evaluations, high);
+  EXPECT_EQ(s.tiers[1].relative_cost, 1.0);
+  EXPECT_NEAR(s.screen_cost, high + 0.1 * low, 1e-9);
+  const auto j = s.to_json();
+  ASSERT_TRUE(j.contains("tiers"));
+  EXPECT_EQ(j["tiers"][1]["evaluations"], high);
+  EXPECT_NEAR(j["screen_cost"].get<double>(), s.screen_cost, 1e-12);
   // Confirmation at the high tier: replica 0 is the screening evaluation, from the cache.
   EXPECT_EQ(s.best_fidelity, "high");
   EXPECT_EQ(s.best_replicas, 2);
