@@ -53,6 +53,7 @@ Erosion erode(std::uint64_t seed, bool sleep) {
 
 TEST(SleepingErosion, SleptBedUnderARaisedFlowErodesLikeANeverSleptBed) {
   std::vector<double> slept, never;
+  std::size_t asleep_total = 0;
   for (std::uint64_t seed : {1, 2, 3}) {
     const Erosion a = erode(seed, true);
     const Erosion b = erode(seed, false);
@@ -61,12 +62,17 @@ TEST(SleepingErosion, SleptBedUnderARaisedFlowErodesLikeANeverSleptBed) {
         "slept %.4g kg\n",
         static_cast<unsigned long long>(seed), a.eroded_kg, a.asleep,
         static_cast<unsigned long long>(a.wakes), b.eroded_kg);
-    EXPECT_GT(a.asleep, 400u / 2) << "most of the bed was asleep when the flow rose";
+    // How many fall asleep in 0.09 s is chaotic in the round-off: the release and debug builds
+    // (FMA contraction or not) gave 307 and 159 of 400 on seed 1. Each seed's bed must be largely
+    // asleep, and the three together mostly.
+    EXPECT_GT(a.asleep, 400u / 4) << "a large part of the bed was asleep when the flow rose";
+    asleep_total += a.asleep;
     EXPECT_GT(a.wakes, 0u) << "the flow woke grains";
     EXPECT_EQ(b.asleep, 0u);
     slept.push_back(a.eroded_kg);
     never.push_back(b.eroded_kg);
   }
+  EXPECT_GT(asleep_total, 3u * 400u / 2) << "most of the three beds was asleep when the flow rose";
   const auto mean = [](const std::vector<double>& v) {
     return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
   };
