@@ -84,8 +84,23 @@ void write_string_attribute(H5::H5Object& object, const std::string& name,
 
 std::string read_string_attribute(const H5::H5Object& object, const std::string& name) {
   const H5::Attribute a = object.openAttribute(name);
+  const H5::StrType type = a.getStrType();
   std::string value;
-  a.read(a.getStrType(), value);
+  if (!type.isVariableStr()) {
+    a.read(type, value);
+    return value;
+  }
+  // H5::Attribute::read calls strlen on the pointer HDF5 hands back, which is null for a damaged
+  // heap reference (found by fuzz_results): read the pointer here and check it.
+  if (a.getSpace().getSimpleExtentNpoints() != 1)
+    throw H5::AttributeIException("read_string_attribute", "not a single string");
+  char* text = nullptr;
+  if (H5Aread(a.getId(), type.getId(), &text) < 0)
+    throw H5::AttributeIException("read_string_attribute", "H5Aread failed");
+  if (!text)
+    throw H5::AttributeIException("read_string_attribute", "a null variable-length string");
+  value = text;
+  H5free_memory(text);
   return value;
 }
 

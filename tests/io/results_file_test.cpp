@@ -283,6 +283,19 @@ TEST_F(ResultsFile, DamagedGlobalHeapIsInputErrorNotACrashOrAHang) {
   }
 }
 
+// Found by fuzz_results: a variable-length string attribute whose heap reference HDF5 reads as a
+// null pointer; H5::Attribute::read then called strlen on it (a SEGV).
+TEST_F(ResultsFile, NullVariableLengthStringIsInputError) {
+  const fs::path file = fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/null-vlen-string.h5";
+  ASSERT_TRUE(fs::exists(file));
+  EXPECT_THROW(
+      {
+        const ResultsReader r(file);
+        r.read_summary();
+      },
+      InputError);
+}
+
 // A results file fracopt wrote passes the check: its collections tile exactly.
 TEST_F(ResultsFile, GlobalHeapsOfAWrittenFilePassTheCheck) {
   const fs::path file = fs::path(FRACOPT_SOURCE_DIR) / "reports/well-x-stage/optimize.h5";
