@@ -518,8 +518,7 @@ void Fluid::checkpoint_fields(Ar& ar) {
     bool ok = eps_.size() == n && eps_old_.size() == n && pressure_.size() == n;
     for (int a = 0; a < 3; ++a)
       ok = ok && cell_velocity_[a].size() == n && cell_gradient_[a].size() == n &&
-           cell_viscous_[a].size() == n &&
-           implicit_exchange_[a].size() == n;
+           cell_viscous_[a].size() == n && implicit_exchange_[a].size() == n;
     if (!ok) throw InputError("checkpoint: the fluid's cell fields have the wrong size");
   }
 }

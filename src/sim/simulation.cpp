@@ -204,7 +204,8 @@ class Loop {
     }
     // Not stored: scene_, observer_, progress_, checkpointing_ (the caller's), coupling_ (built
     // from the scene, no state), speed_limit_ (from the scene), ids_ and settled_ (scratch of
-    // record_series; settled_count_ too, set by update_bank for the same step), the wall clocks start_, last_checkpoint_, next_checkpoint_s_.
+    // record_series; settled_count_ too, set by update_bank for the same step), the wall clocks
+    // start_, last_checkpoint_, next_checkpoint_s_.
     static_assert(
         state::SizeIs<sizeof(Loop) - sizeof(dem::System) - sizeof(RunResult), kLoopSize>::value,
         "a member was added to Loop: list it in checkpoint_fields (or say there why "
