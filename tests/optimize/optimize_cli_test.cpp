@@ -17,6 +17,7 @@
 #include "fracopt/io/optimize_results_reader.hpp"
 
 #include "../common/child_process.hpp"
+#include "../common/evaluation_checkpoints.hpp"
 #include "../common/run_command.hpp"
 
 namespace {
@@ -118,16 +119,7 @@ std::vector<nlohmann::json> journal_without_wall_times(const std::string& journa
   return out;
 }
 
-std::vector<fs::path> evaluation_checkpoints(const fs::path& dir) {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.find(".eval-") != std::string::npos && name.size() > 11 &&
-        name.compare(name.size() - 11, 11, ".checkpoint") == 0)
-      out.push_back(e.path());
-  }
-  return out;
-}
+using fracopt::testing::evaluation_checkpoints;
 
 // SIGTERM once the first screening evaluation has written a checkpoint: it writes a last one,
 // is not journalled, and the run exits 143; --resume continues that evaluation from its

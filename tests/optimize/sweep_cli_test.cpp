@@ -22,6 +22,7 @@
 #include "fracopt/io/journal_file.hpp"
 
 #include "../common/child_process.hpp"
+#include "../common/evaluation_checkpoints.hpp"
 #include "../common/run_command.hpp"
 
 namespace {
@@ -236,16 +237,7 @@ std::vector<nlohmann::json> journal_without_wall_times(const fs::path& journal) 
   return out;
 }
 
-std::vector<fs::path> evaluation_checkpoints(const fs::path& dir) {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.find(".eval-") != std::string::npos && name.size() > 11 &&
-        name.compare(name.size() - 11, 11, ".checkpoint") == 0)
-      out.push_back(e.path());
-  }
-  return out;
-}
+using fracopt::testing::evaluation_checkpoints;
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);
