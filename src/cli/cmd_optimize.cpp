@@ -68,8 +68,8 @@ int cmd_optimize(int argc, char** argv) {
   // evaluate what it sends them.
   optimize::parallel::World world;
   if (world.rank() != 0) {
-    optimize::parallel::serve(world, simulate);
-    return world.finish(kOk);
+    serve_worker(world, simulate);
+    return world.finish(stop_requested() ? interrupted_exit_code() : kOk);
   }
   const auto pool = make_rank0_pool(world, simulate, timeout);
   const bool quiet = args.count("quiet") > 0;

@@ -86,8 +86,8 @@ int cmd_sweep(int argc, char** argv) {
   const auto simulate =
       optimize::make_simulation_evaluator(d, names, threads, evaluation_checkpoints(args, files));
   if (world.rank() != 0) {
-    optimize::parallel::serve(world, simulate);
-    return world.finish(kOk);
+    serve_worker(world, simulate);
+    return world.finish(stop_requested() ? interrupted_exit_code() : kOk);
   }
   const auto pool = make_rank0_pool(world, simulate, timeout);
   const bool quiet = args.count("quiet") > 0;

@@ -2,6 +2,7 @@
 // Rank 0's evaluation pool for `fracopt optimize` and `fracopt sweep`: Ctrl-C / SIGTERM ends the
 // run after the evaluation in flight (the journal keeps what is done), and the pool spreads
 // evaluations over the MPI ranks, or runs them in place when there is one rank and no timeout.
+// The worker ranks' side: serve_worker.
 
 #include <memory>
 
@@ -11,6 +12,14 @@
 #include "stop_signal.hpp"
 
 namespace fracopt::cli {
+
+/// A worker rank under mpirun: a forwarded SIGINT/SIGTERM stops its evaluation at the next step,
+/// which writes its checkpoint (the evaluator's policy), so --resume continues it from there.
+inline void serve_worker(const optimize::parallel::World& world,
+                         const optimize::Evaluator& simulate) {
+  install_stop_handler();
+  optimize::parallel::serve(world, simulate);
+}
 
 inline std::unique_ptr<optimize::EvaluationPool> make_rank0_pool(
     optimize::parallel::World& world, const optimize::Evaluator& simulate, double timeout_s) {

@@ -13,6 +13,7 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/optimize/parallel.hpp"
+#include "fracopt/sim/stop.hpp"
 
 #include "slot_pool.hpp"
 
@@ -206,10 +207,17 @@ void serve(const World& world, const Evaluator& evaluate) {
       const std::string text = receive_text(st);
       progressed = true;
       if (st.MPI_TAG == kStop) {
+        // Stopped by a signal, the evaluation in flight ends at its next step once it has written
+        // its checkpoint: wait for that, or --resume starts it from the last periodic one. Its
+        // result is not sent (rank 0 journals nothing more). Otherwise (the run is over, or gave
+        // up on it) an evaluation still running is abandoned with the slot.
+        if (sim::stop_signal().load() != 0 && slot.busy()) {
+          while (!slot.poll()) std::this_thread::sleep_for(kIdleSleep);
+        }
         // Rank 0 drains results while it waits for the goodbyes, so this send completes.
         if (sending != MPI_REQUEST_NULL) MPI_Wait(&sending, MPI_STATUS_IGNORE);
         send_text("", 0, kBye);
-        return;  // an evaluation still running is abandoned with the slot
+        return;
       }
       const auto j = nlohmann::json::parse(text);
       slot.start(j.at("task").get<std::uint64_t>(), parse_request(j));

@@ -1,6 +1,7 @@
 // `mpirun -np 3 fracopt sweep|optimize` against the serial run (docs/mpi.md): the same
 // evaluations with the same results; a rank killed mid-sweep, then --resume finishing the job
-// without repeating an evaluation; --eval-timeout giving up on evaluations. Registered only in
+// without repeating an evaluation; SIGTERM to mpirun, then --resume continuing every rank's
+// evaluation from its checkpoint; --eval-timeout giving up on evaluations. Registered only in
 // the FRACOPT_MPI build (label "mpi").
 #include <chrono>
 #include <csignal>
@@ -12,6 +13,7 @@
 #include <sys/types.h>
 #include <thread>
 #include <tuple>
+#include <unistd.h>
 #include <vector>
 
 #include <H5Cpp.h>
@@ -21,6 +23,7 @@
 #include "fracopt/io/evaluation_table.hpp"
 #include "fracopt/io/journal_file.hpp"
 
+#include "../common/evaluation_checkpoints.hpp"
 #include "../common/run_command.hpp"
 
 namespace {
@@ -177,6 +180,72 @@ TEST_F(MpiRun, KilledRankEndsTheJobAndResumeFinishesIt) {
   std::set<std::tuple<std::vector<double>, std::uint64_t>> keys;
   for (const auto& r : j.records) EXPECT_TRUE(keys.emplace(r.x, r.seed).second) << "repeated";
   EXPECT_EQ(read_records(out).size(), 16u);
+}
+
+// CPU seconds the process has used so far (user + system), from /proc; 0 once it is gone.
+double cpu_seconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string field;
+  double ticks = 0;
+  for (int k = 1; k <= 15 && in >> field; ++k)
+    if (k == 14 || k == 15) ticks += std::stod(field);  // utime, stime (comm has no spaces)
+  return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
+
+// mpirun forwards SIGTERM to every rank. Each rank's evaluation ends at its next step with a last
+// checkpoint (with the default policy, one every 10 wall minutes, there is no other), nothing is
+// journalled, and a serial --resume continues both evaluations to the uninterrupted journal.
+TEST_F(MpiRun, SignalToMpirunCheckpointsEveryRanksEvaluationAndResumeContinuesThem) {
+  std::ifstream in(sweep_);
+  auto d = nlohmann::json::parse(in);
+  d["sweep"]["vary"] = {{"velocity_m_s", {0.05}}};
+  d["sweep"]["seeds"] = {1, 2};
+  d["injection"]["schedule"]["duration_s"] = 0.4;  // about 2.5 CPU s per evaluation here
+  const fs::path design = dir_ / "one-point.json";
+  std::ofstream(design) << d.dump();
+  const std::string args = " sweep " + design.string() + " --threads 1 --quiet";
+  const fs::path ref = dir_ / "ref.h5", out = dir_ / "cut.h5";
+  std::string text;
+  ASSERT_EQ(run(exe_ + args + " --out " + ref.string(), &text), 0) << text;
+
+  std::string background = "(";
+  background += mpirun(2) + exe_ + args + " --out " + out.string() + " >" +
+                (dir_ / "log").string() + " 2>&1 & echo $!)";
+  std::string pid_text;
+  ASSERT_EQ(fracopt::testing::run_command(background, &pid_text), 0);
+  const pid_t mpirun_pid = static_cast<pid_t>(std::stol(pid_text));
+  // Both ranks are well into their evaluation.
+  const auto t0 = std::chrono::steady_clock::now();
+  pid_t worker = 0;
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    if (worker == 0) worker = rank_pid(mpirun_pid, 1);
+    if (worker != 0 && cpu_seconds(worker) >= 0.8) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GT(worker, 0);
+  ASSERT_EQ(journal_lines(out.string() + ".journal"), 1u) << "an evaluation finished too soon";
+  ASSERT_EQ(::kill(mpirun_pid, SIGTERM), 0);
+  while (fs::exists("/proc/" + std::to_string(mpirun_pid)) &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(90))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_FALSE(fs::exists("/proc/" + std::to_string(mpirun_pid))) << "mpirun did not end";
+  std::ifstream log_in(dir_ / "log");
+  const std::string log((std::istreambuf_iterator<char>(log_in)), {});
+  EXPECT_NE(log.find("interrupted by signal 15"), std::string::npos) << log;
+  EXPECT_EQ(journal_lines(out.string() + ".journal"), 1u) << "nothing but the header";
+  EXPECT_EQ(fracopt::testing::evaluation_checkpoints(dir_).size(), 2u) << log;
+  EXPECT_FALSE(fs::exists(out));
+
+  ASSERT_EQ(run(exe_ + args + " --resume --out " + out.string(), &text), 0) << text;
+  std::size_t continued = 0;
+  for (auto at = text.find("continued from "); at != std::string::npos;
+       at = text.find("continued from ", at + 1))
+    ++continued;
+  EXPECT_EQ(continued, 2u) << text;
+  EXPECT_TRUE(fracopt::testing::evaluation_checkpoints(dir_).empty());
+  expect_same(fracopt::io::read_journal(ref.string() + ".journal").records,
+              fracopt::io::read_journal(out.string() + ".journal").records);
+  expect_same(read_records(ref), read_records(out));
 }
 
 TEST_F(MpiRun, EvaluationsPastTheTimeoutAreRecordedFailedAndTheRunEnds) {
