@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -292,6 +293,32 @@ TEST_F(ResultsFile, NullVariableLengthStringIsInputError) {
       {
         const ResultsReader r(file);
         r.read_summary();
+      },
+      InputError);
+}
+
+// Found by fuzz_results: a damaged metadata entry whose size field claims 154 GB; HDF5's cache
+// (H5C_protect) mallocs that much before reading it. Where malloc refuses, HDF5 reports an error
+// and the reader must turn it into an InputError. Under ASan that needs
+// allocator_may_return_null=1 (scripts/test-sanitize sets it): ASan's default aborts instead.
+TEST_F(ResultsFile, MetadataEntryClaimingHugeSizeIsInputError) {
+#if defined(__SANITIZE_ADDRESS__)
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  if (asan == nullptr || std::string(asan).find("allocator_may_return_null=1") == std::string::npos)
+    GTEST_SKIP() << "ASan aborts on HDF5's 154 GB malloc unless ASAN_OPTIONS has "
+                    "allocator_may_return_null=1 (scripts/test-sanitize sets it)";
+#endif
+  const fs::path file =
+      fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/huge-metadata-entry.h5";
+  ASSERT_TRUE(fs::exists(file));
+  EXPECT_THROW((void)read_optimize_results(file), InputError);
+  EXPECT_THROW(
+      {
+        const ResultsReader r(file);
+        r.read_design_json();
+        r.read_summary();
+        r.read_series();
+        r.read_grid();
       },
       InputError);
 }
