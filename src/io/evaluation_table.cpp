@@ -7,6 +7,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "fracopt/io/hdf5_util.hpp"
+
 namespace fracopt::io {
 namespace {
 
@@ -75,11 +77,9 @@ void write_string_attribute(H5::H5Object& obj, const std::string& name, const st
   a.write(vstr, value);
 }
 
+// The checked read (heap references, null strings): these files come from users too.
 std::string read_string_attribute(const H5::H5Object& obj, const std::string& name) {
-  H5::Attribute a = obj.openAttribute(name);
-  std::string out;
-  a.read(a.getStrType(), out);
-  return out;
+  return h5::read_string_attribute(obj, name);
 }
 
 }  // namespace
@@ -184,6 +184,8 @@ EvaluationTable read_evaluation_table(const H5::Group& parent) {
   space.getSimpleExtentDims(dims);
   const std::size_t n = dims[0];
   if (n == 0) return table;
+  for (const auto& f : present)
+    if (f.kind == Kind::kStr) h5::check_string_references(ds, f.name, "evaluations/" + f.name);
   std::vector<unsigned char> buf(n * row_size, 0);
   ds.read(buf.data(), type);
   for (std::size_t r = 0; r < n; ++r) {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fcntl.h>
+#include <map>
 #include <string>
 #include <string_view>
 #include <sys/mman.h>
@@ -70,8 +71,16 @@ int length_size(const MappedFile& f) {
                    "; expected a results file as fracopt writes it (truncated or overwritten?)");
 }
 
+bool is_collection(const MappedFile& f, std::size_t o) {
+  const unsigned char* d = f.data();
+  return o + 8 <= f.size() && std::memcmp(d + o, kCollection.data(), 4) == 0 && d[o + 4] == 1 &&
+         d[o + 5] == 0 && d[o + 6] == 0 && d[o + 7] == 0;
+}
+
+// Walks the collection at `at`, refusing one whose objects do not fit; with `objects`, records
+// each object's index and size.
 void check_collection(const std::filesystem::path& path, const MappedFile& f, std::size_t at,
-                      int len) {
+                      int len, std::map<std::uint64_t, std::uint64_t>* objects = nullptr) {
   const unsigned char* d = f.data();
   const std::size_t header = 8 + static_cast<std::size_t>(len);         // signature, version, size
   const std::size_t object_header = 8 + static_cast<std::size_t>(len);  // index, refs, size
@@ -98,6 +107,7 @@ void check_collection(const std::filesystem::path& path, const MappedFile& f, st
               "object " + std::to_string(index) + " of " + std::to_string(object) +
                   " bytes runs past its collection's end");
     }
+    if (objects && index > 0) (*objects)[index] = object;
     p += static_cast<std::size_t>(need);
   }
 }
@@ -117,10 +127,39 @@ void check_global_heaps(const std::filesystem::path& path) {
     if (!hit) break;
     const std::size_t o = static_cast<std::size_t>(static_cast<const unsigned char*>(hit) - d);
     if (o + 8 > n) break;
-    if (std::memcmp(d + o, kCollection.data(), 4) == 0 && d[o + 4] == 1 && d[o + 5] == 0 &&
-        d[o + 6] == 0 && d[o + 7] == 0)
-      check_collection(path, f, o, len);
+    if (is_collection(f, o)) check_collection(path, f, o, len);
     at = o + 1;
+  }
+}
+
+void check_heap_references(const std::filesystem::path& path,
+                           const std::vector<HeapReference>& refs, const std::string& where) {
+  std::map<std::uint64_t, std::map<std::uint64_t, std::uint64_t>> collections;
+  const MappedFile f(path);
+  if (!f.data()) throw InputError(path.string() + ": cannot be read to check " + where);
+  const int len = length_size(f);
+  for (const auto& r : refs) {
+    if (r.collection == 0) continue;
+    const auto bad = [&](const std::string& what) {
+      throw InputError(
+          path.string() + ": " + where + ": a variable-length string refers to " + "object " +
+          std::to_string(r.index) + " of the global heap collection at " + "byte " +
+          std::to_string(r.collection) + ", " + what +
+          "; expected a results file as fracopt writes it (truncated or overwritten?)");
+    };
+    auto it = collections.find(r.collection);
+    if (it == collections.end()) {
+      if (r.collection > f.size() || !is_collection(f, static_cast<std::size_t>(r.collection)))
+        bad("but there is no collection there");
+      std::map<std::uint64_t, std::uint64_t> objects;
+      check_collection(path, f, static_cast<std::size_t>(r.collection), len, &objects);
+      it = collections.emplace(r.collection, std::move(objects)).first;
+    }
+    const auto obj = it->second.find(r.index);
+    if (obj == it->second.end()) bad("which it does not hold");
+    if (obj->second < r.length)
+      bad("of " + std::to_string(obj->second) + " bytes, for a string of " +
+          std::to_string(r.length));
   }
 }
 

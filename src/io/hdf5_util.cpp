@@ -1,6 +1,11 @@
 #include "fracopt/io/hdf5_util.hpp"
 
+#include <cstring>
+#include <mutex>
 #include <stdexcept>
+
+#include "fracopt/design/errors.hpp"
+#include "fracopt/io/global_heap_check.hpp"
 
 namespace fracopt::io::h5 {
 namespace {
@@ -72,7 +77,114 @@ std::vector<T> read_any(const H5::Group& group, const std::string& name, std::ve
   return out;
 }
 
+// Reading a variable-length string into this opaque type goes through keep_heap_reference, so
+// the buffer receives the value as the file stores it (length, heap ID) and HDF5 reads no heap.
+constexpr const char* kHeapReferenceTag = "fracopt: a variable-length value as stored";
+
+herr_t keep_heap_reference(hid_t src, hid_t dst, H5T_cdata_t* cdata, size_t, size_t, size_t, void*,
+                           void*, hid_t) {
+  if (cdata->command != H5T_CONV_INIT) return 0;  // the bytes stay as they are
+  if (H5Tis_variable_str(src) <= 0 || H5Tget_class(dst) != H5T_OPAQUE ||
+      H5Tget_size(src) != H5Tget_size(dst))
+    return -1;
+  char* tag = H5Tget_tag(dst);
+  const bool ours = tag && std::strcmp(tag, kHeapReferenceTag) == 0;
+  H5free_memory(tag);
+  return ours ? 0 : -1;
+}
+
+// The stored form's size: a 4-byte length, the file's address size, a 4-byte object index.
+std::size_t address_size(hid_t object) {
+  std::size_t addr = 8, len = 8;
+  const hid_t file = H5Iget_file_id(object);
+  if (file >= 0) {
+    const hid_t fcpl = H5Fget_create_plist(file);
+    if (fcpl >= 0) {
+      H5Pget_sizes(fcpl, &addr, &len);
+      H5Pclose(fcpl);
+    }
+    H5Fclose(file);
+  }
+  return addr;
+}
+
+// An opaque type of the stored form's size, with the conversion registered (once per process).
+class StoredForm {
+ public:
+  explicit StoredForm(hid_t object) : addr_(address_size(object)) {
+    static std::once_flag registered;
+    std::call_once(registered, [] {
+      const H5::StrType text(H5::PredType::C_S1, H5T_VARIABLE);
+      const hid_t opaque = H5Tcreate(H5T_OPAQUE, 16);
+      H5Tset_tag(opaque, kHeapReferenceTag);
+      H5Tregister(H5T_PERS_SOFT, "fracopt_keep_heap_reference", text.getId(), opaque,
+                  keep_heap_reference);
+      H5Tclose(opaque);
+    });
+    id_ = H5Tcreate(H5T_OPAQUE, size());
+    H5Tset_tag(id_, kHeapReferenceTag);
+  }
+  ~StoredForm() { H5Tclose(id_); }
+  StoredForm(const StoredForm&) = delete;
+  StoredForm& operator=(const StoredForm&) = delete;
+  hid_t id() const { return id_; }
+  std::size_t size() const { return 8 + addr_; }
+  HeapReference parse(const unsigned char* p) const {
+    const auto le = [](const unsigned char* q, std::size_t n) {
+      std::uint64_t v = 0;
+      for (std::size_t i = n; i-- > 0;) v = (v << 8) | q[i];
+      return v;
+    };
+    return {le(p, 4), le(p + 4, addr_), le(p + 4 + addr_, 4)};
+  }
+
+ private:
+  std::size_t addr_;
+  hid_t id_ = -1;
+};
+
+std::string file_name(hid_t object) {
+  const ssize_t n = H5Fget_name(object, nullptr, 0);
+  if (n <= 0) return {};
+  std::string name(static_cast<std::size_t>(n) + 1, '\0');
+  H5Fget_name(object, name.data(), name.size());
+  name.resize(static_cast<std::size_t>(n));
+  return name;
+}
+
 }  // namespace
+
+void check_string_references(const H5::Attribute& a, const std::string& where) {
+  if (H5Tis_variable_str(a.getStrType().getId()) <= 0) return;
+  const auto n = static_cast<std::size_t>(a.getSpace().getSimpleExtentNpoints());
+  const StoredForm form(a.getId());
+  check_claimed_size(n, form.size(), a.getStorageSize(), where);
+  std::vector<unsigned char> raw(n * form.size());
+  if (n == 0) return;
+  if (H5Aread(a.getId(), form.id(), raw.data()) < 0)
+    throw H5::AttributeIException(where, "its stored form cannot be read");
+  std::vector<HeapReference> refs;
+  for (std::size_t i = 0; i < n; ++i) refs.push_back(form.parse(raw.data() + i * form.size()));
+  check_heap_references(file_name(a.getId()), refs, where);
+}
+
+void check_string_references(const H5::DataSet& ds, const std::string& member,
+                             const std::string& where) {
+  const H5::DataSpace space = ds.getSpace();
+  const auto n = static_cast<std::size_t>(space.getSimpleExtentNpoints());
+  if (n == 0) return;
+  const StoredForm form(ds.getId());
+  check_claimed_size(n, form.size(), ds.getStorageSize(), where);
+  const hid_t row = H5Tcreate(H5T_COMPOUND, form.size());
+  H5Tinsert(row, member.c_str(), 0, form.id());
+  std::vector<unsigned char> raw(n * form.size());
+  const herr_t status = H5Dread(ds.getId(), row, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw.data());
+  H5Tclose(row);
+  if (status < 0) throw H5::DataSetIException(where, "its stored form cannot be read");
+  std::vector<HeapReference> refs;
+  for (std::size_t i = 0; i < n; ++i) refs.push_back(form.parse(raw.data() + i * form.size()));
+  check_heap_references(file_name(ds.getId()), refs, where);
+}
 
 void write_string_attribute(H5::H5Object& object, const std::string& name,
                             const std::string& value) {
@@ -94,6 +206,7 @@ std::string read_string_attribute(const H5::H5Object& object, const std::string&
   // heap reference (found by fuzz_results): read the pointer here and check it.
   if (a.getSpace().getSimpleExtentNpoints() != 1)
     throw H5::AttributeIException("read_string_attribute", "not a single string");
+  check_string_references(a, "attribute " + name);
   char* text = nullptr;
   if (H5Aread(a.getId(), type.getId(), &text) < 0)
     throw H5::AttributeIException("read_string_attribute", "H5Aread failed");

@@ -49,6 +49,7 @@ std::vector<std::string> read_string_column(const H5::DataSet& ds, std::size_t r
   std::vector<char*> raw(rows, nullptr);
   std::vector<std::string> out(rows);
   if (rows == 0) return out;
+  h5::check_string_references(ds, name, "/evaluations/" + name);
   ds.read(raw.data(), sub);
   for (std::size_t r = 0; r < rows; ++r) out[r] = raw[r] ? raw[r] : "";
   const H5::DataSpace space = ds.getSpace();

@@ -323,6 +323,58 @@ TEST_F(ResultsFile, MetadataEntryClaimingHugeSizeIsInputError) {
       InputError);
 }
 
+// Found by fuzz_results: a row of /evaluations whose variable-length string names object
+// 0x9a000021 of a collection holding 40; HDF5 1.10's H5HG_read indexed past the collection's
+// objects (a SEGV). check_string_references reads the stored heap ID and refuses it first.
+TEST_F(ResultsFile, HeapIdPastItsCollectionIsInputErrorNotACrash) {
+  const fs::path file =
+      fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/heap-index-past-collection.h5";
+  ASSERT_TRUE(fs::exists(file));
+  try {
+    (void)read_optimize_results(file);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("which it does not hold"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+}
+
+// The same damage in a string attribute: the heap ID's object index moved past the
+// collection's objects (found in the bytes by the string's length and the collection's address).
+TEST_F(ResultsFile, AttributeHeapIdPastItsCollectionIsInputError) {
+  const auto file = dir_ / "attr.h5";
+  const std::string text = "a string attribute of 37 bytes, say..";
+  {
+    H5::H5File f(file.string(), H5F_ACC_TRUNC);
+    h5::write_string_attribute(f, "note", text);
+  }
+  EXPECT_EQ(h5::read_string_attribute(H5::H5File(file.string(), H5F_ACC_RDONLY), "note"), text);
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto gcol = bytes.find("GCOL");
+  ASSERT_NE(gcol, std::string::npos);
+  std::string id(12, '\0');  // length (4 bytes), then the collection's address (8), little-endian
+  for (int i = 0; i < 4; ++i) id[i] = static_cast<char>((text.size() >> (8 * i)) & 0xff);
+  for (int i = 0; i < 8; ++i) id[4 + i] = static_cast<char>((gcol >> (8 * i)) & 0xff);
+  const auto at = bytes.find(id);
+  ASSERT_NE(at, std::string::npos) << "the attribute's heap ID";
+  bytes[at + 12 + 2] = '\x7f';  // object index 1 -> 0x7f0001
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << bytes;
+  }
+  try {
+    (void)h5::read_string_attribute(H5::H5File(file.string(), H5F_ACC_RDONLY), "note");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("attribute note"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("which it does not hold"), std::string::npos) << e.what();
+  }
+}
+
 // A results file fracopt wrote passes the check: its collections tile exactly.
 TEST_F(ResultsFile, GlobalHeapsOfAWrittenFilePassTheCheck) {
   const fs::path file = fs::path(FRACOPT_SOURCE_DIR) / "reports/well-x-stage/optimize.h5";
