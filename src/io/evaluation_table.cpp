@@ -178,14 +178,24 @@ EvaluationTable read_evaluation_table(const H5::Group& parent) {
   std::vector<Field> present;
   for (const auto& f : fields)
     if (has_score || f.name != "pore_score") present.push_back(f);
-  const H5::CompType type = compound_type(present, row_size);
+  // Numbers through HDF5's conversion; strings read by fracopt from their checked heap
+  // references (h5::read_string_member), never by HDF5's vlen conversion.
+  std::vector<Field> numbers;
+  std::map<std::string, std::vector<std::string>> strings;
+  for (const auto& f : present)
+    if (f.kind != Kind::kStr) numbers.push_back(f);
+  const H5::CompType type = compound_type(numbers, row_size);
   H5::DataSpace space = ds.getSpace();
   hsize_t dims[1] = {0};
   space.getSimpleExtentDims(dims);
   const std::size_t n = dims[0];
   if (n == 0) return table;
   for (const auto& f : present)
-    if (f.kind == Kind::kStr) h5::check_string_references(ds, f.name, "evaluations/" + f.name);
+    if (f.kind == Kind::kStr) {
+      strings[f.name] = h5::read_string_member(ds, f.name, "evaluations/" + f.name);
+      if (strings[f.name].size() != n)
+        throw H5::DataSetIException("evaluations/" + f.name, "not one string per row");
+    }
   std::vector<unsigned char> buf(n * row_size, 0);
   ds.read(buf.data(), type);
   for (std::size_t r = 0; r < n; ++r) {
@@ -195,11 +205,10 @@ EvaluationTable read_evaluation_table(const H5::Group& parent) {
       const unsigned char* p = row + f.offset;
       std::uint64_t u = 0;
       double d = 0;
-      const char* c = nullptr;
       std::memcpy(&u, p, 8);
       std::memcpy(&d, p, 8);
-      std::memcpy(&c, p, 8);
-      const std::string s = f.kind == Kind::kStr && c ? c : "";
+      const auto column = strings.find(f.name);
+      const std::string s = column != strings.end() ? column->second[r] : "";
       if (f.name == "index")
         rec.index = u;
       else if (f.name == "phase")
@@ -229,8 +238,6 @@ EvaluationTable read_evaluation_table(const H5::Group& parent) {
     }
     table.records.push_back(std::move(rec));
   }
-  // The library allocated every variable-length string; hand them back.
-  H5Dvlen_reclaim(type.getId(), space.getId(), H5P_DEFAULT, buf.data());
   return table;
 }
 

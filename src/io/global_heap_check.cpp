@@ -77,10 +77,16 @@ bool is_collection(const MappedFile& f, std::size_t o) {
          d[o + 5] == 0 && d[o + 6] == 0 && d[o + 7] == 0;
 }
 
+// An object of a collection: where its bytes start in the file, and how many there are.
+struct HeapObject {
+  std::size_t data = 0;
+  std::uint64_t size = 0;
+};
+
 // Walks the collection at `at`, refusing one whose objects do not fit; with `objects`, records
-// each object's index and size.
+// each object by index.
 void check_collection(const std::filesystem::path& path, const MappedFile& f, std::size_t at,
-                      int len, std::map<std::uint64_t, std::uint64_t>* objects = nullptr) {
+                      int len, std::map<std::uint64_t, HeapObject>* objects = nullptr) {
   const unsigned char* d = f.data();
   const std::size_t header = 8 + static_cast<std::size_t>(len);         // signature, version, size
   const std::size_t object_header = 8 + static_cast<std::size_t>(len);  // index, refs, size
@@ -107,7 +113,7 @@ void check_collection(const std::filesystem::path& path, const MappedFile& f, st
               "object " + std::to_string(index) + " of " + std::to_string(object) +
                   " bytes runs past its collection's end");
     }
-    if (objects && index > 0) (*objects)[index] = object;
+    if (objects && index > 0) (*objects)[index] = {p + object_header, object};
     p += static_cast<std::size_t>(need);
   }
 }
@@ -132,35 +138,48 @@ void check_global_heaps(const std::filesystem::path& path) {
   }
 }
 
-void check_heap_references(const std::filesystem::path& path,
-                           const std::vector<HeapReference>& refs, const std::string& where) {
-  std::map<std::uint64_t, std::map<std::uint64_t, std::uint64_t>> collections;
+std::vector<std::optional<std::string>> read_heap_strings(const std::filesystem::path& path,
+                                                          const std::vector<HeapReference>& refs,
+                                                          const std::string& where) {
+  std::vector<std::optional<std::string>> out;
+  out.reserve(refs.size());
+  std::map<std::uint64_t, std::map<std::uint64_t, HeapObject>> collections;
   const MappedFile f(path);
   if (!f.data()) throw InputError(path.string() + ": cannot be read to check " + where);
   const int len = length_size(f);
+  const std::string expected =
+      "; expected a results file as fracopt writes it (truncated or overwritten?)";
   for (const auto& r : refs) {
-    if (r.collection == 0) continue;
+    if (r.collection == 0) {
+      // A null string is stored as zeros: a length there is damage.
+      if (r.length != 0)
+        throw InputError(path.string() + ": " + where + ": a null variable-length string of " +
+                         std::to_string(r.length) + " bytes" + expected);
+      out.emplace_back(std::nullopt);
+      continue;
+    }
     const auto bad = [&](const std::string& what) {
-      throw InputError(
-          path.string() + ": " + where + ": a variable-length string refers to " + "object " +
-          std::to_string(r.index) + " of the global heap collection at " + "byte " +
-          std::to_string(r.collection) + ", " + what +
-          "; expected a results file as fracopt writes it (truncated or overwritten?)");
+      throw InputError(path.string() + ": " + where + ": a variable-length string refers to " +
+                       "object " + std::to_string(r.index) + " of the global heap collection at " +
+                       "byte " + std::to_string(r.collection) + ", " + what + expected);
     };
     auto it = collections.find(r.collection);
     if (it == collections.end()) {
       if (r.collection > f.size() || !is_collection(f, static_cast<std::size_t>(r.collection)))
         bad("but there is no collection there");
-      std::map<std::uint64_t, std::uint64_t> objects;
+      std::map<std::uint64_t, HeapObject> objects;
       check_collection(path, f, static_cast<std::size_t>(r.collection), len, &objects);
       it = collections.emplace(r.collection, std::move(objects)).first;
     }
     const auto obj = it->second.find(r.index);
     if (obj == it->second.end()) bad("which it does not hold");
-    if (obj->second < r.length)
-      bad("of " + std::to_string(obj->second) + " bytes, for a string of " +
+    if (obj->second.size != r.length)
+      bad("of " + std::to_string(obj->second.size) + " bytes, for a string of " +
           std::to_string(r.length));
+    out.emplace_back(std::string(reinterpret_cast<const char*>(f.data() + obj->second.data),
+                                 static_cast<std::size_t>(r.length)));
   }
+  return out;
 }
 
 }  // namespace fracopt::io

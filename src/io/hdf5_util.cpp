@@ -154,25 +154,11 @@ std::string file_name(hid_t object) {
 
 }  // namespace
 
-void check_string_references(const H5::Attribute& a, const std::string& where) {
-  if (H5Tis_variable_str(a.getStrType().getId()) <= 0) return;
-  const auto n = static_cast<std::size_t>(a.getSpace().getSimpleExtentNpoints());
-  const StoredForm form(a.getId());
-  check_claimed_size(n, form.size(), a.getStorageSize(), where);
-  std::vector<unsigned char> raw(n * form.size());
-  if (n == 0) return;
-  if (H5Aread(a.getId(), form.id(), raw.data()) < 0)
-    throw H5::AttributeIException(where, "its stored form cannot be read");
-  std::vector<HeapReference> refs;
-  for (std::size_t i = 0; i < n; ++i) refs.push_back(form.parse(raw.data() + i * form.size()));
-  check_heap_references(file_name(a.getId()), refs, where);
-}
-
-void check_string_references(const H5::DataSet& ds, const std::string& member,
-                             const std::string& where) {
+std::vector<std::string> read_string_member(const H5::DataSet& ds, const std::string& member,
+                                            const std::string& where) {
   const H5::DataSpace space = ds.getSpace();
   const auto n = static_cast<std::size_t>(space.getSimpleExtentNpoints());
-  if (n == 0) return;
+  if (n == 0) return {};
   const StoredForm form(ds.getId());
   check_claimed_size(n, form.size(), ds.getStorageSize(), where);
   const hid_t row = H5Tcreate(H5T_COMPOUND, form.size());
@@ -183,7 +169,10 @@ void check_string_references(const H5::DataSet& ds, const std::string& member,
   if (status < 0) throw H5::DataSetIException(where, "its stored form cannot be read");
   std::vector<HeapReference> refs;
   for (std::size_t i = 0; i < n; ++i) refs.push_back(form.parse(raw.data() + i * form.size()));
-  check_heap_references(file_name(ds.getId()), refs, where);
+  std::vector<std::string> out;
+  for (auto& v : read_heap_strings(file_name(ds.getId()), refs, where))
+    out.push_back(v ? std::move(*v) : std::string());
+  return out;
 }
 
 void write_string_attribute(H5::H5Object& object, const std::string& name,
@@ -202,19 +191,19 @@ std::string read_string_attribute(const H5::H5Object& object, const std::string&
     a.read(type, value);
     return value;
   }
-  // H5::Attribute::read calls strlen on the pointer HDF5 hands back, which is null for a damaged
-  // heap reference (found by fuzz_results): read the pointer here and check it.
   if (a.getSpace().getSimpleExtentNpoints() != 1)
     throw H5::AttributeIException("read_string_attribute", "not a single string");
-  check_string_references(a, "attribute " + name);
-  char* text = nullptr;
-  if (H5Aread(a.getId(), type.getId(), &text) < 0)
-    throw H5::AttributeIException("read_string_attribute", "H5Aread failed");
-  if (!text)
+  // Not H5Aread into a char*: HDF5 would dereference the heap ID unchecked (see read_heap_strings),
+  // and H5::Attribute::read calls strlen on the null pointer of a null string.
+  const StoredForm form(a.getId());
+  check_claimed_size(1, form.size(), a.getStorageSize(), name);
+  std::vector<unsigned char> raw(form.size());
+  if (H5Aread(a.getId(), form.id(), raw.data()) < 0)
+    throw H5::AttributeIException("read_string_attribute", "its stored form cannot be read");
+  auto v = read_heap_strings(file_name(a.getId()), {form.parse(raw.data())}, "attribute " + name);
+  if (!v.front())
     throw H5::AttributeIException("read_string_attribute", "a null variable-length string");
-  value = text;
-  H5free_memory(text);
-  return value;
+  return std::move(*v.front());
 }
 
 void write_double_attribute(H5::H5Object& object, const std::string& name,

@@ -41,20 +41,11 @@ std::vector<T> read_number_column(const H5::DataSet& ds, std::size_t rows, const
   return out;
 }
 
+// Read by fracopt from the checked heap references (h5::read_string_member), not by HDF5.
 std::vector<std::string> read_string_column(const H5::DataSet& ds, std::size_t rows,
                                             const std::string& name) {
-  const H5::StrType vstr(H5::PredType::C_S1, H5T_VARIABLE);
-  H5::CompType sub(sizeof(char*));
-  sub.insertMember(name, 0, vstr);
-  std::vector<char*> raw(rows, nullptr);
-  std::vector<std::string> out(rows);
-  if (rows == 0) return out;
-  h5::check_string_references(ds, name, "/evaluations/" + name);
-  ds.read(raw.data(), sub);
-  for (std::size_t r = 0; r < rows; ++r) out[r] = raw[r] ? raw[r] : "";
-  const H5::DataSpace space = ds.getSpace();
-  H5Dvlen_reclaim(sub.getId(), space.getId(), H5P_DEFAULT, raw.data());
-  return out;
+  if (rows == 0) return {};
+  return h5::read_string_member(ds, name, "/evaluations/" + name);
 }
 
 EvaluationRows read_evaluations(const H5::H5File& file, const std::string& fname) {

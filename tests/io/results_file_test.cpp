@@ -325,7 +325,7 @@ TEST_F(ResultsFile, MetadataEntryClaimingHugeSizeIsInputError) {
 
 // Found by fuzz_results: a row of /evaluations whose variable-length string names object
 // 0x9a000021 of a collection holding 40; HDF5 1.10's H5HG_read indexed past the collection's
-// objects (a SEGV). check_string_references reads the stored heap ID and refuses it first.
+// objects (a SEGV). fracopt reads the stored heap ID itself and refuses it (read_heap_strings).
 TEST_F(ResultsFile, HeapIdPastItsCollectionIsInputErrorNotACrash) {
   const fs::path file =
       fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/heap-index-past-collection.h5";
@@ -336,6 +336,27 @@ TEST_F(ResultsFile, HeapIdPastItsCollectionIsInputErrorNotACrash) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("which it does not hold"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+}
+
+// Found by fuzz_results: a null heap reference with a length of 0x36000000 bytes; HDF5 allocated
+// that much before finding nothing to read (an out-of-memory report under the fuzzer).
+TEST_F(ResultsFile, NullStringWithALengthIsInputError) {
+  const fs::path file =
+      fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/null-string-with-length.h5";
+  ASSERT_TRUE(fs::exists(file));
+  for (int reader = 0; reader < 2; ++reader) {
+    try {
+      if (reader == 0) {
+        (void)read_optimize_results(file);
+      } else {
+        const ResultsReader r(file);
+        (void)r.read_summary();
+      }
+      ADD_FAILURE() << "no InputError from reader " << reader;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,14 @@ struct HeapReference {
   std::uint64_t index = 0;
 };
 
-/// @brief Throws InputError (naming the file, `where` and the reference) unless every reference
-/// names an object that a sound collection of `path` holds, with at least `length` bytes. HDF5
-/// 1.10 reads a heap ID's object without checking the index (a SEGV in H5HG_read for one past the
-/// collection's objects, found by fuzz_results), so fracopt checks before HDF5 dereferences.
-void check_heap_references(const std::filesystem::path& path,
-                           const std::vector<HeapReference>& refs, const std::string& where);
+/// @brief The values the references name, read from the file's collections by fracopt, not by
+/// HDF5: HDF5 1.10 dereferences a heap ID without checking it (a SEGV in H5HG_read for an index
+/// past the collection's objects, and allocations of whatever a damaged type or length claims;
+/// found by fuzz_results). Throws InputError (naming the file, `where` and the reference) unless
+/// every reference is null (all zeros; std::nullopt) or names an object that a sound collection
+/// of `path` holds, of exactly `length` bytes.
+std::vector<std::optional<std::string>> read_heap_strings(const std::filesystem::path& path,
+                                                          const std::vector<HeapReference>& refs,
+                                                          const std::string& where);
 
 }  // namespace fracopt::io

@@ -16,18 +16,15 @@ namespace fracopt::io::h5 {
 /// @brief Write (or replace) a variable-length string attribute.
 void write_string_attribute(H5::H5Object& object, const std::string& name,
                             const std::string& value);
-/// @brief Read a string attribute (variable or fixed length). A variable-length one's heap
-/// reference is checked first (check_string_references).
+/// @brief Read a string attribute (variable or fixed length). A variable-length one is read by
+/// fracopt from its checked heap reference (io::read_heap_strings), never by HDF5's conversion;
+/// a null one is an error.
 std::string read_string_attribute(const H5::H5Object& object, const std::string& name);
 
-/// @brief Throws InputError unless the heap reference of the variable-length string attribute
-/// `a` names an object its file holds (io::check_heap_references). The reference is read as
-/// stored, so HDF5 does not dereference it; nothing for a fixed-length string.
-void check_string_references(const H5::Attribute& a, const std::string& where);
-/// @brief The same for every row's member `member` (a variable-length string) of a 1-D compound
-/// dataset.
-void check_string_references(const H5::DataSet& ds, const std::string& member,
-                             const std::string& where);
+/// @brief Every row's member `member` (a variable-length string) of a 1-D compound dataset, read
+/// the same way; a null value reads as "".
+std::vector<std::string> read_string_member(const H5::DataSet& ds, const std::string& member,
+                                            const std::string& where);
 
 /// @brief Write (or replace) a 1-D double attribute.
 void write_double_attribute(H5::H5Object& object, const std::string& name,
