@@ -244,8 +244,9 @@ class Archive {
     if constexpr (Derived::loading()) {
       if (stored != expected) {
         std::ostringstream e, f;
-        e << what << " " << expected;
-        f << stored;
+        // unary + so that a one-byte value prints as a number, not as a character
+        e << what << " " << +expected;
+        f << +stored;
         self.fail(name, e.str(), f.str());
       }
     }
