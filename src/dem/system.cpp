@@ -74,6 +74,12 @@ void System::remove_particles(std::vector<std::uint32_t> indices) {
 }
 
 void System::set_sleep(const Sleep& sleep) {
+  // A wake threshold below its sleep threshold would wake a grain on the very motion it was put
+  // to sleep with; the force unit divides by the dwell.
+  if (sleep.enabled && !(sleep.speed > 0.0 && sleep.dwell_s > 0.0 && sleep.force_change >= 0.0 &&
+                         sleep.hysteresis >= 1.0))
+    throw std::invalid_argument(
+        "dem: sleeping needs speed > 0, dwell_s > 0, force_change >= 0 and hysteresis >= 1");
   p_.sleep = sleep;
   dwell_steps_ = static_cast<std::uint32_t>(std::max(1.0, std::ceil(sleep.dwell_s / dt_ - 1e-9)));
   sleep_rebase_ = true;
@@ -256,7 +262,8 @@ void System::sleep_block(std::uint32_t i0, std::uint32_t i1, std::uint64_t& slep
   const Sleep& sp = p_.sleep;
   const double gx = p_.gravity[0], gy = p_.gravity[1], gz = p_.gravity[2];
   const double g = std::sqrt(gx * gx + gy * gy + gz * gz);
-  const double vs2 = sp.speed * sp.speed, vw2 = sp.wake_speed * sp.wake_speed;
+  const double vw = sp.wake_speed();
+  const double vs2 = sp.speed * sp.speed, vw2 = vw * vw;
   const double aw2 = sp.wake_accel * g * sp.wake_accel * g;
   std::uint8_t* st = pa_.sleeping.data();
   std::uint8_t* restless = pa_.restless.data();
@@ -278,7 +285,7 @@ void System::sleep_block(std::uint32_t i0, std::uint32_t i1, std::uint64_t& slep
       restless[i] = 0;
       continue;
     }
-    const double mg = m[i] * g;
+    const double fs = sp.sleep_force(m[i], g), fw = sp.hysteresis * fs;
     const double fi[3] = {f[0][i], f[1][i], f[2][i]};
     const double df2 = norm2(fi[0] - fref[0][i], fi[1] - fref[1][i], fi[2] - fref[2][i]);
     // The fluid force on the grain at rest, drag_k u_f + f_ext (zero in dry scenes).
@@ -293,9 +300,10 @@ void System::sleep_block(std::uint32_t i0, std::uint32_t i1, std::uint64_t& slep
       if (sleep_rebase_) {
         for (int c = 0; c < 3; ++c) fref[c][i] = fi[c];
       } else {
-        wake |= df2 > sp.wake_force * mg * sp.wake_force * mg;
+        wake |= df2 > fw * fw;
       }
       if (coupling_) {
+        const double mg = m[i] * g;
         const double dl2 = norm2(fl[0] - flref[0][i], fl[1] - flref[1][i], fl[2] - flref[2][i]);
         wake |= dl2 > sp.drag_fraction * mg * sp.drag_fraction * mg;
       }
@@ -327,8 +335,14 @@ void System::sleep_block(std::uint32_t i0, std::uint32_t i1, std::uint64_t& slep
     // Spin is left out: a grain resting on one contact can spin about its normal for ever
     // (nothing resists twisting), and what its spin does to a sleeper it touches goes through
     // the tangential spring, a change of contact force that the sleeper's own test sees.
-    restless[i] = (v2 > vw2 || a2 > aw2) ? 1 : 0;
-    const bool still = v2 < vs2 && wr2 < vs2 && df2 < sp.force_change * mg * sp.force_change * mg;
+    // Restless also needs more than the force that wakes a sleeper: a grain just woken by a
+    // force change carries about that much imbalance, and with a bar below it every force wake
+    // would make the woken grain restless and wake its sleeping neighbours, and theirs — a
+    // cascade through an adhesive bed (measured: docs/profile.md "Sleeping"). Under the weight
+    // rule and on scenes with a small F_v the bar is wake_accel |g| as before.
+    const double aw = std::max(aw2, fw * fw / (m[i] * m[i]));
+    restless[i] = (v2 > vw2 || a2 > aw) ? 1 : 0;
+    const bool still = v2 < vs2 && wr2 < vs2 && df2 < fs * fs;
     if (!still) {
       quiet[i] = 0;
       for (int c = 0; c < 3; ++c) fref[c][i] = fi[c];

@@ -57,8 +57,14 @@ void System::checkpoint_fields(Ar& ar) {
   ar("inj_next_batch", inj_next_batch_);
   ar("inj_rng", inj_rng_);
   ar("flow", flow_);
-  ar.same("sleep", static_cast<std::uint8_t>(p_.sleep.enabled ? 1 : 0),
-          "sleeping on (1) or off (0):");
+  // The sleep thresholds are Params (not stored), but the rule they follow is part of the
+  // identity: a bed slept under one rule continued under another is not the run it was. 1 was
+  // "on" before the speed-scaled rule, which is the weight rule, so such checkpoints still read.
+  const std::uint8_t sleep_rule = !p_.sleep.enabled                                ? 0
+                                  : p_.sleep.force_unit == SleepForceUnit::kWeight ? 1
+                                                                                   : 2;
+  ar.same("sleep", sleep_rule,
+          "sleeping off (0), on under the weight rule (1) or under the speed-scaled rule (2):");
   ar("sleep_rebase", sleep_rebase_);
   ar("sleeps", sleeps_);
   ar("wakes", wakes_);

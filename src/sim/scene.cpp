@@ -121,10 +121,11 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   }
 
   // Sleeping (docs/dem.md "Sleeping"): a tenth of the settle speed, a dwell of 20 contact
-  // times as resolved (steps_per_contact steps each), the other thresholds dem::Sleep's.
+  // times as resolved (steps_per_contact steps each), the other thresholds dem::Sleep's (the
+  // force thresholds scale with these two, the wake thresholds are dem::Sleep::hysteresis times
+  // the sleep ones).
   p.sleep.enabled = f.sleeping;
   p.sleep.speed = 0.1 * d.bank.settle_speed_m_s;
-  p.sleep.wake_speed = p.sleep.speed;
   p.sleep.dwell_s = 20.0 * f.steps_per_contact * p.dt;
   if (f.sleeping) s.notes.push_back("sleeping on: dwell " + fmt(p.sleep.dwell_s) + " s");
 

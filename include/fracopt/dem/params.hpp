@@ -39,23 +39,62 @@ struct Adhesion {
 /// 4 z=0, 5 z=Lz.
 enum class Face : int { kXMin = 0, kXMax, kYMin, kYMax, kZMin, kZMax };
 
+/// @brief Unit of the contact-force thresholds of dem::Sleep.
+enum class SleepForceUnit : std::uint8_t {
+  /// F_v = m v_sleep / dwell_s: the unbalanced force that takes a free grain from rest to
+  /// v_sleep within one dwell, so the force rule speaks of the same motion as the speed rule.
+  kSleepSpeed = 0,
+  /// m|g|, the grain's weight: the rule of the first sleeping commit (64f0a21), kept so that it
+  /// can be stated (Sleep::weight_rule) and compared.
+  kWeight = 1,
+};
+
 /// @brief Sleeping of grains at rest (docs/dem.md "Sleeping"). A grain whose speed, angular speed
-/// × radius and change of net contact force stay below the thresholds for the dwell stops being
-/// integrated (Particles::sleeping = kAsleep) and its contacts with other sleepers and the walls
-/// are skipped, their histories frozen. It wakes when an awake grain that is moving or
+/// × radius and change of net contact force stay below the sleep thresholds for the dwell stops
+/// being integrated (Particles::sleeping = kAsleep) and its contacts with other sleepers and the
+/// walls are skipped, their histories frozen. It wakes when an awake grain that is moving or
 /// accelerating comes within `wake_margin` of contact, when the contact force its awake partners
 /// apply changes, or when the fluid force on it (drag_k·u_f + f_ext at rest) changes, each beyond
-/// its threshold; a woken grain is integrated from the next step on.
+/// its wake threshold; a woken grain is integrated from the next step on. The speed and force wake
+/// thresholds are `hysteresis` times the sleep ones, so that a grain jiggling just at the sleep
+/// threshold neither wakes its sleeping neighbours nor, once asleep, is woken by that jiggle.
 struct Sleep {
   bool enabled = false;
-  double speed = 1e-4;         ///< v_sleep: |v| and |ω|R below this [m/s]
-  double dwell_s = 5e-4;       ///< for this long [s] (rounded up to whole steps)
-  double force_change = 0.1;   ///< |ΔF_contact| below this × m|g| over the dwell
-  double wake_speed = 1e-4;    ///< an awake partner faster than this [m/s] wakes
-  double wake_accel = 1.0;     ///< ... or accelerating faster than this × |g|
+  double speed = 1e-4;    ///< v_sleep: |v| and |ω|R below this [m/s]
+  double dwell_s = 5e-4;  ///< for this long [s] (rounded up to whole steps)
+  SleepForceUnit force_unit = SleepForceUnit::kSleepSpeed;  ///< of force_change
+  /// Falls asleep only while |ΔF_contact| over the dwell stays below this × force_unit [-]. 2 in
+  /// F_v: the unbalanced force that takes a free grain across the whole band the speed rule
+  /// admits (−v_sleep to +v_sleep) within one dwell, so the force rule asks no more stillness
+  /// than the speed rule does.
+  double force_change = 2.0;
+  double hysteresis = 2.0;     ///< wake thresholds over sleep thresholds (≥ 1) [-]: an awake
+                               ///< partner faster than hysteresis × v_sleep wakes, and so does a
+                               ///< |ΔF_contact| from awake partners beyond hysteresis ×
+                               ///< force_change × force_unit
+  double wake_accel = 1.0;     ///< ... or an awake partner accelerating faster than this × |g|
   double wake_margin = 0.1;    ///< ... within this × skin of contact
-  double wake_force = 0.1;     ///< |ΔF| from awake partners beyond this × m|g| wakes
   double drag_fraction = 0.1;  ///< |Δ(drag_k u_f + f_ext)| beyond this × m|g| wakes
+
+  /// @brief The contact-force change that keeps a grain of mass m awake (below it, with the
+  /// speeds, it falls asleep) [N]; `g` = |gravity|.
+  double sleep_force(double m, double g) const {
+    return force_change * (force_unit == SleepForceUnit::kWeight ? m * g : m * speed / dwell_s);
+  }
+  /// @brief The contact-force change from awake partners that wakes a sleeper of mass m [N].
+  double wake_force(double m, double g) const { return hysteresis * sleep_force(m, g); }
+  /// @brief The speed above which an awake partner near contact wakes a sleeper [m/s].
+  double wake_speed() const { return hysteresis * speed; }
+
+  /// @brief This rule with the thresholds of the first sleeping commit (64f0a21; measured in
+  /// docs/profile.md "Sleeping"): force change 0.1 m|g| to sleep and to wake, wake speed v_sleep.
+  Sleep weight_rule() const {
+    Sleep s = *this;
+    s.force_unit = SleepForceUnit::kWeight;
+    s.force_change = 0.1;
+    s.hysteresis = 1.0;
+    return s;
+  }
 };
 
 /// @brief Everything the engine needs besides the particles.
