@@ -1,6 +1,7 @@
 // The particle store, contact history across re-sorting and removal, determinism, walls,
 // injection, outlet, drag coupling and energy.
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -128,6 +129,38 @@ TEST(Energy, SettlingPackGainsNoEnergy) {
   }
   EXPECT_LT(prev, e0);
   EXPECT_TRUE(s.diagnostics().finite);
+}
+
+// The same with sleeping on (issue 15): putting a grain to sleep takes its kinetic energy, a
+// sleeper is a fixed obstacle to its awake partners, and a woken one gets only the impulse of
+// the force change that woke it, so the total still only falls. The pack is filled lower (3 mm)
+// and run longer (60 ms) than above so that it lands and a good part of it falls asleep.
+TEST(Energy, SettlingPackWithSleepingOnGainsNoEnergy) {
+  fd::Params p = small_slot(1);
+  p.adhesion.enabled = false;
+  p.sleep.enabled = true;
+  fd::System s(p);
+  fd::FillSpec f;
+  f.count = 400;
+  f.lo = {0, 0, 0};
+  f.hi = {0.01, 0.003, 0.002};
+  s.fill_random(f);
+  const double e0 = total_energy(s);
+  double prev = e0;
+  for (int k = 0; k < 30; ++k) {
+    s.run(2000);
+    const double e = total_energy(s);
+    EXPECT_LE(e, prev + 1e-4 * e0) << "block " << k << ", asleep " << s.asleep_count();
+    prev = e;
+  }
+  EXPECT_LT(prev, e0);
+  EXPECT_TRUE(s.diagnostics().finite);
+  std::printf("asleep %zu of 400 at 60 ms, %llu sleeps\n", s.asleep_count(),
+              static_cast<unsigned long long>(s.sleeps()));
+  // Sleeping was exercised: in release 954 sleeps and 109 asleep at the end; the counts are
+  // chaotic in the round-off (a debug build differs), so the bars leave a factor of 2–5.
+  EXPECT_GT(s.sleeps(), 400u / 2);
+  EXPECT_GT(s.asleep_count(), 400u / 20);
 }
 
 TEST(Determinism, FixedThreadCountGivesIdenticalResults) {
