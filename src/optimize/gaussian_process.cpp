@@ -114,6 +114,16 @@ GpPrediction GaussianProcess::predict(const Eigen::VectorXd& x) const {
   return {y_mean_ + y_scale_ * ks.dot(alpha_), y_scale_ * std::sqrt(var)};
 }
 
+void GaussianProcess::condition(const Eigen::VectorXd& x, double y) {
+  const auto n = x_.rows();
+  x_.conservativeResize(n + 1, Eigen::NoChange);
+  x_.row(n) = x.transpose();
+  y_.conservativeResize(n + 1);
+  y_[n] = (y - y_mean_) / y_scale_;
+  llt_.compute(gram(theta_));
+  alpha_ = llt_.solve(y_);
+}
+
 double GaussianProcess::noise_std_dev() const {
   return y_scale_ * std::exp(0.5 * theta_[theta_.size() - 1]);
 }

@@ -238,6 +238,23 @@ void MultiFidelityGp::optimise(bool warm) {
   alpha_ = llt_.solve(y_ - parts.h * beta_);
 }
 
+void MultiFidelityGp::condition(const Eigen::VectorXd& x, double y, int tier) {
+  // Low columns come first (build() tells the tiers apart by n_lo_): a low point is inserted
+  // after the last low one.
+  const int n = static_cast<int>(xt_.cols()), d = static_cast<int>(xt_.rows());
+  const int at = tier == 0 ? n_lo_ : n;
+  Eigen::MatrixXd xt(d, n + 1);
+  xt << xt_.leftCols(at), x, xt_.rightCols(n - at);
+  xt_ = std::move(xt);
+  Eigen::VectorXd yv(n + 1);
+  yv << y_.head(at), (y - y_mean_) / y_scale_, y_.tail(n - at);
+  y_ = std::move(yv);
+  if (tier == 0) ++n_lo_;
+  const Parts parts = build(theta_);
+  llt_.compute(parts.k);
+  alpha_ = llt_.solve(y_ - parts.h * beta_);
+}
+
 MultiFidelityPrediction MultiFidelityGp::predict_both(const Eigen::VectorXd& x) const {
   const int n = static_cast<int>(xt_.cols()), d = static_cast<int>(xt_.rows());
   const Eigen::VectorXd& t = theta_;

@@ -34,6 +34,12 @@ class GaussianProcess {
   /// @brief Posterior mean and latent std-dev at `x` (d), in the units of y.
   GpPrediction predict(const Eigen::VectorXd& x) const;
 
+  /// @brief Add one observation `y` (units of y) at `x` (d) with the fitted hyper-parameters and
+  /// standardisation kept: the conditioning of a refit without the refit. The batch proposals'
+  /// "kriging believer" (Ginsbourger, Le Riche & Carraro 2010) adds y = predict(x).mean, which
+  /// leaves the mean unchanged and shrinks the std-dev near x to the noise level or below.
+  void condition(const Eigen::VectorXd& x, double y);
+
   /// @brief Log marginal likelihood of the standardised targets at log hyper-parameters
   /// `theta` = (log l_1..d, log s2, log sn2); -1e300 where K is not positive definite.
   double log_marginal_likelihood(const Eigen::VectorXd& theta) const;

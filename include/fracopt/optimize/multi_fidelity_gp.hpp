@@ -57,6 +57,12 @@ class MultiFidelityGp {
   /// at x: cov(f_hi(x), y_t(x))^2 / var(y_t(x)), units of y^2.
   double variance_reduction(const Eigen::VectorXd& x, int tier) const;
 
+  /// @brief Add one observation `y` of tier `tier` (0 low, 1 high) at `x` with theta, the
+  /// standardisation and the constant means (beta) kept: conditioning without a refit, for the
+  /// batch proposals' kriging believer. With y = that tier's posterior mean at x the posterior
+  /// means stay as they are and the variances near x shrink.
+  void condition(const Eigen::VectorXd& x, double y, int tier);
+
   /// @brief Concentrated log marginal likelihood of the standardised targets at `theta`;
   /// -1e300 where the covariance is not positive definite.
   double log_marginal_likelihood(const Eigen::VectorXd& theta) const;
