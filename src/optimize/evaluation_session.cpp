@@ -198,15 +198,22 @@ void EvaluationSession::prefetch(const std::vector<EvaluationRequest>& requests,
 }
 
 void EvaluationSession::prefetch_screen(const std::vector<std::vector<double>>& us, int tier) {
+  std::vector<TierPoint> points;
+  points.reserve(us.size());
+  for (const auto& u : us) points.push_back({u, tier});
+  prefetch_screen(points);
+}
+
+void EvaluationSession::prefetch_screen(const std::vector<TierPoint>& points) {
   if (!pool_ || pool_->slots() < 2) return;
-  const std::string& fid = options_.ladder.at(static_cast<std::size_t>(tier));
-  const double cost = tier_cost_.at(static_cast<std::size_t>(tier));
   std::vector<EvaluationRequest> batch;
   std::set<Key> counted;
   double used = screen_cost_;
   // The budget rule of screen(), applied ahead: a point whose new evaluations would pass the
   // budget ends the batch, as it ends the serial search.
-  for (const auto& u : us) {
+  for (const auto& [u, tier] : points) {
+    const std::string& fid = options_.ladder.at(static_cast<std::size_t>(tier));
+    const double cost = tier_cost_.at(static_cast<std::size_t>(tier));
     const std::vector<double> x = to_model(u);
     const auto s = seeds(x, options_.screen_replicas, 0);
     int need = 0;

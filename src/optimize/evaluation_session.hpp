@@ -60,6 +60,12 @@ class EvaluationSession {
   void prefetch(const std::vector<EvaluationRequest>& requests, const std::string& phase);
   /// The screening evaluations of these normalised points that fit the budget, as one batch.
   void prefetch_screen(const std::vector<std::vector<double>>& us, int tier = 0);
+  /// The same for points each at its own tier (a multi-fidelity batch of proposals).
+  struct TierPoint {
+    std::vector<double> u;
+    int tier = 0;
+  };
+  void prefetch_screen(const std::vector<TierPoint>& points);
 
   /// Cost of one evaluation per search tier, in units of the top tier's (the last entry, which
   /// the search sets to 1). The budget max_evaluations is spent in these units; the default,

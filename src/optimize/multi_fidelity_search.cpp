@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include <nlopt.hpp>
 
@@ -82,10 +83,24 @@ double expected_improvement_at(const std::vector<double>& u, std::vector<double>
   return expected_improvement(a->gp->predict(v), a->best, a->xi);
 }
 
-// EI's peak over the box; one on a point already evaluated at the high tier is replaced by the
-// best point away from such points (maximise_acquisition).
-std::pair<std::vector<double>, double> propose(const Acquisition& acq, const EvaluationSession& s,
-                                               const OptimizerOptions& o, int iteration) {
+double min_distance(const std::vector<double>& u,
+                    const std::vector<EvaluationSession::TierPoint>& ps) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : ps) {
+    double d2 = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) d2 += (u[i] - p.u[i]) * (u[i] - p.u[i]);
+    best = std::min(best, std::sqrt(d2));
+  }
+  return best;
+}
+
+// EI's peak over the box; one on a point already evaluated at the high tier, or on a proposal
+// of the batch being built (`pending`, any tier), is replaced by the best point away from such
+// points (maximise_acquisition).
+std::pair<std::vector<double>, double> propose(
+    const Acquisition& acq, const EvaluationSession& s,
+    const std::vector<EvaluationSession::TierPoint>& pending, const OptimizerOptions& o,
+    int iteration) {
   auto* data = const_cast<Acquisition*>(&acq);
   const auto peak = maximise_acquisition(
       s.dimension(),
@@ -93,8 +108,23 @@ std::pair<std::vector<double>, double> propose(const Acquisition& acq, const Eva
         std::vector<double> unused;
         return expected_improvement_at(u, unused, data);
       },
-      [&s](const std::vector<double>& u) { return min_distance(u, s, kHigh); }, o, iteration);
+      [&s, &pending](const std::vector<double>& u) {
+        return std::min(min_distance(u, s, kHigh), min_distance(u, pending));
+      },
+      o, iteration);
   return {peak.u, peak.value};
+}
+
+// The tier that removes the most high-tier variance at u per unit cost; the high one where
+// the low tier already knows u.
+int choose_tier(const MultiFidelityGp& gp, const std::vector<double>& u,
+                const EvaluationSession& s) {
+  const Eigen::Map<const Eigen::VectorXd> v(u.data(), u.size());
+  const auto& cost = s.tier_costs();
+  if (min_distance(u, s, kLow) >= kDuplicateDistance &&
+      gp.variance_reduction(v, kLow) / cost[kLow] > gp.variance_reduction(v, kHigh) / cost[kHigh])
+    return kLow;
+  return kHigh;
 }
 
 // Given costs, or the measured mean wall times once both tiers have one (1 : 1 before).
@@ -149,6 +179,7 @@ SearchOutcome run_multi_fidelity_search(EvaluationSession& s, const OptimizerOpt
   MultiFidelityGp gp;
   fit(gp, s, o);
   int low_ei = 0;
+  int proposal = 0;  // seeds the fallback candidates; one per round when batch_size is 1
   for (int it = 0; !budget; ++it) {
     const auto rank = ranking(&gp, s);
     if (it > 0) s.push_trace(s.to_model(rank.front().u));
@@ -164,36 +195,67 @@ SearchOutcome run_multi_fidelity_search(EvaluationSession& s, const OptimizerOpt
         if (p.tier == kHigh) spread += (p.value.objective - mean) * (p.value.objective - mean);
       spread = n > 0 ? std::sqrt(spread / n) : 1.0;
     }
-    const Acquisition acq{&gp, rank.front().value, o.ei_xi * spread};
-    const auto [u, ei] = propose(acq, s, o, it);
-    const double noise = gp.noise_std_dev(kHigh);
-    if (o.stop_ei_noise > 0 && ei < o.stop_ei_noise * noise) {
-      if (++low_ei >= kStopPatience) {
-        out.termination =
-            format("expected improvement %.3g below %.3g x the high tier's noise std-dev %.3g", ei,
-                   o.stop_ei_noise, noise) +
-            " at " + std::to_string(kStopPatience) + " proposals in a row";
+    // The round's proposals, by the kriging believer (surrogate_search.cpp): after each, the
+    // co-kriging believes its posterior mean at that point's tier, without a refit. The stop
+    // rule reads the first proposal's EI, the only one on observed data alone (the believed
+    // points lower the later ones' by construction), so it counts rounds: with batch_size 1,
+    // proposals as before.
+    std::vector<EvaluationSession::TierPoint> batch;
+    std::optional<MultiFidelityGp> believer;
+    double best = rank.front().value;
+    bool stop = false;
+    for (int j = 0; j < std::max(1, o.batch_size); ++j) {
+      const MultiFidelityGp& model = believer ? *believer : gp;
+      const Acquisition acq{&model, best, o.ei_xi * spread};
+      const auto [u, ei] = propose(acq, s, batch, o, proposal++);
+      if (j == 0) {
+        const double noise = gp.noise_std_dev(kHigh);
+        if (o.stop_ei_noise > 0 && ei < o.stop_ei_noise * noise) {
+          if (++low_ei >= kStopPatience) {
+            out.termination =
+                format("expected improvement %.3g below %.3g x the high tier's noise std-dev %.3g",
+                       ei, o.stop_ei_noise, noise) +
+                " at " + std::to_string(kStopPatience) +
+                (o.batch_size > 1 ? " rounds in a row (each round's first proposal)"
+                                  : " proposals in a row");
+            stop = true;
+            break;
+          }
+        } else {
+          low_ei = 0;
+        }
+      }
+      batch.push_back({u, choose_tier(model, u, s)});
+      if (j + 1 == o.batch_size) break;
+      if (!believer) believer = gp;
+      const Eigen::Map<const Eigen::VectorXd> v(u.data(), u.size());
+      const MultiFidelityPrediction p = believer->predict_both(v);
+      const int tier = batch.back().tier;
+      believer->condition(v, tier == kHigh ? p.high.mean : p.low.mean, tier);
+      // A believed high point joins the incumbent candidates as an observed one would.
+      if (tier == kHigh) best = std::max(best, p.high.mean);
+    }
+    if (stop) break;
+    // One proposal is screened as before batches existed (no prefetch): batch_size 1 is the
+    // serial path bit for bit.
+    if (batch.size() > 1) s.prefetch_screen(batch);
+    bool screened = false;
+    for (const auto& p : batch) {
+      try {
+        s.screen(p.u, p.tier);
+        screened = true;
+      } catch (const BudgetReached&) {
+        budget = true;  // the batch is cut where the budget ends
         break;
       }
-    } else {
-      low_ei = 0;
     }
-    // The tier that removes the most high-tier variance at u per unit cost; the high one where
-    // the low tier already knows u.
-    const Eigen::Map<const Eigen::VectorXd> v(u.data(), u.size());
-    const auto& cost = s.tier_costs();
-    int tier = kHigh;
-    if (min_distance(u, s, kLow) >= kDuplicateDistance &&
-        gp.variance_reduction(v, kLow) / cost[kLow] > gp.variance_reduction(v, kHigh) / cost[kHigh])
-      tier = kLow;
-    try {
-      s.screen(u, tier);
-    } catch (const BudgetReached&) {
-      budget = true;
-      break;
+    // Costs are updated after the whole batch, so that screen() applies the costs the batch's
+    // prefetch budgeted with (with one proposal: as before, after it). A batch cut by the
+    // budget still refits: the final ranking must see what it screened.
+    if (screened) {
+      update_costs(s, o);
+      fit(gp, s, o);
     }
-    update_costs(s, o);
-    fit(gp, s, o);
   }
   out.ranking = ranking(&gp, s);
   s.push_trace(s.to_model(out.ranking.front().u));

@@ -72,6 +72,11 @@ bool OptimizerOptions::is_valid(std::string* error) const {
           "must be 0 (auto) or >= 2", initial_high_points);
   p.check(std::isfinite(stop_ei_noise) && stop_ei_noise >= 0, "stop_ei_noise", "must be >= 0",
           stop_ei_noise);
+  p.check(batch_size >= 1, "batch_size", "must be >= 1", batch_size);
+  if (batch_size > 1)
+    p.check(resolved == Algorithm::kSurrogate || resolved == Algorithm::kMultiFidelity,
+            "batch_size", "must be 1 unless the algorithm is surrogate or multi_fidelity",
+            std::to_string(batch_size) + " (algorithm " + to_string(resolved) + ")");
   p.check(std::isfinite(ei_xi) && ei_xi >= 0, "ei_xi", "must be >= 0", ei_xi);
   p.check(acquisition_evaluations >= 50, "acquisition_evaluations", "must be >= 50",
           acquisition_evaluations);

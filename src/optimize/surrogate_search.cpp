@@ -42,13 +42,18 @@ double acquisition(const std::vector<double>& u, std::vector<double>&, void* dat
   return expected_improvement(p, a->best, a->xi) * probability_feasible(*a->models, v);
 }
 
-double min_distance(const std::vector<double>& u, const EvaluationSession& s) {
+// Distance to the nearest screened point or proposal of the batch being built (`pending`): a
+// batch must not spend two evaluations on one point.
+double min_distance(const std::vector<double>& u, const EvaluationSession& s,
+                    const std::vector<std::vector<double>>& pending) {
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& p : s.screened()) {
+  auto consider = [&](const std::vector<double>& p) {
     double d2 = 0;
-    for (std::size_t i = 0; i < u.size(); ++i) d2 += (u[i] - p.u[i]) * (u[i] - p.u[i]);
+    for (std::size_t i = 0; i < u.size(); ++i) d2 += (u[i] - p[i]) * (u[i] - p[i]);
     best = std::min(best, std::sqrt(d2));
-  }
+  };
+  for (const auto& p : s.screened()) consider(p.u);
+  for (const auto& p : pending) consider(p);
   return best;
 }
 
@@ -89,6 +94,7 @@ std::vector<Candidate> model_ranking(const Models& m, const EvaluationSession& s
 }
 
 std::vector<double> propose(const Models& m, double best, const EvaluationSession& s,
+                            const std::vector<std::vector<double>>& pending,
                             const OptimizerOptions& o, int iteration) {
   AcquisitionData data{&m, best, o.ei_xi * m.y_std};
   return maximise_acquisition(
@@ -97,8 +103,41 @@ std::vector<double> propose(const Models& m, double best, const EvaluationSessio
                std::vector<double> unused;
                return acquisition(u, unused, &data);
              },
-             [&s](const std::vector<double>& u) { return min_distance(u, s); }, o, iteration)
+             [&s, &pending](const std::vector<double>& u) { return min_distance(u, s, pending); },
+             o, iteration)
       .u;
+}
+
+// batch_size proposals by the kriging believer (Ginsbourger et al. 2010): each next one is the
+// acquisition's peak after believing the models' posterior means at the ones before. The means
+// do not move, so only the variance the earlier proposals will remove steers the later ones
+// away; no refit, the hyper-parameters are the ones fitted to real data. A believed point
+// counts as the incumbent where its mean beats the incumbent and its placed fraction is
+// predicted feasible, as an observation would.
+std::vector<std::vector<double>> propose_batch(const Models& m, double best,
+                                               const EvaluationSession& s,
+                                               const OptimizerOptions& o, int& proposal) {
+  std::vector<std::vector<double>> batch;
+  if (o.batch_size <= 1) {
+    batch.push_back(propose(m, best, s, batch, o, proposal++));
+    return batch;
+  }
+  Models believer = m;
+  for (int j = 0; j < o.batch_size; ++j) {
+    batch.push_back(propose(believer, best, s, batch, o, proposal++));
+    if (j + 1 == o.batch_size) break;
+    const Eigen::Map<const Eigen::VectorXd> v(batch.back().data(), batch.back().size());
+    const double mean = believer.objective.predict(v).mean;
+    believer.objective.condition(v, mean);
+    bool feasible = true;
+    if (believer.constrained) {
+      const double placed = believer.placed.predict(v).mean;
+      believer.placed.condition(v, placed);
+      feasible = placed >= believer.min_placed;
+    }
+    if (feasible) best = std::max(best, mean);
+  }
+  return batch;
 }
 
 }  // namespace
@@ -127,18 +166,27 @@ SearchOutcome run_surrogate_search(EvaluationSession& s, const OptimizerOptions&
     return out;
   }
   fit(m, s, o);
+  int proposal = 0;  // seeds the fallback candidates; one per round when batch_size is 1
   for (int it = 0; !budget; ++it) {
     const auto ranking = model_ranking(m, s);
     const double best = ranking.front().value;
     if (it > 0) s.push_trace(s.to_model(ranking.front().u));
-    const std::vector<double> u = propose(m, best, s, o, it);
-    try {
-      s.screen(u);
-    } catch (const BudgetReached&) {
-      budget = true;
-      break;
+    const auto batch = propose_batch(m, best, s, o, proposal);
+    // One proposal is screened as before batches existed (no prefetch): batch_size 1 is the
+    // serial path bit for bit.
+    if (batch.size() > 1) s.prefetch_screen(batch);
+    bool screened = false;
+    for (const auto& u : batch) {
+      try {
+        s.screen(u);
+        screened = true;
+      } catch (const BudgetReached&) {
+        budget = true;  // the batch is cut where the budget ends, as the serial search would be
+        break;
+      }
     }
-    fit(m, s, o);
+    // A batch cut by the budget still refits: the final ranking must see what it screened.
+    if (screened) fit(m, s, o);
   }
   out.ranking = model_ranking(m, s);
   s.push_trace(s.to_model(out.ranking.front().u));

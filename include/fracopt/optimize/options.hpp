@@ -79,6 +79,12 @@ struct OptimizerOptions {
   /// many times the high tier's fitted noise std-dev, at three proposals in a row; >= 0 (0: off,
   /// only the budget stops).
   double stop_ei_noise = 1.0;
+  /// surrogate and multi_fidelity: points proposed per round after the initial design (kriging
+  /// believer, docs/optimization.md "Batch proposals"), screened as one batch so a pool of
+  /// several slots runs them at once; >= 1, 1: one proposal at a time. The batch is the
+  /// design's, never the pool's: serial and parallel runs take the same path. > 1 is refused
+  /// for the NLopt algorithms, which ask for one point at a time.
+  int batch_size = 1;
   /// Candidates closer than this (normalised distance) count as one in the confirmation; >= 0.
   double candidate_separation = 0.02;
 
