@@ -10,14 +10,22 @@
 // (test_functions.hpp), high-tier evaluations and total cost (units of one high-tier
 // evaluation) until 1 % of the optimum, multi_fidelity (low tier at cost 0.1) against the
 // single-tier surrogate on the high tier alone, median over seeds.
+//
+// `bench_optimize batch [seeds] [budget] [dimension]`: batch proposals (batch_size q = 1, 2, 4)
+// of the surrogate (on the two-tier function's high tier alone) and of multi_fidelity, through
+// a pool that counts its evaluate() calls: rounds (calls) and evaluations until 1 % of the
+// optimum, median over seeds. The rounds are what wall time is on q ranks; the evaluations are
+// what a batch wastes against one proposal at a time.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "fracopt/optimize/evaluation_pool.hpp"
 #include "fracopt/optimize/optimizer.hpp"
 #include "fracopt/optimize/test_functions.hpp"
 
@@ -132,9 +140,136 @@ int multi_fidelity_table(int seeds, int budget, int dimension, bool verbose, dou
   return 0;
 }
 
+// Evaluates each batch in request order and remembers which call (1-based) evaluated what.
+class CountingPool final : public fo::EvaluationPool {
+ public:
+  explicit CountingPool(fo::Evaluator e) : evaluate_(std::move(e)) {}
+  std::vector<fo::EvaluationResult> evaluate(const std::vector<fo::EvaluationRequest>& requests,
+                                             const OnDone& on_done) override {
+    ++calls;
+    std::vector<fo::EvaluationResult> out(requests.size());
+    for (std::size_t k = 0; k < requests.size(); ++k) {
+      round_of.push_back({requests[k], calls});
+      out[k] = fo::evaluate_guarded(evaluate_, requests[k]);
+      if (on_done) on_done(k, out[k]);
+    }
+    return out;
+  }
+  // Four slots: enough to batch; the batches come from batch_size, not from here.
+  int slots() const override { return 4; }
+  int round(const fracopt::io::EvaluationRecord& r) const {
+    for (const auto& [q, c] : round_of)
+      if (q.x == r.x && q.fidelity == r.fidelity && q.seed == r.seed) return c;
+    return 0;
+  }
+  int calls = 0;
+
+ private:
+  fo::Evaluator evaluate_;
+  std::vector<std::pair<fo::EvaluationRequest, int>> round_of;
+};
+
+struct Reached {
+  int rounds = -1, evaluations = -1;
+};
+
+// The trace point from which the reported point stays within 1 %: the pool calls that had run
+// by then and the screening evaluations.
+Reached batch_reached(const ft::TwoTierFunction& f, const fo::RunSummary& s,
+                      const CountingPool& pool) {
+  std::vector<int> rounds;
+  for (const auto& r : s.records)
+    if (r.phase == "screen") rounds.push_back(pool.round(r));
+  Reached reached;
+  for (const auto& t : s.trace) {
+    if (f.true_high(t.x) >= 0.99 * f.optimum_value) {
+      if (reached.rounds < 0 && t.evaluations > 0)
+        reached = {*std::max_element(rounds.begin(), rounds.begin() + t.evaluations),
+                   t.evaluations};
+    } else {
+      reached = {};
+    }
+  }
+  return reached;
+}
+
+// Median with unreached runs (-1) counted as more than any: "n (reaching/runs)" or
+// "not reached (reaching/runs)".
+std::string reach_cell(std::vector<int> v) {
+  const auto reached = std::count_if(v.begin(), v.end(), [](int x) { return x >= 0; });
+  for (int& x : v)
+    if (x < 0) x = std::numeric_limits<int>::max();
+  std::sort(v.begin(), v.end());
+  const int m = v[v.size() / 2];
+  char buf[64];
+  if (m == std::numeric_limits<int>::max())
+    std::snprintf(buf, sizeof buf, "not reached (%ld/%zu)", static_cast<long>(reached), v.size());
+  else
+    std::snprintf(buf, sizeof buf, "%d (%ld/%zu)", m, static_cast<long>(reached), v.size());
+  return buf;
+}
+
+int median(std::vector<int> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int batch_table(int seeds, int budget, int dimension) {
+  const auto f = ft::make_two_tier_function(dimension);
+  std::printf(
+      "| method | q | rounds to 1 %% | evaluations to 1 %% | rounds in all | screening "
+      "evaluations | own stop | wall s / run |\n|---|---|---|---|---|---|---|---|\n");
+  for (const bool mf : {false, true}) {
+    for (const int q : {1, 2, 4}) {
+      std::vector<int> rounds, evals, all_rounds, all_evals;
+      int own_stop = 0;
+      double wall = 0;
+      for (int seed = 1; seed <= seeds; ++seed) {
+        fo::OptimizerOptions o;
+        o.algorithm = mf ? fo::Algorithm::kMultiFidelity : fo::Algorithm::kSurrogate;
+        o.max_evaluations = budget;
+        o.ladder =
+            mf ? std::vector<std::string>{f.low_label, "high"} : std::vector<std::string>{"high"};
+        if (mf) o.fidelity_costs = {f.cost_low, f.cost_high};
+        o.confirm_candidates = 1;
+        o.confirm_replicas = 1;
+        o.batch_size = q;
+        o.seed = static_cast<std::uint64_t>(seed);
+        CountingPool pool(ft::make_evaluator(f));
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto s = fo::Optimizer(f.variables, o).run(pool);
+        wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const Reached r = batch_reached(f, s, pool);
+        rounds.push_back(r.rounds);
+        evals.push_back(r.evaluations);
+        int last = 0, n = 0;
+        for (const auto& rec : s.records)
+          if (rec.phase == "screen") last = std::max(last, pool.round(rec)), ++n;
+        all_rounds.push_back(last);
+        all_evals.push_back(n);
+        own_stop += s.termination.find("expected improvement") != std::string::npos;
+      }
+      std::printf("| %s | %d | %s | %s | %d | %d | %d/%d | %.2f |\n",
+                  mf ? "multi_fidelity (low cost 0.1)" : "surrogate (high tier only)", q,
+                  reach_cell(rounds).c_str(), reach_cell(evals).c_str(), median(all_rounds),
+                  median(all_evals), own_stop, seeds, wall / seeds);
+      std::fflush(stdout);
+    }
+  }
+  std::printf(
+      "\ntwo-tier function, %d variables; median over %d seeds (runs reaching / runs); budget %d "
+      "(multi_fidelity: high-tier evaluations' cost); rounds = pool evaluate() calls of the "
+      "screening phase, the initial design included\n",
+      dimension, seeds, budget);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "batch")
+    return batch_table(argc > 2 ? std::atoi(argv[2]) : 5, argc > 3 ? std::atoi(argv[3]) : 30,
+                       argc > 4 ? std::atoi(argv[4]) : 2);
   if (argc > 1 && std::string(argv[1]) == "multi_fidelity")
     return multi_fidelity_table(
         argc > 2 ? std::atoi(argv[2]) : 5, argc > 3 ? std::atoi(argv[3]) : 60,
