@@ -78,6 +78,31 @@ void check_multi_fidelity(const Optimization& o, const json& root, const Ok& ok,
   }
 }
 
+// batch_size > 1 only where the search proposes in batches (optimize/options.cpp refuses the
+// same at run time). Refused rather than ignored: a user who asks for batches wants the ranks
+// busy, and an NLopt search would leave them idle without a word. "auto" batches when it
+// resolves to the surrogate (max_evaluations <= 300, docs/optimization.md).
+template <class Ok>
+void check_batch_size(const Optimization& o, const Ok& ok, std::vector<Issue>& out) {
+  if (o.batch_size <= 1 || !ok({"/optimization/batch_size", "/optimization/algorithm"})) return;
+  if (o.algorithm == "surrogate" || o.algorithm == "multi_fidelity") return;
+  if (o.algorithm == "auto") {
+    if (!ok({"/optimization/max_evaluations"}) || o.max_evaluations <= 300) return;
+    out.push_back({"/optimization/batch_size",
+                   "must be 1 with /optimization/algorithm \"auto\" and max_evaluations " +
+                       std::to_string(o.max_evaluations) +
+                       " (> 300 resolves to GN_DIRECT_L, which proposes one point at a time), "
+                       "got " +
+                       std::to_string(o.batch_size) + " (choose \"surrogate\")"});
+    return;
+  }
+  out.push_back(
+      {"/optimization/batch_size", "must be 1 with /optimization/algorithm \"" + o.algorithm +
+                                       "\" (NLopt proposes one point at a time; \"surrogate\" and "
+                                       "\"multi_fidelity\" batch), got " +
+                                       std::to_string(o.batch_size)});
+}
+
 }  // namespace
 
 void check_cross_rules(const Design& d, const json& root, const std::set<std::string>& invalid,
@@ -219,6 +244,7 @@ void check_cross_rules(const Design& d, const json& root, const std::set<std::st
                      "concentration, gap_s"});
     }
     check_multi_fidelity(*d.optimization, root, ok, out);
+    check_batch_size(*d.optimization, ok, out);
   }
   if (d.sweep) {
     bool any = false;

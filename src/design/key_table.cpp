@@ -289,6 +289,10 @@ void add_optimization_keys(KeyBuilder& b) {
            "multi_fidelity: stop when the expected improvement is below this many times the "
            "high tier's noise std-dev at three proposals in a row; 0: only the budget stops",
            FRACOPT_ACC(optimization->stop_ei_noise));
+  b.integer("/optimization/batch_size", 1, closed(1, 1000),
+            "surrogate, multi_fidelity: points proposed per round (kriging believer) and "
+            "evaluated together, e.g. one per MPI rank; 1: one at a time; other algorithms: 1",
+            FRACOPT_ACC(optimization->batch_size));
 }
 
 void add_sweep_keys(KeyBuilder& b) {

@@ -75,6 +75,7 @@ OptimizerOptions options_from_design(const design::Design& d) {
   if (opt.fidelity_costs) o.fidelity_costs = *opt.fidelity_costs;
   o.initial_high_points = opt.initial_high_points;
   o.stop_ei_noise = opt.stop_ei_noise;
+  o.batch_size = opt.batch_size;
   o.seed = d.numerics.seed;
   return o;
 }

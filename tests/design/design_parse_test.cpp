@@ -420,6 +420,40 @@ TEST(DesignParse, MultiFidelityCrossRulesSayWhatIsWrong) {
   EXPECT_TRUE(errors_of(with_optimization(mf + R"("max_evaluations": 4})")).empty());
 }
 
+// batch_size: 1 by default (one proposal at a time, as before it existed); > 1 only with the
+// searches that batch, refused with the others rather than ignored.
+TEST(DesignParse, BatchSizeParsesAndIsRefusedWhereTheSearchCannotBatch) {
+  const std::string var = R"({"variables": {"gap_s": [0.1, 1]}, )";
+  EXPECT_EQ(parse_design(with_optimization(var + R"("max_evaluations": 10})"), "x.json")
+                .optimization->batch_size,
+            1);
+  for (const char* alg : {"surrogate", "multi_fidelity", "auto"}) {
+    const Design d = parse_design(
+        with_optimization(var + R"("algorithm": ")" + alg + R"(", "batch_size": 4})"), "x.json");
+    EXPECT_EQ(d.optimization->batch_size, 4) << alg;
+    const auto echo = resolved_design_json(d);
+    EXPECT_EQ(echo["optimization"]["batch_size"], 4);
+    EXPECT_EQ(resolved_design_json(parse_design(echo.dump(), "echo")), echo);
+  }
+  EXPECT_EQ(errors_of(with_optimization(var + R"("algorithm": "LN_BOBYQA", "batch_size": 2})")),
+            std::vector<std::string>{
+                "x.json: /optimization/batch_size: must be 1 with /optimization/algorithm "
+                "\"LN_BOBYQA\" (NLopt proposes one point at a time; \"surrogate\" and "
+                "\"multi_fidelity\" batch), got 2"});
+  EXPECT_EQ(errors_of(with_optimization(var + R"("max_evaluations": 400, "batch_size": 2})")),
+            std::vector<std::string>{
+                "x.json: /optimization/batch_size: must be 1 with /optimization/algorithm "
+                "\"auto\" and max_evaluations 400 (> 300 resolves to GN_DIRECT_L, which proposes "
+                "one point at a time), got 2 (choose \"surrogate\")"});
+  // The resolved echo writes batch_size 1 for every algorithm: it must read back.
+  EXPECT_TRUE(
+      errors_of(with_optimization(var + R"("algorithm": "LN_BOBYQA", "batch_size": 1})")).empty());
+  const auto zero = errors_of(with_optimization(var + R"("batch_size": 0})"));
+  ASSERT_EQ(zero.size(), 1u);
+  EXPECT_EQ(zero[0].rfind("x.json: /optimization/batch_size: must be", 0), 0u) << zero[0];
+  EXPECT_EQ(errors_of(with_optimization(var + R"("batch_size": 1.5})")).size(), 1u);
+}
+
 TEST(DesignEnums, NamesRoundTrip) {
   for (auto n : enum_names<DragLaw>()) EXPECT_EQ(to_string(*from_string<DragLaw>(n)), n);
   for (auto n : enum_names<FluidForce>()) EXPECT_EQ(to_string(*from_string<FluidForce>(n)), n);
