@@ -57,41 +57,35 @@ void chart_from_csv(const io::FidelityCsv& t, const std::string& scene,
 
 int bench_fidelity(const std::string& design_path, const std::string& out_dir, int threads,
                    const std::vector<std::string>& only, std::vector<std::uint64_t> seeds,
-                   bool append) {
+                   bool append, const std::string& baseline) {
   const design::Design d = design::load_design_file(design_path);
   if (seeds.empty()) seeds.push_back(d.numerics.seed);
   const std::vector<sim::FidelityVariant> variants =
-      sim::select_variants(sim::fidelity_variants(d), only);
+      sim::select_variants(sim::fidelity_variants(d), only, baseline);
   const std::filesystem::path dir(out_dir);
   const std::filesystem::path file = dir / "fidelity.csv";
   const std::string scene = io::scene_fingerprint(design_path);
   const io::KeptRows kept = append ? io::keep_rows(file, scene) : io::KeptRows{};
   std::filesystem::create_directories(dir);
-  std::vector<std::string> lines;  // the kept rows first, as they were written
-  if (kept.present)
-    for (const auto& cell : kept.csv.rows) {
-      std::string line;
-      for (std::size_t k = 0; k < cell.size(); ++k) line += (k ? "," : "") + cell[k];
-      lines.push_back(line);
-    }
+  std::vector<std::string> lines = kept.lines();  // the kept rows first, in this version's columns
   std::vector<sim::FidelityMeasurement>
       done;  // this run's rows, and the kept references they are measured by
-  // Each row is measured against the reference of its own seed (the first run of that seed).
+  // Each row is measured against the baseline of its own seed (run or kept first for the seed).
   const auto reference_of =
       [&](const sim::FidelityMeasurement& m) -> const sim::FidelityMeasurement& {
     for (const auto& x : done)
-      if (x.seed == m.seed) return x;
+      if (x.seed == m.seed && x.variant.name == baseline) return x;
     return m;
   };
   std::printf("scene %s (%s)\n", d.name.c_str(), scene.c_str());
-  std::printf("%-30s %5s %8s %9s %9s %9s %8s %9s\n", "variant", "seed", "C", "|dC|", "|dexit|",
-              "|dplace|", "wall_s", "speed-up");
+  std::printf("%-30s %5s %8s %9s %9s %9s %8s %8s %9s\n", "variant", "seed", "C", "|dC|", "|dexit|",
+              "|dplace|", "wall_s", "cpu_s", "speed-up");
   for (const std::uint64_t seed : seeds) {
     for (const auto& v : variants) {
       if (const auto row = kept.find(v, seed)) {
         // Measured before on this scene with these knobs: not run again. Only a reference is
         // needed here, as the baseline of this run's rows of its seed.
-        if (v.name == "reference") done.push_back(kept.measurement(*row, v, seed));
+        if (v.name == baseline) done.push_back(kept.measurement(*row, v, seed));
         std::printf("%-30s %5llu   kept from line %zu of %s\n", v.name.c_str(),
                     static_cast<unsigned long long>(seed), *row + 2, file.string().c_str());
         std::fflush(stdout);
@@ -101,10 +95,10 @@ int bench_fidelity(const std::string& design_path, const std::string& out_dir, i
       done.push_back(m);
       const sim::FidelityMeasurement& ref = reference_of(m);
       const double speed = m.wall_s > 0 ? ref.wall_s / m.wall_s : 0.0;
-      std::printf("%-30s %5llu %8.4f %9.4f %9.4f %9.4f %8.1f %8.2fx%s\n", v.name.c_str(),
+      std::printf("%-30s %5llu %8.4f %9.4f %9.4f %9.4f %8.1f %8.1f %8.2fx%s\n", v.name.c_str(),
                   static_cast<unsigned long long>(seed), m.c, std::fabs(m.c - ref.c),
                   std::fabs(m.exited_fraction - ref.exited_fraction),
-                  std::fabs(m.placed - ref.placed), m.wall_s, speed,
+                  std::fabs(m.placed - ref.placed), m.wall_s, m.cpu_s, speed,
                   m.ok ? "" : ("  FAILED: " + m.failure).c_str());
       std::fflush(stdout);
       lines.push_back(io::fidelity_csv_line(m, &ref, scene));

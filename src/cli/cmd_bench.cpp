@@ -55,8 +55,11 @@ int cmd_bench(int argc, char** argv) {
     ("design", "fidelity: the calibration scene (design file)", cxxopts::value<std::string>())
     ("out", "fidelity: folder for fidelity.csv and fidelity.png",
      cxxopts::value<std::string>()->default_value("reports/fidelity"))
-    ("only", "fidelity: run only these variants (and reference), comma-separated",
+    ("only", "fidelity: run only these variants (and the baseline), comma-separated",
      cxxopts::value<std::vector<std::string>>())
+    ("baseline", "fidelity: the variant every row is measured against; another than reference "
+     "only where reference cannot be afforded (the rows' baseline column names it)",
+     cxxopts::value<std::string>()->default_value("reference"))
     ("redraw", "fidelity: only redraw fidelity.png from the --out folder's fidelity.csv")
     ("append", "fidelity: keep the --out folder's fidelity.csv and add to it; what it already "
      "holds for this design, seed and knobs (the reference included) is not run again")
@@ -97,7 +100,7 @@ int cmd_bench(int argc, char** argv) {
       }
     }
     return bench_fidelity(args["design"].as<std::string>(), args["out"].as<std::string>(), t, only,
-                          seeds, args.count("append") > 0);
+                          seeds, args.count("append") > 0, args["baseline"].as<std::string>());
   }
   if (engine != "dem")
     throw InputError("fracopt bench: engine must be dem or fidelity, got " + engine);

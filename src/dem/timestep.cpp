@@ -14,7 +14,8 @@ constexpr double kAdhesiveCoordination = 6.0;
 }  // namespace
 
 TimeStepLimits choose_time_step(const Params& p, double r_min, double v_max,
-                                double rayleigh_fraction, double steps_per_contact) {
+                                double rayleigh_fraction, double steps_per_contact,
+                                double adhesive_steps_per_contact) {
   namespace ph = fracopt::physics;
   const double g = p.particle.youngs / (2.0 * (1.0 + p.particle.poisson));
   const double t_r = ph::rayleigh_time(r_min, p.particle_density, g, p.particle.poisson);
@@ -42,9 +43,14 @@ TimeStepLimits choose_time_step(const Params& p, double r_min, double v_max,
   // screening's 4 steps per contact without the factor, a 2000-grain plug's grains jittered at a
   // median 0.27 m/s; with the step 2.5 times smaller, 0.046 m/s (docs/calibration.md).
   t_adh /= std::sqrt(kAdhesiveCoordination);
-  const double t_limit = std::min(t_c, t_adh);
-  TimeStepLimits out{t_r, t_c, t_adh,
-                     std::min(rayleigh_fraction * t_r, t_limit / steps_per_contact), false};
+  // The impact and the resting adhesive contact may ask for different resolutions (issue 15,
+  // lever 4b). With one count for both, min(t_c / n, t_adh / n) is min(t_c, t_adh) / n to the
+  // last bit (a correctly rounded division by n > 0 keeps the order), so the presets' step is
+  // the one they had before the second knob.
+  const double n_adh =
+      adhesive_steps_per_contact > 0.0 ? adhesive_steps_per_contact : steps_per_contact;
+  const double t_contact = std::min(t_c / steps_per_contact, t_adh / n_adh);
+  TimeStepLimits out{t_r, t_c, t_adh, std::min(rayleigh_fraction * t_r, t_contact), false};
   if (p.dt > 0) {
     out.chosen_s = p.dt;
     out.fixed = true;

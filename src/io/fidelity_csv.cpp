@@ -25,6 +25,18 @@ std::string knob_cells(const sim::Fidelity& f) {
   return buf;
 }
 
+std::string adhesive_cell(const sim::Fidelity& f) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", f.adhesive_steps_per_contact);
+  return buf;
+}
+
+std::optional<std::size_t> optional_column(const FidelityCsv& t, const std::string& name) {
+  const auto it = std::find(t.header.begin(), t.header.end(), name);
+  if (it == t.header.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - t.header.begin());
+}
+
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
@@ -38,7 +50,8 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 const char* const kFidelityCsvHeader =
     "variant,status,preset,stiffness_scale,dem_dt_s,rayleigh_fraction,steps_per_contact,cfd_dt_s,"
     "fluid_model,pore_volume_ratio,placed_fraction,exited_fraction,injected,settled,clusters,"
-    "largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference,seed,scene";
+    "largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference,seed,scene,"
+    "adhesive_steps_per_contact,cpu_s,bank_height_m,baseline";
 
 std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
                               const sim::FidelityMeasurement* ref, const std::string& scene) {
@@ -53,14 +66,16 @@ std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "%s,%s,%s,%g,%.4g,%g,%g,%.4g,%s,%.6f,%.6f,%.6f,%llu,%llu,%zu,%zu,%.6g,%.6g,%.6g,"
-                "%.2f,%.3g,%llu,%s",
+                "%.2f,%.3g,%llu,%s,%g,%.2f,%.6g,%s",
                 m.variant.name.c_str(), m.ok ? "ok" : "failed",
                 std::string(design::to_string(f.preset)).c_str(), f.stiffness_scale, m.dem_dt_s,
                 f.rayleigh_fraction, f.steps_per_contact, f.cfd_dt_s,
                 std::string(design::to_string(f.fluid_model)).c_str(), m.c, m.placed,
                 m.exited_fraction, static_cast<unsigned long long>(m.injected),
                 static_cast<unsigned long long>(m.settled), m.clusters, m.largest, dc, dp, de,
-                m.wall_s, speedup, static_cast<unsigned long long>(m.seed), scene.c_str());
+                m.wall_s, speedup, static_cast<unsigned long long>(m.seed), scene.c_str(),
+                f.adhesive_steps_per_contact, m.cpu_s, m.bank_height_m,
+                ref ? ref->variant.name.c_str() : "");
   return buf;
 }
 
@@ -126,6 +141,7 @@ std::optional<std::size_t> KeptRows::find(const sim::FidelityVariant& v, std::ui
   const std::size_t c_name = csv.column("variant"), c_status = csv.column("status"),
                     c_seed = csv.column("seed"), c_preset = csv.column("preset");
   const std::string knobs = knob_cells(v.fidelity);
+  const std::optional<std::size_t> c_adhesive = optional_column(csv, "adhesive_steps_per_contact");
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     const auto& cell = csv.rows[r];
     if (cell[c_name] != v.name || cell[c_status] != "ok") continue;
@@ -135,7 +151,11 @@ std::optional<std::size_t> KeptRows::find(const sim::FidelityVariant& v, std::ui
     const std::string row_knobs = cell[c_preset] + "," + cell[c_preset + 1] + "," +
                                   cell[c_preset + 3] + "," + cell[c_preset + 4] + "," +
                                   cell[c_preset + 5] + "," + cell[c_preset + 6];
-    if (row_knobs == knobs) return r;
+    if (row_knobs != knobs) continue;
+    // Rows from before the adhesive step knob have no such column: they resolved the adhesive
+    // contact with steps_per_contact, which is what 0 asks for.
+    const std::string adhesive = c_adhesive ? cell[*c_adhesive] : "0";
+    if (adhesive == adhesive_cell(v.fidelity)) return r;
   }
   return std::nullopt;
 }
@@ -151,7 +171,32 @@ sim::FidelityMeasurement KeptRows::measurement(std::size_t r, const sim::Fidelit
   m.exited_fraction = csv.number(r, csv.column("exited_fraction"));
   m.wall_s = csv.number(r, csv.column("wall_time_s"));
   m.dem_dt_s = csv.number(r, csv.column("dem_dt_s"));
+  m.cpu_s = NAN;
+  m.bank_height_m = NAN;
+  if (const auto c = optional_column(csv, "cpu_s")) m.cpu_s = csv.number(r, *c);
+  if (const auto c = optional_column(csv, "bank_height_m")) m.bank_height_m = csv.number(r, *c);
   return m;
+}
+
+std::vector<std::string> KeptRows::lines() const {
+  std::vector<std::string> out;
+  if (!present) return out;
+  const std::vector<std::string> header = split_csv_line(kFidelityCsvHeader);
+  for (const auto& cell : csv.rows) {
+    std::string line;
+    for (std::size_t k = 0; k < header.size(); ++k) {
+      const std::optional<std::size_t> c = optional_column(csv, header[k]);
+      // A column the older file lacks: the adhesive step was steps_per_contact's (0), the
+      // baseline was reference, the CPU time and bank height were not recorded.
+      const std::string value = c                                           ? cell[*c]
+                                : header[k] == "adhesive_steps_per_contact" ? "0"
+                                : header[k] == "baseline"                   ? "reference"
+                                                                            : "nan";
+      line += (k ? "," : "") + value;
+    }
+    out.push_back(line);
+  }
+  return out;
 }
 
 KeptRows keep_rows(const std::filesystem::path& file, const std::string& scene) {

@@ -58,6 +58,7 @@ nlohmann::json to_json(const Fidelity& f) {
       {"dem_dt_s", f.dem_dt_s},
       {"rayleigh_fraction", f.rayleigh_fraction},
       {"steps_per_contact", f.steps_per_contact},
+      {"adhesive_steps_per_contact", f.adhesive_steps_per_contact},
       {"impact_speed_factor", f.impact_speed_factor},
       {"cfd_dt_s", f.cfd_dt_s},
       {"steady_stop", f.steady_stop},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sys/resource.h>
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/sim/scene.hpp"
@@ -42,6 +43,25 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
   f = ref;
   f.sleeping = true;
   v.push_back({"reference+sleeping", "grains at rest in the bank sleep (docs/dem.md)", f});
+  // The levers of issue 15 that change the physics (4a, 4b), each on screening: a reference-based
+  // variant would cost a reference run apiece, and screening is where a longer step is wanted.
+  // Their |Δ| is still against reference; screening's own row shows how much of it is screening's.
+  f = screening;
+  f.adhesive_steps_per_contact = 3.0;
+  v.push_back({"screening+adhesive_steps_3",
+               "screening with 3 steps per resting adhesive contact instead of 4", f});
+  f.adhesive_steps_per_contact = 2.0;
+  v.push_back({"screening+adhesive_steps_2",
+               "screening with 2 steps per resting adhesive contact instead of 4", f});
+  f = screening;
+  f.stiffness_scale = 0.05;
+  v.push_back({"screening+soft_0_05",
+               "screening with the contacts 20 times softer than the design's (s = 0.05, the "
+               "adhesion rescaled to keep its equilibrium force)",
+               f});
+  f.adhesive_steps_per_contact = 2.0;
+  v.push_back({"screening+soft_0_05+adhesive_steps_2",
+               "s = 0.05 and 2 steps per resting adhesive contact", f});
   if (ref.fluid_model == design::FluidModel::kDepthAveraged) {
     f = ref;
     f.fluid_model = design::FluidModel::k3d;
@@ -51,30 +71,50 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
 }
 
 std::vector<FidelityVariant> select_variants(const std::vector<FidelityVariant>& variants,
-                                             const std::vector<std::string>& only) {
-  if (only.empty()) return variants;
+                                             const std::vector<std::string>& only,
+                                             const std::string& baseline) {
+  const auto known = [&](const std::string& name) {
+    return std::any_of(variants.begin(), variants.end(),
+                       [&](const auto& v) { return v.name == name; });
+  };
+  if (!known(baseline))
+    throw InputError("fracopt bench fidelity: --baseline: no variant named " + baseline);
+  for (const auto& name : only)
+    if (!known(name)) throw InputError("fracopt bench fidelity: --only: no variant named " + name);
   std::vector<FidelityVariant> kept;
+  for (const auto& v : variants)
+    if (v.name == baseline) kept.push_back(v);
   for (const auto& v : variants) {
-    if (v.name == "reference" || std::find(only.begin(), only.end(), v.name) != only.end())
+    if (v.name == baseline) continue;
+    if (only.empty() || std::find(only.begin(), only.end(), v.name) != only.end())
       kept.push_back(v);
-  }
-  for (const auto& name : only) {
-    const bool known = std::any_of(variants.begin(), variants.end(),
-                                   [&](const auto& v) { return v.name == name; });
-    if (!known) throw InputError("fracopt bench fidelity: --only: no variant named " + name);
   }
   return kept;
 }
+
+namespace {
+
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+
+}  // namespace
 
 FidelityMeasurement measure_variant(const design::Design& design, const FidelityVariant& variant,
                                     std::uint64_t seed, int threads) {
   const Scene sc = make_scene(design, variant.fidelity, seed, threads);
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = process_cpu_s();
   const RunResult r = run_simulation(sc, nullptr);
   FidelityMeasurement m;
   m.variant = variant;
   m.seed = seed;
   m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  m.cpu_s = process_cpu_s() - cpu0;
+  m.bank_height_m = r.bank.equilibrium_height_m;
   m.ok = r.ok;
   m.failure = r.failure;
   m.c = r.bank.pore_volume_ratio;

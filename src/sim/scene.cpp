@@ -109,15 +109,21 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   if (f.dem_dt_s > 0.0) {
     p.dt = f.dem_dt_s;
   } else {
-    const dem::TimeStepLimits lim = dem::choose_time_step(p, r_min, p.dt_impact_speed,
-                                                          f.rayleigh_fraction, f.steps_per_contact);
+    const dem::TimeStepLimits lim =
+        dem::choose_time_step(p, r_min, p.dt_impact_speed, f.rayleigh_fraction, f.steps_per_contact,
+                              f.adhesive_steps_per_contact);
     p.dt = lim.chosen_s;
-    if (lim.adhesion_s < lim.hertz_s &&
-        lim.adhesion_s / f.steps_per_contact < f.rayleigh_fraction * lim.rayleigh_s) {
+    const double n_adh =
+        f.adhesive_steps_per_contact > 0.0 ? f.adhesive_steps_per_contact : f.steps_per_contact;
+    if (lim.adhesion_s / n_adh < lim.hertz_s / f.steps_per_contact &&
+        lim.adhesion_s / n_adh < f.rayleigh_fraction * lim.rayleigh_s) {
       s.notes.push_back("dem step set by the coating: adhesive contact time " +
                         fmt(lim.adhesion_s) + " s is shorter than the impact's " +
                         fmt(lim.hertz_s) + " s");
     }
+    if (f.adhesive_steps_per_contact > 0.0 && p.adhesion.enabled)
+      s.notes.push_back("adhesive contact resolved with " + fmt(n_adh) +
+                        " steps (the impact with " + fmt(f.steps_per_contact) + ")");
   }
 
   // Sleeping (docs/dem.md "Sleeping"): a tenth of the settle speed, a dwell of 20 contact

@@ -1,3 +1,4 @@
-foreach(name contact_dynamics adhesion_dynamics store_and_flow sleeping sleeping_erosion)
+foreach(name contact_dynamics adhesion_dynamics adhesive_step store_and_flow sleeping
+             sleeping_erosion)
   fracopt_test(dem_${name} SOURCES ${name}_test.cpp DEPS fracopt_dem)
 endforeach()

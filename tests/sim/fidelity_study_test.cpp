@@ -3,6 +3,8 @@
 #include "fracopt/sim/fidelity_study.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -44,10 +46,11 @@ std::vector<std::string> csv_rows(const fs::path& file) {
   return rows;
 }
 
-// The last three cells of a row: speed-up, seed, scene.
+// Columns 20..22 of a row: speed-up, seed, scene (the columns after them came later).
+constexpr std::size_t kSeedCol = 21, kSceneCol = 22;
 std::string tail3(const std::string& row) {
   const auto c = cells(row);
-  return c.size() < 3 ? "" : c[c.size() - 3] + "," + c[c.size() - 2] + "," + c[c.size() - 1];
+  return c.size() <= kSceneCol ? "" : c[kSeedCol - 1] + "," + c[kSeedCol] + "," + c[kSceneCol];
 }
 
 std::string bench(const std::string& design, const fs::path& dir, const std::string& extra) {
@@ -69,6 +72,19 @@ std::string printed_row(const std::string& out, const std::string& variant) {
   return "";
 }
 
+// The scene column of a row (io::scene_fingerprint: FNV-1a 64 of the design file's bytes).
+std::string io_scene(const std::string& design) {
+  std::ifstream in(design, std::ios::binary);
+  std::uint64_t h = 14695981039346656037ull;
+  for (char ch; in.get(ch);) {
+    h ^= static_cast<unsigned char>(ch);
+    h *= 1099511628211ull;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 const std::string kTinyDesign =
     std::string(FRACOPT_SOURCE_DIR) + "/tests/sim/data/tiny-coupled.json";
 
@@ -79,6 +95,7 @@ int differing_knobs(const Fidelity& a, const Fidelity& b) {
   n += a.cfd_dt_s != b.cfd_dt_s;
   n += a.fluid_model != b.fluid_model;
   n += a.sleeping != b.sleeping;
+  n += a.adhesive_steps_per_contact != b.adhesive_steps_per_contact;
   return n;
 }
 
@@ -120,8 +137,8 @@ TEST(FidelityStudy, BenchWritesOneCsvRowPerVariantMeasuredAgainstReference) {
   // every row names the scene it was measured on.
   EXPECT_NE(ref.find(",0,0,0,"), std::string::npos) << ref;
   EXPECT_EQ(tail3(ref).rfind("1,3,fnv1a64:", 0), 0u) << ref;
-  EXPECT_EQ(cells(scr).at(cells(scr).size() - 2), "3") << scr;
-  EXPECT_EQ(cells(scr).back(), cells(ref).back());
+  EXPECT_EQ(cells(scr).at(kSeedCol), "3") << scr;
+  EXPECT_EQ(cells(scr).at(kSceneCol), cells(ref).at(kSceneCol));
   EXPECT_TRUE(fs::exists(dir / "fidelity.png"));
   fs::remove_all(dir);
 }
@@ -148,7 +165,7 @@ TEST(FidelityStudy, EachSeedHasItsOwnReferenceAndTheirScatterIsTheNoiseFloor) {
   const std::string seeds[] = {"3", "3", "4", "4"};
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(rows[i].rfind(names[i], 0), 0u) << rows[i];
-    EXPECT_EQ(cells(rows[i]).at(cells(rows[i]).size() - 2), seeds[i]) << rows[i];
+    EXPECT_EQ(cells(rows[i]).at(kSeedCol), seeds[i]) << rows[i];
   }
   // The second seed's reference is its own baseline: no error, speed-up 1.
   EXPECT_NE(rows[2].find(",0,0,0,"), std::string::npos) << rows[2];
@@ -218,7 +235,7 @@ TEST(FidelityStudy, AppendRunsOnlyWhatTheFileLacksAgainstTheKeptReference) {
   EXPECT_EQ(knob[0], "reference+standard_dem_step");
   // Column 9 is C, 16 |ΔC|: the new row's error is against the kept reference's C.
   EXPECT_NEAR(std::stod(knob[16]), std::fabs(std::stod(knob[9]) - std::stod(ref[9])), 2e-6);
-  EXPECT_EQ(knob.back(), ref.back());
+  EXPECT_EQ(knob.at(kSceneCol), ref.at(kSceneCol));
   EXPECT_TRUE(fs::exists(dir / "fidelity.png"));
 
   // Another design's rows are not mixed in: the file names the scene of each row.
@@ -262,6 +279,106 @@ TEST(FidelityStudy, AppendToAFileWithoutSceneColumnIsBadInput) {
   std::stringstream kept;
   kept << in.rdbuf();
   EXPECT_EQ(kept.str(), old);
+  fs::remove_all(dir);
+}
+
+// The levers of issue 15 (4a, 4b) are screening with one or two knobs changed; no preset uses
+// them, and reference resolves the adhesive contact as it always did.
+TEST(FidelityStudy, LeverVariantsAreScreeningWithTheirKnobs) {
+  const auto v = fidelity_variants(tiny());
+  const auto find = [&](const std::string& name) -> const Fidelity& {
+    for (const auto& x : v)
+      if (x.name == name) return x.fidelity;
+    ADD_FAILURE() << name;
+    return v[0].fidelity;
+  };
+  const Fidelity& scr = find("screening");
+  EXPECT_EQ(scr.adhesive_steps_per_contact, 0.0);
+  EXPECT_EQ(find("reference").adhesive_steps_per_contact, 0.0);
+  EXPECT_EQ(find("standard").adhesive_steps_per_contact, 0.0);
+  const auto lever = [&](const std::string& name, double s, double n) {
+    const Fidelity& f = find(name);
+    EXPECT_EQ(differing_knobs(f, scr), (s != scr.stiffness_scale) + (n != 0.0)) << name;
+    EXPECT_EQ(f.stiffness_scale, s) << name;
+    EXPECT_EQ(f.adhesive_steps_per_contact, n) << name;
+  };
+  lever("screening+adhesive_steps_3", 0.25, 3.0);
+  lever("screening+adhesive_steps_2", 0.25, 2.0);
+  lever("screening+soft_0_05", 0.05, 0.0);
+  lever("screening+soft_0_05+adhesive_steps_2", 0.05, 2.0);
+}
+
+// A file written before the adhesive step knob (no adhesive_steps_per_contact, cpu_s,
+// bank_height_m) is read and appended to: its rows are kept, in this version's columns, with the
+// adhesive step of 0 they ran with, and its reference is the baseline of the new rows.
+TEST(FidelityStudy, AppendKeepsTheRowsOfAFileFromBeforeTheAdhesiveStepKnob) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("fracopt-bench-fidelity-v0-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scene = io_scene(kTinyDesign);
+  const std::string old_header =
+      "variant,status,preset,stiffness_scale,dem_dt_s,rayleigh_fraction,steps_per_contact,"
+      "cfd_dt_s,fluid_model,pore_volume_ratio,placed_fraction,exited_fraction,injected,settled,"
+      "clusters,largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference,"
+      "seed,scene\n";
+  const Fidelity ref = fidelity_variants(tiny())[0].fidelity;
+  char knobs[128];
+  std::snprintf(knobs, sizeof knobs, "reference,%g,2e-07,%g,%g,%.4g,depth_averaged",
+                ref.stiffness_scale, ref.rayleigh_fraction, ref.steps_per_contact, ref.cfd_dt_s);
+  const std::string old_row =
+      std::string("reference,ok,") + knobs + ",0.5,0.04,0.7,10,1,1,1,0,0,0,10,1,3," + scene + "\n";
+  { std::ofstream(dir / "fidelity.csv") << old_header << old_row; }
+  std::string out;
+  ASSERT_EQ(fracopt::testing::run_command(
+                bench(kTinyDesign, dir, "--append --only screening --seeds 3"), &out),
+            0)
+      << out;
+  EXPECT_EQ(printed_row(out, "reference"), "reference 3 kept from line 2") << out;
+  std::ifstream in(dir / "fidelity.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind(old_header.substr(0, old_header.size() - 1), 0), 0u) << header;
+  EXPECT_NE(header.find(",adhesive_steps_per_contact,cpu_s,bank_height_m,baseline"),
+            std::string::npos);
+  const std::vector<std::string> rows = csv_rows(dir / "fidelity.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0], old_row.substr(0, old_row.size() - 1) + ",0,nan,nan,reference");
+  const auto scr = cells(rows[1]);
+  ASSERT_EQ(scr.size(), cells(rows[0]).size());
+  EXPECT_EQ(scr[0], "screening");
+  // |ΔC| against the kept reference's C of 0.5.
+  EXPECT_NEAR(std::stod(scr[16]), std::fabs(std::stod(scr[9]) - 0.5), 2e-6);
+  EXPECT_EQ(scr.back(), "reference");
+  EXPECT_EQ(scr[scr.size() - 4], "0");
+  EXPECT_GT(std::stod(scr[scr.size() - 3]), 0.0);  // CPU seconds of the run
+  fs::remove_all(dir);
+}
+
+// Where reference cannot be afforded another variant is the baseline: it runs first, the others'
+// errors are against it, and every row says which it was.
+TEST(FidelityStudy, AnotherBaselineRunsFirstAndIsNamedInEveryRow) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("fracopt-bench-fidelity-base-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::string out;
+  ASSERT_EQ(fracopt::testing::run_command(
+                bench(kTinyDesign, dir,
+                      "--baseline screening --only screening+adhesive_steps_2 --seeds 3"),
+                &out),
+            0)
+      << out;
+  const std::vector<std::string> rows = csv_rows(dir / "fidelity.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  const auto base = cells(rows[0]), lever = cells(rows[1]);
+  EXPECT_EQ(base[0], "screening");
+  EXPECT_EQ(lever[0], "screening+adhesive_steps_2");
+  EXPECT_EQ(base.back(), "screening");
+  EXPECT_EQ(lever.back(), "screening");
+  EXPECT_NEAR(std::stod(lever[16]), std::fabs(std::stod(lever[9]) - std::stod(base[9])), 2e-6);
+  EXPECT_EQ(fracopt::testing::run_command(bench(kTinyDesign, dir, "--baseline nonsense"), &out), 2)
+      << out;
+  EXPECT_NE(out.find("--baseline: no variant named nonsense"), std::string::npos) << out;
   fs::remove_all(dir);
 }
 

@@ -199,6 +199,28 @@ TEST(Fidelity, StiffnessReductionKeepsTheAdhesiveEquilibriumForce) {
   EXPECT_GT(soft.dem.dt, full.dem.dt) << "a softer contact allows a longer step";
 }
 
+// Lever 4b: no preset resolves the adhesive contact apart from the impact (0 = steps_per_contact),
+// the summary's fidelity record lists the knob, and set, it lengthens the step exactly by the ratio
+// of the counts while the coating sets it (the calibration coating on the calibration scene).
+TEST(Fidelity, AdhesiveStepKnobIsOffInEveryPresetRecordedAndActsOnTheCoatingsLimit) {
+  const auto d = design::load_design_file(std::string(FRACOPT_SOURCE_DIR) +
+                                          "/designs/calibration-quarter.json");
+  for (const auto preset : {design::FidelityPreset::kReference, design::FidelityPreset::kStandard,
+                            design::FidelityPreset::kScreening}) {
+    const Fidelity f = make_fidelity(d, preset);
+    EXPECT_EQ(f.adhesive_steps_per_contact, 0.0);
+    EXPECT_EQ(to_json(f).at("adhesive_steps_per_contact"), 0.0);
+  }
+  Fidelity f = make_fidelity(d, design::FidelityPreset::kScreening);
+  const Scene base = make_scene(d, f, 1, 1);
+  f.adhesive_steps_per_contact = 2.0;
+  const Scene lever = make_scene(d, f, 1, 1);
+  EXPECT_NEAR(lever.dem.dt / base.dem.dt, f.steps_per_contact / 2.0, 1e-12);
+  EXPECT_TRUE(std::any_of(lever.notes.begin(), lever.notes.end(), [](const std::string& n) {
+    return n.find("adhesive contact resolved with 2 steps") != std::string::npos;
+  })) << ::testing::PrintToString(lever.notes);
+}
+
 // The paper's base case under the "resting" reading (issue 16): the scene reports its bond against
 // a grain's weight and the slurry's drag. By hand (0.4 mm grains, 2200 kg/m³, G 100 MPa, ν 0.25,
 // F_vis,max 1e-5 N, 20 mPa s water at 0.27 m/s): pull-off (4/27) F_vis,max (1 + O(δ/R*)) =

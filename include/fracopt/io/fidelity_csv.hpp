@@ -57,6 +57,10 @@ struct KeptRows {
   /// @brief What row `r` measured, as the measurement of `v` with `seed`.
   sim::FidelityMeasurement measurement(std::size_t r, const sim::FidelityVariant& v,
                                        std::uint64_t seed) const;
+  /// @brief The rows in this version's columns (kFidelityCsvHeader), to be written back: a
+  /// column an older file lacks is filled in (adhesive_steps_per_contact 0 and baseline
+  /// reference, which is what those rows ran with; cpu_s and bank_height_m "nan", not recorded).
+  std::vector<std::string> lines() const;
 };
 
 /// @brief The rows of `file` to append to (none when it does not exist).

@@ -26,6 +26,11 @@ struct Fidelity {
   double dem_dt_s = 0.0;            ///< fixed DEM step; 0: from the Rayleigh and Hertz limits
   double rayleigh_fraction = 0.3;   ///< share of the Rayleigh time allowed for the automatic step
   double steps_per_contact = 10.0;  ///< steps resolving the Hertz contact at impact_speed
+  /// Steps resolving the coating's resting adhesive contact (dem::TimeStepLimits::adhesion_s);
+  /// 0: steps_per_contact, as in every preset. A fidelity lever (issue 15, 4b), measured in
+  /// reports/fidelity-levers; its floor is the stability of the packing's fastest mode
+  /// (docs/dem.md "The adhesive step rule").
+  double adhesive_steps_per_contact = 0.0;
   /// Fastest expected impact, as a multiple of the slurry velocity, for the automatic step
   /// (dry scenes use the free-fall speed over the slot height instead).
   double impact_speed_factor = 1.5;

@@ -25,15 +25,18 @@ struct FidelityVariant {
 
 /// @brief `reference` first (the baseline the others are measured against), then `standard`,
 /// `screening`, and the single knobs on `reference`: the DEM step of `standard`, the fluid
-/// steps of `standard` and `screening`, the softened contacts of `screening`, the 3-D fluid.
+/// steps of `standard` and `screening`, the softened contacts of `screening`, sleeping, the
+/// levers of issue 15 on `screening` (fewer steps per resting adhesive contact, s = 0.05, both),
+/// the 3-D fluid.
 /// The design's numerics overrides apply to every variant as make_fidelity applies them.
 std::vector<FidelityVariant> fidelity_variants(const design::Design& design);
 
-/// @brief The variants named in `only`, and `reference` (the baseline always runs); every
-/// variant when `only` is empty. Order as in `variants`.
+/// @brief The variants named in `only`, and `baseline` (it always runs); every variant when
+/// `only` is empty. The baseline first, the others in the order of `variants`.
 /// @throws fracopt::InputError for a name that is not a variant.
 std::vector<FidelityVariant> select_variants(const std::vector<FidelityVariant>& variants,
-                                             const std::vector<std::string>& only);
+                                             const std::vector<std::string>& only,
+                                             const std::string& baseline = "reference");
 
 /// @brief What one variant measured on one seed of the scene.
 struct FidelityMeasurement {
@@ -45,7 +48,11 @@ struct FidelityMeasurement {
   double placed = 0.0;           ///< placed fraction [-]
   double exited_fraction = 0.0;  ///< exited / injected [-]
   double wall_s = 0.0;           ///< wall time of the run [s]
-  double dem_dt_s = 0.0;         ///< the DEM step it chose [s]
+  /// CPU time of the process over the run, user + system, all threads [s]: on a shared machine
+  /// the figure to compare, the wall time is the load's
+  double cpu_s = 0.0;
+  double bank_height_m = 0.0;  ///< equilibrium bank height at the end (median column) [m]
+  double dem_dt_s = 0.0;       ///< the DEM step it chose [s]
   std::size_t clusters = 0, largest = 0;
   std::uint64_t injected = 0, settled = 0;
 };
