@@ -58,7 +58,9 @@ class GaussianProcess {
   Eigen::VectorXd y_;  // standardised
   double y_mean_ = 0.0, y_scale_ = 1.0;
   Eigen::VectorXd theta_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  // Factorised (empty) from the start: a default LLT leaves its info member unset, and copying an
+  // unfitted model (the believer's copy of a search's unused constraint model) read it (UBSan).
+  Eigen::LLT<Eigen::MatrixXd> llt_{Eigen::MatrixXd()};
   Eigen::VectorXd alpha_;
 };
 
