@@ -89,6 +89,20 @@ std::string median_cost_cell(std::vector<double> v, int budget) {
   return buf;
 }
 
+// The searches the two-tier tables compare: the surrogate on the high tier alone, or the
+// multi-fidelity search over both tiers at their costs; one confirmation of the best candidate.
+fo::OptimizerOptions two_tier_options(const ft::TwoTierFunction& f, bool mf, int budget, int seed) {
+  fo::OptimizerOptions o;
+  o.algorithm = mf ? fo::Algorithm::kMultiFidelity : fo::Algorithm::kSurrogate;
+  o.max_evaluations = budget;
+  o.ladder = mf ? std::vector<std::string>{f.low_label, "high"} : std::vector<std::string>{"high"};
+  if (mf) o.fidelity_costs = {f.cost_low, f.cost_high};
+  o.confirm_candidates = 1;
+  o.confirm_replicas = 1;
+  o.seed = static_cast<std::uint64_t>(seed);
+  return o;
+}
+
 int multi_fidelity_table(int seeds, int budget, int dimension, bool verbose, double stop) {
   const auto f = ft::make_two_tier_function(dimension);
   std::printf(
@@ -100,16 +114,8 @@ int multi_fidelity_table(int seeds, int budget, int dimension, bool verbose, dou
     int own_stop = 0;
     double wall = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
-      fo::OptimizerOptions o;
-      o.algorithm = mf ? fo::Algorithm::kMultiFidelity : fo::Algorithm::kSurrogate;
-      o.max_evaluations = budget;
-      o.ladder =
-          mf ? std::vector<std::string>{f.low_label, "high"} : std::vector<std::string>{"high"};
-      if (mf) o.fidelity_costs = {f.cost_low, f.cost_high};
+      fo::OptimizerOptions o = two_tier_options(f, mf, budget, seed);
       if (stop >= 0) o.stop_ei_noise = stop;
-      o.confirm_candidates = 1;
-      o.confirm_replicas = 1;
-      o.seed = static_cast<std::uint64_t>(seed);
       const auto t0 = std::chrono::steady_clock::now();
       const auto s = fo::Optimizer(f.variables, o).run(ft::make_evaluator(f));
       wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -225,16 +231,8 @@ int batch_table(int seeds, int budget, int dimension) {
       int own_stop = 0;
       double wall = 0;
       for (int seed = 1; seed <= seeds; ++seed) {
-        fo::OptimizerOptions o;
-        o.algorithm = mf ? fo::Algorithm::kMultiFidelity : fo::Algorithm::kSurrogate;
-        o.max_evaluations = budget;
-        o.ladder =
-            mf ? std::vector<std::string>{f.low_label, "high"} : std::vector<std::string>{"high"};
-        if (mf) o.fidelity_costs = {f.cost_low, f.cost_high};
-        o.confirm_candidates = 1;
-        o.confirm_replicas = 1;
+        fo::OptimizerOptions o = two_tier_options(f, mf, budget, seed);
         o.batch_size = q;
-        o.seed = static_cast<std::uint64_t>(seed);
         CountingPool pool(ft::make_evaluator(f));
         const auto t0 = std::chrono::steady_clock::now();
         const auto s = fo::Optimizer(f.variables, o).run(pool);
