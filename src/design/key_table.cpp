@@ -350,6 +350,10 @@ void add_stage_keys(KeyBuilder& b) {
   b.number("/stage/stage_proppant_t", kRequired, gt(0), kTonne,
            "proppant mass of continuous injection, the reference for savings",
            FRACOPT_ACC(stage->stage_proppant_kg));
+  b.optional_number("/stage/reference_pump_rate_m3_min", gt(0), kM3PerMin,
+                    "pump rate of the stage's own plan, for the pumping time the optimum saves or "
+                    "spends against it; null: not given",
+                    FRACOPT_ACC(stage->reference_pump_rate_m3_s));
 }
 
 #undef FRACOPT_ACC

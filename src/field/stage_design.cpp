@@ -237,6 +237,22 @@ StageDesign build_stage_design(const design::Design& d, const ModelPoint& p) {
   if (out.reference_proppant_kg > 0.0)
     out.proppant_saved_vs_reference_fraction =
         1.0 - out.total_proppant_kg / out.reference_proppant_kg;
+
+  out.as_scheduled = {out.total_proppant_kg, out.total_clean_m3, out.total_slurry_m3, q,
+                      out.total_time_min};
+  // Continuous: every step at the schedule's rate, the slurry part without gaps; its clean fluid
+  // is the same, only the grains' volume is added.
+  const double continuous_slurry = out.total_clean_m3 + out.continuous_proppant_kg / rho_p;
+  out.continuous = {out.continuous_proppant_kg, out.total_clean_m3, continuous_slurry, q,
+                    continuous_slurry / q};
+  // The stage's own plan: its fluid and proppant; its pumping time only where it names a rate.
+  out.reference.proppant_kg = st.stage_proppant_kg;
+  out.reference.clean_m3 = stage_fluid;
+  out.reference.slurry_m3 = stage_fluid + st.stage_proppant_kg / rho_p;
+  if (st.reference_pump_rate_m3_s) {
+    out.reference.rate_m3_min = *st.reference_pump_rate_m3_s * 60.0;
+    out.reference.time_min = out.reference.slurry_m3 / *out.reference.rate_m3_min;
+  }
   return out;
 }
 
@@ -244,6 +260,14 @@ namespace {
 
 nlohmann::json opt(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json pumping_json(const StagePumping& p) {
+  return {{"proppant_kg", p.proppant_kg},
+          {"clean_m3", p.clean_m3},
+          {"slurry_m3", p.slurry_m3},
+          {"rate_m3_min", opt(p.rate_m3_min)},
+          {"time_min", opt(p.time_min)}};
 }
 
 }  // namespace
@@ -322,6 +346,10 @@ nlohmann::json to_json(const StageDesign& s) {
           {"proppant_saved_fraction", s.proppant_saved_fraction},
           {"reference_proppant_kg", s.reference_proppant_kg},
           {"proppant_saved_vs_reference_fraction", opt(s.proppant_saved_vs_reference_fraction)},
+          {"comparison",
+           {{"as_scheduled", pumping_json(s.as_scheduled)},
+            {"continuous", pumping_json(s.continuous)},
+            {"reference", pumping_json(s.reference)}}},
           {"wellbore",
            {{"casing_id_m", opt(s.casing_id_m)},
             {"volume_m3", opt(s.wellbore_volume_m3)},

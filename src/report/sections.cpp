@@ -341,6 +341,7 @@ Section stage_design(const ReportInput& in, const json& sd, bool from_file) {
                             "saturates after " + fixed(num_at(soft, "saturation_min"), 0) +
                             " min)"});
   s.blocks.push_back(kv);
+  for (auto& b : stage_comparison(sd)) s.blocks.push_back(std::move(b));
 
   Table c;
   c.caption = "Proppant concentration — the same slurry in four measures (say which one you quote)";

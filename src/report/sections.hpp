@@ -24,6 +24,10 @@ Table fidelity_use_table(const io::EvaluationRows& rows);
 std::optional<Table> screen_vs_confirm_table(const io::EvaluationRows& rows);
 Section stage_design(const ReportInput& in, const nlohmann::json& stage, bool from_file);
 Section pump_schedule(const nlohmann::json& stage);
+/// stage_comparison.cpp: the schedule against the same stage pumped continuously and against the
+/// stage's own plan (a table and what each difference is); empty for a file without
+/// /stage_design/comparison.
+std::vector<Block> stage_comparison(const nlohmann::json& stage);
 Section simulation(const ReportInput& in);
 Section design_inputs(const ReportInput& in);
 Section fidelity(const ReportInput& in);

@@ -99,11 +99,25 @@ TEST(DesignParse, FileUnitsConvertToSI) {
       "stage_proppant_t": 90, "pump_rate_limits_m3_min": [3, 12]},)");
   const Design d = parse_design(t, "x.json");
   ASSERT_TRUE(d.stage);
+  EXPECT_FALSE(d.stage->reference_pump_rate_m3_s.has_value());  // optional, no default
   EXPECT_DOUBLE_EQ(d.stage->casing_od_m, 0.1397);
   EXPECT_DOUBLE_EQ(d.stage->stage_proppant_kg, 90000.0);     // t -> kg
   EXPECT_DOUBLE_EQ(d.stage->pump_rate_limits_m3_s[1], 0.2);  // 12 m3/min -> m3/s
   EXPECT_EQ(d.stage->wings, 2);                              // default
   EXPECT_EQ(d.stage->time_scaling, TimeScaling::kLength);
+  std::string with_rate = t;
+  with_rate.replace(with_rate.find("\"stage_fluid_m3\""), 0,
+                    "\"reference_pump_rate_m3_min\": 12, ");
+  EXPECT_DOUBLE_EQ(*parse_design(with_rate, "x.json").stage->reference_pump_rate_m3_s, 0.2);
+  std::string bad = t;
+  bad.replace(bad.find("\"stage_fluid_m3\""), 0, "\"reference_pump_rate_m3_min\": 0, ");
+  try {
+    (void)parse_design(bad, "x.json");
+    ADD_FAILURE() << "a zero reference pump rate was accepted";
+  } catch (const fracopt::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/stage/reference_pump_rate_m3_min"), std::string::npos)
+        << e.what();
+  }
 }
 
 // The design fuzzer's find: an integer key given a float beyond long long's range was cast to

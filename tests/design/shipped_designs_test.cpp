@@ -130,15 +130,23 @@ TEST(ShippedDesigns, WellXStageIsSection33) {
   EXPECT_DOUBLE_EQ(d.stage->casing_od_m, 0.1397);
   // The main job runs the quarter-scale model (docs/calibration.md): the paper's gap, grains and
   // fluid on a 75 x 15 mm slot, so the paper's 0.1-1.0 s gap range is a quarter of it and the
-  // field times (2000x here, 500x on the 300 mm slot) are the same. Pump rate and pulse gap are
-  // searched; viscosity and concentration stay the stage's.
+  // field times (2000x here, 500x on the 300 mm slot) are the same. All four of the mission's
+  // variables are searched (issue 17): pump rate, viscosity over the fluid system's 10-60 mPa s,
+  // concentration and gap, for the continuous pore score, two proposals a round (two MPI ranks).
   expect_quarter_scale(
       load_design_file(fs::path(FRACOPT_SOURCE_DIR) / "tests/field/data/well-x-paper-scale.json"),
       d);
   EXPECT_DOUBLE_EQ(d.slot.length_m, 0.075);
   const auto& vars = d.optimization->variables;
-  ASSERT_TRUE(vars[DesignVariable::kVelocity] && vars[DesignVariable::kGap]);
-  EXPECT_FALSE(vars[DesignVariable::kViscosity] || vars[DesignVariable::kConcentration]);
+  ASSERT_TRUE(vars[DesignVariable::kVelocity] && vars[DesignVariable::kGap] &&
+              vars[DesignVariable::kViscosity] && vars[DesignVariable::kConcentration]);
+  EXPECT_DOUBLE_EQ((*vars[DesignVariable::kViscosity])[0], 10);
+  EXPECT_DOUBLE_EQ((*vars[DesignVariable::kViscosity])[1], 60);
+  EXPECT_EQ(d.optimization->objective, Objective::kMaxPoreScore);
+  EXPECT_EQ(d.optimization->batch_size, 2);
+  EXPECT_GE(d.optimization->replicas, 3);
+  ASSERT_TRUE(d.stage->reference_pump_rate_m3_s);
+  EXPECT_DOUBLE_EQ(*d.stage->reference_pump_rate_m3_s * 60, 12.0);  // well X as pumped
   EXPECT_DOUBLE_EQ((*vars[DesignVariable::kGap])[0] * 4, 0.1);
   EXPECT_DOUBLE_EQ((*vars[DesignVariable::kGap])[1] * 4, 1.0);
   EXPECT_TRUE(d.proppant.coating.wall_adhesion);

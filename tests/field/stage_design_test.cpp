@@ -179,3 +179,70 @@ TEST(StageDesign, JsonHasTheContractKeysAndRoundTrips) {
 }
 
 }  // namespace
+
+// Issue 17: all four searched variables reach the stage. v = 0.3 m/s, 35 mPa·s, c = 0.05 and a
+// 0.2 s model gap (the design's 0.5 s pulse kept) on well X at 500x.
+TEST(StageDesign, FourVariableOptimumMapsEveryVariable) {
+  const auto d = load("well-x-paper-scale.json");
+  const StageDesign s = build_stage_design(d, model_point_with(d, {{"velocity_m_s", 0.3},
+                                                                   {"viscosity_mPa_s", 35.0},
+                                                                   {"concentration", 0.05},
+                                                                   {"gap_s", 0.2}}));
+  // Q = 0.3 x 0.3096 m2 x 60 = 5.5728 m3/min.
+  EXPECT_NEAR(s.pump_rate_m3_min, 5.5728, 1e-9);
+  EXPECT_EQ(s.pump_rate_status, "within_limits");
+  // The fluid system's viscosity is the model's: matched Reynolds number (same fluid).
+  EXPECT_DOUBLE_EQ(s.viscosity_mPa_s, 35.0);
+  // c = 0.05: 110 kg/m3 of slurry; 110 / 0.95 = 115.78947 kg/m3 of clean fluid; / 119.826427 =
+  // 0.9663100 ppa; / 1650 = 0.0701754 sand ratio.
+  EXPECT_NEAR(s.concentration_kg_m3_slurry, 110.0, 1e-9);
+  EXPECT_NEAR(s.concentration_kg_m3_clean, 115.78947, 1e-5);
+  EXPECT_NEAR(s.concentration_ppa, 0.9663100, 1e-7);
+  EXPECT_NEAR(s.sand_ratio, 0.0701754, 1e-7);
+  // Pulse 0.5 x 500 = 250 s, gap 0.2 x 500 = 100 s.
+  ASSERT_TRUE(s.pulse_on_s && s.pulse_gap_s);
+  EXPECT_NEAR(*s.pulse_on_s, 250.0, 1e-9);
+  EXPECT_NEAR(*s.pulse_gap_s, 100.0, 1e-9);
+  // First pulse: 5.5728 x 250/60 x 0.95 = 22.0590 m3 of clean fluid carrying 22.0590 x
+  // 115.78947 = 2554.2 kg; first gap 5.5728 x 100/60 = 9.288 m3 of clean fluid.
+  ASSERT_GE(s.schedule.size(), 3u);
+  EXPECT_NEAR(s.schedule[1].clean_m3, 22.0590, 1e-4);
+  EXPECT_NEAR(s.schedule[1].proppant_kg, 2554.2, 0.05);
+  EXPECT_NEAR(s.schedule[1].concentration, 0.05, 1e-12);
+  EXPECT_NEAR(s.schedule[2].clean_m3, 9.288, 1e-9);
+  EXPECT_EQ(s.schedule[2].proppant_kg, 0.0);
+}
+
+// The schedule against the same stage pumped continuously and against the stage's own plan,
+// by hand from the totals of PulsedScheduleOfWellX (rho_p = 2200 kg/m3).
+TEST(StageDesign, ComparisonAgainstContinuousAndTheStagesPlan) {
+  auto d = load("well-x-paper-scale.json");
+  ModelPoint p = model_point_of(d);
+  p.velocity_m_s = 0.269;
+  const StageDesign none = build_stage_design(d, p);
+  // Without a reference rate the plan's pumping time is unknown, not guessed.
+  EXPECT_FALSE(none.reference.rate_m3_min.has_value());
+  EXPECT_FALSE(none.reference.time_min.has_value());
+  EXPECT_EQ(to_json(none)["comparison"]["reference"]["time_min"], nullptr);
+
+  d.stage->reference_pump_rate_m3_s = 12.0 / 60.0;  // well X as pumped
+  const StageDesign s = build_stage_design(d, p);
+  EXPECT_NEAR(s.as_scheduled.proppant_kg, 144307.1, 0.5);
+  EXPECT_NEAR(s.as_scheduled.clean_m3, 1800.0, 1e-6);
+  EXPECT_NEAR(*s.as_scheduled.time_min, 373.3470, 1e-3);
+  // Continuous: 299646.9 kg, so 1800 + 299646.9 / 2200 = 1936.2031 m3 of slurry at 4.996944
+  // m3/min = 387.4775 min: the pulses save proppant and, pumping less grain volume, 14 min.
+  EXPECT_NEAR(s.continuous.proppant_kg, 299646.9, 0.5);
+  EXPECT_NEAR(s.continuous.clean_m3, 1800.0, 1e-6);
+  EXPECT_NEAR(s.continuous.slurry_m3, 1936.2031, 1e-3);
+  EXPECT_NEAR(*s.continuous.time_min, 387.4775, 1e-3);
+  // The plan: 1800 m3 and 90 t, 1800 + 90000 / 2200 = 1840.9091 m3 at 12 m3/min = 153.4091 min.
+  EXPECT_NEAR(s.reference.proppant_kg, 90000.0, 1e-9);
+  EXPECT_NEAR(s.reference.slurry_m3, 1840.9091, 1e-4);
+  EXPECT_NEAR(*s.reference.rate_m3_min, 12.0, 1e-12);
+  EXPECT_NEAR(*s.reference.time_min, 153.4091, 1e-4);
+  const auto j = to_json(s)["comparison"];
+  EXPECT_NEAR(j["reference"]["time_min"].get<double>(), 153.4091, 1e-4);
+  EXPECT_NEAR(j["continuous"]["proppant_kg"].get<double>(), 299646.9, 0.5);
+  EXPECT_NEAR(j["as_scheduled"]["rate_m3_min"].get<double>(), 4.996944, 1e-6);
+}

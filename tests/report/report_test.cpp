@@ -254,6 +254,30 @@ TEST_F(Report, AOneColumnBankIsCalledMarginal) {
   EXPECT_NE(md.find("A 75 × 15 × 2 mm slot"), std::string::npos);
 }
 
+// Issue 17: the stage design sets the schedule beside the same stage pumped continuously and
+// the stage's own plan (well X: 12 m3/min as pumped), each difference said as what it is.
+TEST_F(Report, StageDesignComparesTheScheduleWithContinuousAndTheStagesPlan) {
+  const json d = json::parse(slurp(fs::path(FRACOPT_SOURCE_DIR) / "designs/well-x-stage.json"));
+  const auto out = write_report(write_simulate(d, 0.027, 0.030), dir_ / "rep");
+  const std::string md = slurp(out.markdown);
+  EXPECT_NE(md.find("**Against the stage's plan**"), std::string::npos);
+  EXPECT_NE(md.find("| pumping time (min) |"), std::string::npos);
+  // 0.27 m/s is 5.02 m3/min: slower than the plan's 12, so it pumps longer; its gaps carry no
+  // sand, so it places less than continuous pumping would.
+  EXPECT_NE(md.find("Against the same stage pumped continuously"), std::string::npos);
+  EXPECT_NE(md.find("t saved ("), std::string::npos);
+  EXPECT_NE(md.find("min more ("), std::string::npos);
+  EXPECT_NE(md.find("at 12.0 m³/min"), std::string::npos);
+  EXPECT_NE(md.find("clean fluid the same"), std::string::npos);
+
+  json plain = d;  // no reference rate: no pumping time compared, and the report says why
+  plain["stage"].erase("reference_pump_rate_m3_min");
+  const std::string md2 =
+      slurp(write_report(write_simulate(plain, 0.027, 0.030), dir_ / "rep2").markdown);
+  EXPECT_NE(md2.find("not given"), std::string::npos);
+  EXPECT_NE(md2.find("/stage/reference\\_pump\\_rate\\_m3\\_min"), std::string::npos);  // escaped
+}
+
 TEST_F(Report, SimulateFileGivesBothFilesWithItsNumbersAndEscapedStrings) {
   const fs::path h5 = write_simulate(hostile_well_x());
   const auto out = write_report(h5, dir_ / "rep");

@@ -228,6 +228,9 @@ struct Stage {
   double proppant_bulk_density_kg_m3 = 1650.0;
   double stage_fluid_m3 = 0.0;     ///< clean fluid planned for the stage
   double stage_proppant_kg = 0.0;  ///< continuous-injection reference mass
+  /// Pump rate of the stage's own plan (its reference design) [m³/s]; none: not given, so the
+  /// report compares no pumping time with it.
+  std::optional<double> reference_pump_rate_m3_s;
 };
 
 /// @brief A validated design. `source_json` is the file's text as given, for echoing in results.

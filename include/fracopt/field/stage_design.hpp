@@ -62,6 +62,16 @@ struct ArrivalSoftening {
   double saturation_min = 0.0;   ///< softening minutes at which P reaches P_max
 };
 
+/// @brief One way of pumping the whole stage (pad, sand, flush), for the comparison of the
+/// schedule against the stage's own plan. Volumes m³, mass kg, rate m³/min, time min.
+struct StagePumping {
+  double proppant_kg = 0.0;
+  double clean_m3 = 0.0;
+  double slurry_m3 = 0.0;             ///< clean fluid plus the proppant's grain volume
+  std::optional<double> rate_m3_min;  ///< none: the stage gives no rate for this plan
+  std::optional<double> time_min;     ///< slurry / rate; none without a rate
+};
+
 /// @brief The stage design, field units unless the name says otherwise.
 struct StageDesign {
   std::string well, formation;
@@ -92,6 +102,11 @@ struct StageDesign {
   double proppant_saved_fraction = 0.0;  ///< 1 − total / continuous_proppant_kg
   double reference_proppant_kg = 0.0;    ///< the stage's stage_proppant_t (0: not given)
   std::optional<double> proppant_saved_vs_reference_fraction;
+  /// The three plans the report sets side by side (docs/report.md, "Against the stage's plan"):
+  /// this schedule; the same stage pumped continuously at the same rate and concentration (the
+  /// gaps carrying sand too); the stage's own plan (`stage_fluid_m3`, `stage_proppant_t`,
+  /// `reference_pump_rate_m3_min`).
+  StagePumping as_scheduled, continuous, reference;
 
   std::optional<double> casing_id_m;  ///< none: casing size not in the table
   std::optional<double> wellbore_volume_m3;

@@ -1,0 +1,95 @@
+// The schedule against the stage's own plan (issue 17): proppant, fluid and pumping time, each
+// difference said as what it is (saved or more), against the same stage pumped continuously and
+// against the stage's reference design.
+#include <cmath>
+#include <string>
+
+#include "sections.hpp"
+
+namespace fracopt::report::sections {
+
+namespace {
+
+using nlohmann::json;
+
+double member(const json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return NAN;
+  return j[key].get<double>();
+}
+
+const json& object_at(const json& j, const char* key) {
+  static const json kNull;
+  return j.is_object() && j.contains(key) && j[key].is_object() ? j[key] : kNull;
+}
+
+// "12.3 t saved (4.5 %)", "12.3 t more (4.5 %)" or "the same", as ours stands to theirs.
+std::string difference(double ours, double theirs, double scale, const char* unit, int digits) {
+  if (!std::isfinite(ours) || !std::isfinite(theirs)) return "–";
+  const double d = (theirs - ours) / scale;
+  if (std::abs(d) < 0.5 * std::pow(10.0, -digits)) return "the same";
+  std::string text = fixed(std::abs(d), digits) + " " + unit + (d > 0 ? " saved" : " more");
+  if (theirs != 0.0) text += " (" + fixed(100.0 * std::abs(theirs - ours) / theirs, 1) + " %)";
+  return text;
+}
+
+std::string cell(double v, double scale, int digits, const char* absent) {
+  return std::isfinite(v) ? fixed(v / scale, digits) : absent;
+}
+
+}  // namespace
+
+std::vector<Block> stage_comparison(const json& stage) {
+  const json& cmp = object_at(stage, "comparison");
+  const json& ours = object_at(cmp, "as_scheduled");
+  const json& cont = object_at(cmp, "continuous");
+  const json& ref = object_at(cmp, "reference");
+  if (ours.is_null() || cont.is_null() || ref.is_null()) return {};  // a file from before it
+
+  Table t;
+  t.caption = "Against the stage's plan";
+  t.header = {"", "this schedule", "the same stage pumped continuously", "the stage's own plan"};
+  t.numeric = {false, true, true, true};
+  struct Row {
+    const char* label;
+    const char* key;
+    double scale;
+    int digits;
+  };
+  for (const Row& r :
+       {Row{"pump rate (m³/min)", "rate_m3_min", 1.0, 2},
+        Row{"proppant (t)", "proppant_kg", 1e3, 1}, Row{"clean fluid (m³)", "clean_m3", 1.0, 0},
+        Row{"slurry (m³)", "slurry_m3", 1.0, 0}, Row{"pumping time (min)", "time_min", 1.0, 0}})
+    t.rows.push_back({r.label, cell(member(ours, r.key), r.scale, r.digits, "–"),
+                      cell(member(cont, r.key), r.scale, r.digits, "–"),
+                      cell(member(ref, r.key), r.scale, r.digits, "not given")});
+
+  const auto against = [&](const json& other) {
+    return "proppant " +
+           difference(member(ours, "proppant_kg"), member(other, "proppant_kg"), 1e3, "t", 1) +
+           "; clean fluid " +
+           difference(member(ours, "clean_m3"), member(other, "clean_m3"), 1.0, "m³", 0) +
+           "; pumping time " +
+           (std::isfinite(member(other, "time_min"))
+                ? difference(member(ours, "time_min"), member(other, "time_min"), 1.0, "min", 0)
+                : std::string("not compared (the stage names no pump rate for its plan: "
+                              "/stage/reference_pump_rate_m3_min)"));
+  };
+  Bullets b;
+  b.items.push_back(
+      "Against the same stage pumped continuously (the gaps carrying sand at the "
+      "same concentration and rate): " +
+      against(cont) + ".");
+  b.items.push_back("Against the stage's own plan (its planned fluid and proppant mass" +
+                    std::string(std::isfinite(member(ref, "rate_m3_min"))
+                                    ? " at " + fixed(member(ref, "rate_m3_min"), 1) + " m³/min"
+                                    : "") +
+                    "): " + against(ref) + ".");
+  b.items.push_back(
+      "The schedule is built on the stage's planned clean fluid, so fluid is the same in all "
+      "three; what the pulses change is the proppant and, through the rate, the pumping time. "
+      "The savings are the schedule's arithmetic at the optimum's concentration, not a "
+      "prediction of conductivity.");
+  return {t, b};
+}
+
+}  // namespace fracopt::report::sections
