@@ -14,6 +14,7 @@
 #include "fracopt/design/load.hpp"
 #include "fracopt/design/variables.hpp"
 #include "fracopt/io/checkpoint_file.hpp"
+#include "fracopt/io/checkpoint_policy.hpp"
 #include "fracopt/io/simulation_output.hpp"
 #include "fracopt/sim/fidelity.hpp"
 #include "fracopt/sim/scene.hpp"
@@ -28,9 +29,6 @@
 namespace fracopt::cli {
 
 namespace {
-
-// The default checkpoint interval without --checkpoint-every: 10 wall minutes.
-constexpr double kDefaultCheckpointWallS = 600.0;
 
 // Refuse an output path whose folder does not exist, or refuses a new file, before any work is
 // done: a file is created there and removed (access() would say yes to root on a read-only
@@ -117,21 +115,9 @@ int cmd_simulate(int argc, char** argv) {
   std::filesystem::path checkpoint;
   if (out) {
     checkpoint = io::checkpoint_path(*out);
-    const io::CheckpointIdentity identity{
-        scene.name, io::text_hash(design::design_json_with_variables(d).dump()),
-        std::string(design::to_string(preset)), seed, scene.dem.threads};
-    if (every) {
-      checkpointing.every_model_s = *every;
-      checkpointing.on_signal = *every > 0;
-    } else {
-      checkpointing.every_wall_s = kDefaultCheckpointWallS;
-    }
-    if (checkpointing.every_model_s > 0 || checkpointing.every_wall_s > 0 ||
-        checkpointing.on_signal) {
-      checkpointing.save = [checkpoint, identity](double t, const auto& fields) {
-        io::write_checkpoint(checkpoint, identity, t, fields);
-      };
-    }
+    const io::CheckpointIdentity identity =
+        io::run_identity(scene, d, std::string(design::to_string(preset)), seed);
+    checkpointing = io::checkpoint_policy(checkpoint, identity, every);
     std::error_code ec;
     if (resume && std::filesystem::exists(checkpoint, ec)) {
       from.emplace(checkpoint);

@@ -30,14 +30,22 @@ void check_multi_fidelity(const Optimization& o, const json& root, const Ok& ok,
     const std::pair<const char*, bool> given[] = {
         {"/optimization/fidelity_costs", o.fidelity_costs.has_value()},
         {"/optimization/initial_high_points",
-         o.initial_high_points != defaults.initial_high_points},
-        {"/optimization/stop_ei_noise", o.stop_ei_noise != defaults.stop_ei_noise}};
+         o.initial_high_points != defaults.initial_high_points}};
     for (const auto& [p, set] : given) {
       if (set && present(root, p)) {
         out.push_back({p, "applies only to /optimization/algorithm \"multi_fidelity\", got \"" +
                               o.algorithm + "\" (remove it or choose multi_fidelity)"});
       }
     }
+    // The stop rule is the surrogate's too; `auto` may resolve to NLopt, which has none. A 1
+    // is let through: the resolved echo of every results file written before the key became
+    // optional holds the old default 1, whatever the algorithm.
+    if (o.stop_ei_noise && *o.stop_ei_noise != 1.0 && o.algorithm != "surrogate" &&
+        present(root, "/optimization/stop_ei_noise"))
+      out.push_back({"/optimization/stop_ei_noise",
+                     "applies only to /optimization/algorithm \"surrogate\" or "
+                     "\"multi_fidelity\", got \"" +
+                         o.algorithm + "\" (remove it or choose one of them)"});
   }
   if (ok({"/optimization/ladder"})) {
     if (mf && o.ladder.size() < 2) {

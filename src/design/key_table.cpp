@@ -285,10 +285,12 @@ void add_optimization_keys(KeyBuilder& b) {
             "multi_fidelity: initial Latin-hypercube points at the second ladder level; 0: auto "
             "= max(variables + 1, 3), else >= 2",
             FRACOPT_ACC(optimization->initial_high_points));
-  b.number("/optimization/stop_ei_noise", 1.0, ge(0), kNone,
-           "multi_fidelity: stop when the expected improvement is below this many times the "
-           "high tier's noise std-dev at three proposals in a row; 0: only the budget stops",
-           FRACOPT_ACC(optimization->stop_ei_noise));
+  b.optional_number("/optimization/stop_ei_noise", ge(0), kNone,
+                    "surrogate, multi_fidelity: stop when the expected improvement is below "
+                    "this many times the fitted noise std-dev (multi_fidelity: the high tier's) "
+                    "at three rounds in a row; 0: only the budget stops; null: 1 for "
+                    "multi_fidelity, off for the surrogate",
+                    FRACOPT_ACC(optimization->stop_ei_noise));
   b.integer("/optimization/batch_size", 1, closed(1, 1000),
             "surrogate, multi_fidelity: points proposed per round (kriging believer) and "
             "evaluated together, e.g. one per MPI rank; 1: one at a time; other algorithms: 1",

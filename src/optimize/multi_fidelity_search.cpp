@@ -20,9 +20,6 @@ namespace fracopt::optimize::detail {
 namespace {
 
 constexpr int kLow = 0, kHigh = 1;
-// The stop rule must hold at this many proposals in a row (one low value can be a refit's
-// accident).
-constexpr int kStopPatience = 3;
 
 double min_distance(const std::vector<double>& u, const EvaluationSession& s, int tier) {
   double best = std::numeric_limits<double>::infinity();
@@ -137,12 +134,6 @@ void update_costs(EvaluationSession& s, const OptimizerOptions& o) {
   s.set_tier_costs({w_lo > 0 && w_hi > 0 ? w_lo / w_hi : 1.0, 1.0});
 }
 
-std::string format(const char* fmt, double a, double b, double c) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
-}
-
 }  // namespace
 
 SearchOutcome run_multi_fidelity_search(EvaluationSession& s, const OptimizerOptions& o) {
@@ -210,14 +201,11 @@ SearchOutcome run_multi_fidelity_search(EvaluationSession& s, const OptimizerOpt
       const auto [u, ei] = propose(acq, s, batch, o, proposal++);
       if (j == 0) {
         const double noise = gp.noise_std_dev(kHigh);
-        if (o.stop_ei_noise > 0 && ei < o.stop_ei_noise * noise) {
+        const double stop_ei_noise = o.stop_ei_noise.value_or(1.0);
+        if (stop_ei_noise > 0 && ei < stop_ei_noise * noise) {
           if (++low_ei >= kStopPatience) {
             out.termination =
-                format("expected improvement %.3g below %.3g x the high tier's noise std-dev %.3g",
-                       ei, o.stop_ei_noise, noise) +
-                " at " + std::to_string(kStopPatience) +
-                (o.batch_size > 1 ? " rounds in a row (each round's first proposal)"
-                                  : " proposals in a row");
+                stop_rule_termination(ei, stop_ei_noise, "high tier's", noise, o.batch_size);
             stop = true;
             break;
           }

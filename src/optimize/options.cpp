@@ -70,8 +70,9 @@ bool OptimizerOptions::is_valid(std::string* error) const {
     p.check(std::isfinite(c) && c > 0, "fidelity_costs", "entries must be > 0", c);
   p.check(initial_high_points == 0 || initial_high_points >= 2, "initial_high_points",
           "must be 0 (auto) or >= 2", initial_high_points);
-  p.check(std::isfinite(stop_ei_noise) && stop_ei_noise >= 0, "stop_ei_noise", "must be >= 0",
-          stop_ei_noise);
+  if (stop_ei_noise)
+    p.check(std::isfinite(*stop_ei_noise) && *stop_ei_noise >= 0, "stop_ei_noise", "must be >= 0",
+            *stop_ei_noise);
   p.check(batch_size >= 1, "batch_size", "must be >= 1", batch_size);
   if (batch_size > 1)
     p.check(resolved == Algorithm::kSurrogate || resolved == Algorithm::kMultiFidelity,

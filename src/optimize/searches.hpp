@@ -31,4 +31,13 @@ SearchOutcome run_multi_fidelity_search(EvaluationSession& session,
 /// Observed ranking of the screened points: feasible first, then by objective, descending.
 std::vector<Candidate> observed_ranking(const EvaluationSession& session);
 
+/// The surrogate searches' stop rule must hold at this many rounds in a row (one low expected
+/// improvement can be a refit's accident).
+inline constexpr int kStopPatience = 3;
+
+/// The stop rule's termination text: "expected improvement E below K x the <noise> noise
+/// std-dev N at 3 proposals in a row" (or rounds, with batches).
+std::string stop_rule_termination(double ei, double multiple, const char* noise_of, double noise,
+                                  int batch_size);
+
 }  // namespace fracopt::optimize::detail

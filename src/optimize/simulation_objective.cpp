@@ -12,6 +12,7 @@
 #include "fracopt/design/variables.hpp"
 #include "fracopt/field/similarity.hpp"
 #include "fracopt/io/checkpoint_file.hpp"
+#include "fracopt/io/checkpoint_policy.hpp"
 #include "fracopt/io/simulation_output.hpp"
 #include "fracopt/io/summary.hpp"
 #include "fracopt/sim/fidelity.hpp"
@@ -104,9 +105,6 @@ void remove_evaluation_checkpoint(const std::string& journal_path,
 
 namespace {
 
-// The default checkpoint interval without --checkpoint-every: 10 wall minutes (as simulate).
-constexpr double kDefaultCheckpointWallS = 600.0;
-
 EvaluationResult run_one(const design::Design& design, const std::vector<std::string>& names,
                          const EvaluationRequest& req, int threads,
                          const std::filesystem::path* results_path,
@@ -135,21 +133,8 @@ EvaluationResult run_one(const design::Design& design, const std::vector<std::st
   const bool checkpointed = checkpoints && !checkpoints->journal_path.empty();
   if (checkpointed) {
     checkpoint = evaluation_checkpoint_path(checkpoints->journal_path, req);
-    const io::CheckpointIdentity identity{
-        scene.name, io::text_hash(design::design_json_with_variables(d).dump()), req.fidelity,
-        req.seed, scene.dem.threads};
-    if (checkpoints->every_model_s) {
-      checkpointing.every_model_s = *checkpoints->every_model_s;
-      checkpointing.on_signal = *checkpoints->every_model_s > 0;
-    } else {
-      checkpointing.every_wall_s = kDefaultCheckpointWallS;
-    }
-    if (checkpointing.every_model_s > 0 || checkpointing.every_wall_s > 0 ||
-        checkpointing.on_signal) {
-      checkpointing.save = [checkpoint, identity](double t, const auto& fields) {
-        io::write_checkpoint(checkpoint, identity, t, fields);
-      };
-    }
+    const io::CheckpointIdentity identity = io::run_identity(scene, d, req.fidelity, req.seed);
+    checkpointing = io::checkpoint_policy(checkpoint, identity, checkpoints->every_model_s);
     std::error_code ec;
     if (std::filesystem::exists(checkpoint, ec)) {
       if (checkpoints->resume) {

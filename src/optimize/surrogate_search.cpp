@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -93,19 +94,18 @@ std::vector<Candidate> model_ranking(const Models& m, const EvaluationSession& s
   return out;
 }
 
-std::vector<double> propose(const Models& m, double best, const EvaluationSession& s,
-                            const std::vector<std::vector<double>>& pending,
-                            const OptimizerOptions& o, int iteration) {
+AcquisitionPeak propose(const Models& m, double best, const EvaluationSession& s,
+                        const std::vector<std::vector<double>>& pending, const OptimizerOptions& o,
+                        int iteration) {
   AcquisitionData data{&m, best, o.ei_xi * m.y_std};
   return maximise_acquisition(
-             s.dimension(),
-             [&data](const std::vector<double>& u) {
-               std::vector<double> unused;
-               return acquisition(u, unused, &data);
-             },
-             [&s, &pending](const std::vector<double>& u) { return min_distance(u, s, pending); },
-             o, iteration)
-      .u;
+      s.dimension(),
+      [&data](const std::vector<double>& u) {
+        std::vector<double> unused;
+        return acquisition(u, unused, &data);
+      },
+      [&s, &pending](const std::vector<double>& u) { return min_distance(u, s, pending); }, o,
+      iteration);
 }
 
 // batch_size proposals by the kriging believer (Ginsbourger et al. 2010): each next one is the
@@ -113,18 +113,24 @@ std::vector<double> propose(const Models& m, double best, const EvaluationSessio
 // do not move, so only the variance the earlier proposals will remove steers the later ones
 // away; no refit, the hyper-parameters are the ones fitted to real data. A believed point
 // counts as the incumbent where its mean beats the incumbent and its placed fraction is
-// predicted feasible, as an observation would.
+// predicted feasible, as an observation would. `first_value` is the first proposal's
+// acquisition, the only one on observed data alone (the stop rule reads it).
 std::vector<std::vector<double>> propose_batch(const Models& m, double best,
                                                const EvaluationSession& s,
-                                               const OptimizerOptions& o, int& proposal) {
+                                               const OptimizerOptions& o, int& proposal,
+                                               double& first_value) {
   std::vector<std::vector<double>> batch;
   if (o.batch_size <= 1) {
-    batch.push_back(propose(m, best, s, batch, o, proposal++));
+    AcquisitionPeak peak = propose(m, best, s, batch, o, proposal++);
+    first_value = peak.value;
+    batch.push_back(std::move(peak.u));
     return batch;
   }
   Models believer = m;
   for (int j = 0; j < o.batch_size; ++j) {
-    batch.push_back(propose(believer, best, s, batch, o, proposal++));
+    AcquisitionPeak peak = propose(believer, best, s, batch, o, proposal++);
+    if (j == 0) first_value = peak.value;
+    batch.push_back(std::move(peak.u));
     if (j + 1 == o.batch_size) break;
     const Eigen::Map<const Eigen::VectorXd> v(batch.back().data(), batch.back().size());
     const double mean = believer.objective.predict(v).mean;
@@ -167,11 +173,30 @@ SearchOutcome run_surrogate_search(EvaluationSession& s, const OptimizerOptions&
   }
   fit(m, s, o);
   int proposal = 0;  // seeds the fallback candidates; one per round when batch_size is 1
+  // The stop rule (off unless the design asks): the round's first expected improvement below
+  // stop_ei_noise x the objective's fitted noise std-dev, kStopPatience rounds in a row, as
+  // multi_fidelity's. With noisy evaluations an improvement smaller than the noise cannot be
+  // told from it, so spending more evaluations there buys nothing a confirmation would show.
+  const double stop_ei_noise = o.stop_ei_noise.value_or(0.0);
+  int low_ei = 0;
   for (int it = 0; !budget; ++it) {
     const auto ranking = model_ranking(m, s);
     const double best = ranking.front().value;
     if (it > 0) s.push_trace(s.to_model(ranking.front().u));
-    const auto batch = propose_batch(m, best, s, o, proposal);
+    double ei = 0.0;
+    const auto batch = propose_batch(m, best, s, o, proposal, ei);
+    if (stop_ei_noise > 0) {
+      const double noise = m.objective.noise_std_dev();
+      if (ei < stop_ei_noise * noise) {
+        if (++low_ei >= kStopPatience) {
+          out.termination =
+              stop_rule_termination(ei, stop_ei_noise, "objective's", noise, o.batch_size);
+          break;
+        }
+      } else {
+        low_ei = 0;
+      }
+    }
     // One proposal is screened as before batches existed (no prefetch): batch_size 1 is the
     // serial path bit for bit.
     if (batch.size() > 1) s.prefetch_screen(batch);
@@ -191,6 +216,16 @@ SearchOutcome run_surrogate_search(EvaluationSession& s, const OptimizerOptions&
   out.ranking = model_ranking(m, s);
   s.push_trace(s.to_model(out.ranking.front().u));
   return out;
+}
+
+std::string stop_rule_termination(double ei, double multiple, const char* noise_of, double noise,
+                                  int batch_size) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "expected improvement %.3g below %.3g x the %s noise std-dev %.3g",
+                ei, multiple, noise_of, noise);
+  return std::string(buf) + " at " + std::to_string(kStopPatience) +
+         (batch_size > 1 ? " rounds in a row (each round's first proposal)"
+                         : " proposals in a row");
 }
 
 }  // namespace fracopt::optimize::detail

@@ -364,7 +364,7 @@ TEST(DesignParse, MultiFidelityKeysParseWithTheirDefaults) {
   EXPECT_EQ(plain.optimization->algorithm, "multi_fidelity");
   EXPECT_FALSE(plain.optimization->fidelity_costs.has_value());
   EXPECT_EQ(plain.optimization->initial_high_points, 0);
-  EXPECT_EQ(plain.optimization->stop_ei_noise, 1.0);
+  EXPECT_FALSE(plain.optimization->stop_ei_noise.has_value());  // the algorithm's default
   const Design d = parse_design(
       with_optimization(R"({"variables": {"gap_s": [0.1, 1]}, "algorithm": "multi_fidelity",
                             "fidelity_costs": [0.1, 1], "initial_high_points": 4,
@@ -406,7 +406,17 @@ TEST(DesignParse, MultiFidelityCrossRulesSayWhatIsWrong) {
   const auto e = errors_of(with_optimization(
       "{" + var + R"("fidelity_costs": [0.1, 1], "initial_high_points": 3, "stop_ei_noise": 2})"));
   ASSERT_EQ(e.size(), 3u);
-  for (const char* k : {"fidelity_costs", "initial_high_points", "stop_ei_noise"})
+  // The stop rule is the surrogate's too (issue 17), so its message names both; `auto` may
+  // resolve to NLopt, which has none.
+  EXPECT_NE(std::find(e.begin(), e.end(),
+                      "x.json: /optimization/stop_ei_noise: applies only to "
+                      "/optimization/algorithm \"surrogate\" or \"multi_fidelity\", got \"auto\" "
+                      "(remove it or choose one of them)"),
+            e.end());
+  EXPECT_TRUE(
+      errors_of(with_optimization("{" + var + R"("algorithm": "surrogate", "stop_ei_noise": 1})"))
+          .empty());
+  for (const char* k : {"fidelity_costs", "initial_high_points"})
     EXPECT_NE(std::find_if(e.begin(), e.end(),
                            [&](const std::string& m) {
                              return m == std::string("x.json: /optimization/") + k +

@@ -76,7 +76,7 @@ case("cell-size-two-values", lambda d: setp(d, "/numerics/cell_mm", [3, 2]), "/n
 MF = {"variables": {"gap_s": [0.1, 1]}, "algorithm": "multi_fidelity"}
 case("multi-fidelity-one-level", lambda d: setp(d, "/optimization", dict(MF, ladder=["standard"])), "/optimization/ladder", "must have at least 2 levels (low, high)")
 case("multi-fidelity-constrained", lambda d: setp(d, "/optimization", dict(MF, constraints={"min_placed_fraction": 0.5})), "/optimization/constraints/min_placed_fraction", "no constraint model")
-case("stop-ei-noise-without-multi-fidelity", lambda d: setp(d, "/optimization", {"variables": {"gap_s": [0.1, 1]}, "algorithm": "surrogate", "stop_ei_noise": 0.5}), "/optimization/stop_ei_noise", 'applies only to /optimization/algorithm "multi_fidelity", got "surrogate"')
+case("stop-ei-noise-with-nlopt", lambda d: setp(d, "/optimization", {"variables": {"gap_s": [0.1, 1]}, "algorithm": "LN_BOBYQA", "stop_ei_noise": 0.5}), "/optimization/stop_ei_noise", 'applies only to /optimization/algorithm "surrogate" or "multi_fidelity", got "LN_BOBYQA"')
 case("fidelity-costs-count", lambda d: setp(d, "/optimization", dict(MF, fidelity_costs=[0.1])), "/optimization/fidelity_costs", "one cost per /optimization/ladder level (2), got 1")
 case("fidelity-cost-zero", lambda d: setp(d, "/optimization", dict(MF, fidelity_costs=[0, 1])), "/optimization/fidelity_costs/0", "must be > 0, got 0")
 case("no-optimization-variable", lambda d: setp(d, "/optimization", {"max_evaluations": 10}), "/optimization/variables", "at least one of")

@@ -102,6 +102,39 @@ TEST(Noisy, SurrogateWithConfirmationReachesOnePercent) {
   EXPECT_LT(s.best_std_dev, 0.02 * 1.9);
 }
 
+// The surrogate's own stop (issue 17), off unless asked: on the noisy function (sigma 0.02) the
+// expected improvement falls below the noise long before a budget of 120; without the key the
+// search spends it all, as before the rule existed.
+TEST(Noisy, SurrogateStopsBelowTheNoiseOnlyWhenAsked) {
+  const auto f = ft::make_test_function(ft::TestFunctionKind::kNoisy);
+  auto o = options_for(fo::Algorithm::kSurrogate, 120);
+  o.common_random_numbers = false;
+  const auto screened = [](const fo::RunSummary& s) {
+    int n = 0;
+    for (const auto& r : s.records) n += r.phase == "screen";
+    return n;
+  };
+  o.max_evaluations = 40;
+  const auto off = run(f, o);
+  EXPECT_NE(off.termination.find("evaluation budget reached"), std::string::npos)
+      << off.termination;
+  EXPECT_EQ(screened(off), 40);
+  o.max_evaluations = 120;
+  o.stop_ei_noise = 1.0;
+  for (const int q : {1, 2}) {
+    o.batch_size = q;
+    const auto on = run(f, o);
+    ASSERT_TRUE(on.completed);
+    EXPECT_NE(on.termination.find("below 1 x the objective's noise std-dev"), std::string::npos)
+        << on.termination;
+    EXPECT_NE(on.termination.find(q == 1 ? "proposals in a row" : "rounds in a row"),
+              std::string::npos)
+        << on.termination;
+    EXPECT_LT(screened(on), 120) << "q " << q;
+    EXPECT_GE(f.true_value(on.best_x), 0.97 * f.optimum_value) << on.brief_report();
+  }
+}
+
 class Constrained : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Constrained, RespectsMinPlacedFraction) {

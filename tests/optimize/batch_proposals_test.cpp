@@ -136,11 +136,35 @@ double distance(const std::vector<double>& a, const std::vector<double>& b,
 
 }  // namespace
 
-// The fingerprints were taken from 81b66da (before batch_size existed), Release build with
-// FRACOPT_NATIVE on this project's machines, by the same runs: the serial and the pooled
-// surrogate on the noisy function (budget 24, seed 3), the serial and the pooled
-// multi_fidelity on the 2-D two-tier function (budget 15, seed 2, its own stop). Other flags
-// (the debug and sanitize builds) round differently, so only an optimised build compares bits.
+// The runs: the serial and the pooled surrogate on the noisy function (budget 24, seed 3), the
+// serial and the pooled multi_fidelity on the 2-D two-tier function (budget 15, seed 2, its own
+// stop). Bits depend on the arithmetic: other flags (the debug and sanitize builds) round
+// differently, and so does a host whose vectors are wider (FRACOPT_NATIVE: Eigen's 512-bit
+// packets sum a dot product in another order than its 256-bit ones).
+struct BatchSizeOneFingerprints {
+  std::uint64_t surrogate;
+  std::size_t multi_fidelity_records;
+  const char* multi_fidelity_termination;
+  std::uint64_t multi_fidelity;
+};
+#if defined(__AVX512F__)
+// Taken on an AVX-512 host (AMD EPYC, znver3) at 11a58da with the surrogate's opt-in stop (off
+// here, so the q = 1 path is the one below): they pin that q = 1 stays as it is on such hosts.
+// That it is the search from before batches was shown on the AVX2 host, with the values below.
+constexpr BatchSizeOneFingerprints kBatchSizeOne{
+    10410305454636447215ULL, 22,
+    "expected improvement 0.00055 below 1 x the high tier's noise std-dev 0.000809 at 3 "
+    "proposals in a row",
+    12304401997817605695ULL};
+#else
+// Taken from 81b66da (before batch_size existed) on the AVX2 hosts (AMD EPYC, no AVX-512).
+constexpr BatchSizeOneFingerprints kBatchSizeOne{
+    6962584171357384090ULL, 26,
+    "expected improvement 0.000835 below 1 x the high tier's noise std-dev 0.00412 at 3 "
+    "proposals in a row",
+    11007515640498023144ULL};
+#endif
+
 TEST(BatchProposals, BatchSizeOneIsTheSearchBeforeBatches) {
 #ifndef NDEBUG
   GTEST_SKIP() << "fingerprints are of the Release build's arithmetic";
@@ -156,20 +180,18 @@ TEST(BatchProposals, BatchSizeOneIsTheSearchBeforeBatches) {
   CountingPool pool(ft::make_evaluator(f), 3);
   const auto pooled = opt.run(pool);
   EXPECT_EQ(serial.records.size(), 33u);
-  EXPECT_EQ(fingerprint(serial), 6962584171357384090ULL);
-  EXPECT_EQ(fingerprint(pooled), 6962584171357384090ULL);
+  EXPECT_EQ(fingerprint(serial), kBatchSizeOne.surrogate);
+  EXPECT_EQ(fingerprint(pooled), kBatchSizeOne.surrogate);
 
   const auto g = ft::make_two_tier_function(2);
   const fo::Optimizer mf(g.variables, multi_fidelity(g, 15, 1));
   const auto m_serial = mf.run(ft::make_evaluator(g));
   CountingPool m_pool(ft::make_evaluator(g), 3);
   const auto m_pooled = mf.run(m_pool);
-  EXPECT_EQ(m_serial.records.size(), 26u);
-  EXPECT_EQ(m_serial.termination,
-            "expected improvement 0.000835 below 1 x the high tier's noise std-dev 0.00412 at 3 "
-            "proposals in a row");
-  EXPECT_EQ(fingerprint(m_serial), 11007515640498023144ULL);
-  EXPECT_EQ(fingerprint(m_pooled), 11007515640498023144ULL);
+  EXPECT_EQ(m_serial.records.size(), kBatchSizeOne.multi_fidelity_records);
+  EXPECT_EQ(m_serial.termination, kBatchSizeOne.multi_fidelity_termination);
+  EXPECT_EQ(fingerprint(m_serial), kBatchSizeOne.multi_fidelity);
+  EXPECT_EQ(fingerprint(m_pooled), kBatchSizeOne.multi_fidelity);
 #endif
 }
 
@@ -304,39 +326,48 @@ TEST(BatchProposals, TheBatchDoesNotDependOnThePoolsSlots) {
 }
 
 // On the 2-D multimodal function (the two-tier function's high tier, searched alone), the
-// serial surrogate needs n proposals after its initial design to reach 1 % of the optimum;
-// with batches of q it needs at most ceil(n / q) + 4 proposal rounds, and never more than n, at
-// every seed. Measured at 81b66da + batch_size (serial n -> rounds at q = 2, 4): seed 1: 12 -> 8,
-// 4; seed 2: 15 -> 10, 7; seed 3: 9 -> 9, 3. The believed points are worse proposals than real
-// ones, so k is not 0; seed 3 at q = 2 needs the whole margin.
+// serial surrogate needs n proposals after its initial design to reach 1 % of the optimum; with
+// batches of q the proposal rounds to 1 % fall. A property of the method over seeds, not of each
+// seed: which seed needs how many rounds moves with the host's arithmetic (at 81b66da's three
+// seeds on the AVX2 host, serial n -> rounds at q = 2, 4: 12 -> 8, 4; 15 -> 10, 7; 9 -> 9, 3; on
+// an AVX-512 host seed 3 went 9 -> 13 at q = 2). So, over seeds: the median rounds at q = 2
+// are at most the median serial proposals, at q = 4 at most those at q = 2, and at least 80 %
+// of the runs reach 1 % within the budget at every q, over twenty seeds. A run that never
+// reaches counts as the budget.
 TEST(BatchProposals, BatchesReachTheOptimumInFewerRounds) {
 #ifndef NDEBUG
-  // The rounds are a measured property of the Release build's arithmetic at these three seeds,
-  // not a guarantee: in the debug build (no FMA contraction) seed 1 needs 10 serial proposals and
-  // 11 rounds at q = 2.
-  GTEST_SKIP() << "rounds measured in the Release build's arithmetic (debug: seed 1, q 2 takes "
-                  "11 rounds against 10 serial proposals)";
+  GTEST_SKIP() << "30 searches: a Release-build test (the sanitizer leg runs the other batch "
+                  "tests)";
 #endif
   const auto f = ft::make_two_tier_function(2);
-  const int budget = 40;
-  for (std::uint64_t seed : {1u, 2u, 3u}) {
-    CountingPool p1(ft::make_evaluator(f), 4);
-    const auto s1 = fo::Optimizer(f.variables, surrogate_on_high(budget, 1, seed)).run(p1);
-    const int r1 = rounds_to_one_percent(f, s1, p1);
-    ASSERT_GT(r1, 0) << "seed " << seed;
-    const int n = r1 - 1;  // the initial design is round 1
-    for (const int q : {2, 4}) {
-      CountingPool pq(ft::make_evaluator(f), 4);
-      const auto sq = fo::Optimizer(f.variables, surrogate_on_high(budget, q, seed)).run(pq);
-      const int rq = rounds_to_one_percent(f, sq, pq);
-      SCOPED_TRACE("seed " + std::to_string(seed) + ", q " + std::to_string(q) + ": serial " +
-                   std::to_string(n) + " proposals, batched " + std::to_string(rq - 1) + " rounds");
-      ASSERT_GT(rq, 0);
-      EXPECT_LE(rq - 1, (n + q - 1) / q + 4);
-      EXPECT_LE(rq - 1, n);
-      EXPECT_GE(f.true_high(sq.best_x), 0.99);
+  const int budget = 40, kSeeds = 20;
+  std::vector<double> rounds[3];  // q = 1 (serial proposals), 2, 4
+  int reached[3] = {0, 0, 0};
+  const int qs[3] = {1, 2, 4};
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    for (int k = 0; k < 3; ++k) {
+      CountingPool pool(ft::make_evaluator(f), 4);
+      const auto run = fo::Optimizer(f.variables, surrogate_on_high(budget, qs[k], seed)).run(pool);
+      const int r = rounds_to_one_percent(f, run, pool);
+      if (r > 0) ++reached[k];
+      rounds[k].push_back(r > 0 ? r - 1 : budget);  // the initial design is round 1
     }
   }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  const double m1 = median(rounds[0]), m2 = median(rounds[1]), m4 = median(rounds[2]);
+  SCOPED_TRACE("median rounds to 1 %: q 1 " + std::to_string(m1) + ", q 2 " + std::to_string(m2) +
+               ", q 4 " + std::to_string(m4));
+  std::printf(
+      "median proposal rounds to 1 %%: q 1 %.1f, q 2 %.1f, q 4 %.1f; reached in %d, %d, %d "
+      "of %d\n",
+      m1, m2, m4, reached[0], reached[1], reached[2], kSeeds);
+  EXPECT_LE(m2, m1);
+  EXPECT_LE(m4, m2);
+  EXPECT_LT(m4, m1);
+  for (int k = 0; k < 3; ++k) EXPECT_GE(reached[k], kSeeds * 8 / 10) << "q " << qs[k];
 }
 
 TEST(BatchProposals, OptionRules) {

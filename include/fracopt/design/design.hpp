@@ -201,7 +201,8 @@ struct Optimization {
   /// multi_fidelity: relative cost of one evaluation per ladder level; absent: measured
   std::optional<std::vector<double>> fidelity_costs;
   int initial_high_points = 0;  ///< multi_fidelity: high-tier initial points; 0: auto
-  double stop_ei_noise = 1.0;   ///< multi_fidelity: stop when EI < this x the high tier's noise
+  std::optional<double>
+      stop_ei_noise;   ///< multi_fidelity: stop when EI < this x the high tier's noise
   int batch_size = 1;  ///< surrogate, multi_fidelity: proposals screened together per round
 };
 

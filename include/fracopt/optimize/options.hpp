@@ -3,6 +3,7 @@
 /// @brief Options of an optimization run, with defaults and validation (Ceres style).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,10 +76,12 @@ struct OptimizerOptions {
   /// max(d + 1, 3); else >= 2. The low tier's initial design is initial_points (auto as the
   /// surrogate's).
   int initial_high_points = 0;
-  /// multi_fidelity: stop when the largest expected improvement on the high tier is below this
-  /// many times the high tier's fitted noise std-dev, at three proposals in a row; >= 0 (0: off,
-  /// only the budget stops).
-  double stop_ei_noise = 1.0;
+  /// surrogate and multi_fidelity: stop when the largest expected improvement (the surrogate's
+  /// acquisition, feasibility included; multi_fidelity's on the high tier) is below this many
+  /// times the fitted noise std-dev (the objective's; the high tier's), at three rounds in a row;
+  /// >= 0, 0: off, only the budget stops. None: the algorithm's default, 1 for multi_fidelity,
+  /// off for the surrogate (which spent its whole budget before the rule existed).
+  std::optional<double> stop_ei_noise;
   /// surrogate and multi_fidelity: points proposed per round after the initial design (kriging
   /// believer, docs/optimization.md "Batch proposals"), screened as one batch so a pool of
   /// several slots runs them at once; >= 1, 1: one proposal at a time. The batch is the
