@@ -74,11 +74,13 @@ int cmd_optimize(int argc, char** argv) {
   const auto pool = make_rank0_pool(world, simulate, timeout);
   const bool quiet = args.count("quiet") > 0;
   for (const auto& n : notes) std::cerr << "fracopt optimize: " << n << '\n';
+  // The line names what is maximised: C (eq. 15) or the pore score S (docs/metrics.md).
+  const char* maximised = d.optimization->objective == design::Objective::kMaxPoreScore ? "S" : "C";
   const auto summary = optimizer.run(*pool, files, [&](const optimize::Progress& p) {
     if (quiet || !p.last) return;
-    std::fprintf(stderr, "[%s %3d/%d] %s  →  C = %.4f  (%s, seed %llu, %.1f s%s)  best %.4f\n",
+    std::fprintf(stderr, "[%s %3d/%d] %s  →  %s = %.4f  (%s, seed %llu, %.1f s%s)  best %.4f\n",
                  p.phase.c_str(), p.evaluations, p.budget, describe_point(names, p.last->x).c_str(),
-                 p.last->objective, p.last->fidelity.c_str(),
+                 maximised, p.last->objective, p.last->fidelity.c_str(),
                  static_cast<unsigned long long>(p.last->seed), p.last->wall_time_s,
                  p.last->ok ? "" : ", FAILED", p.best_value);
   });

@@ -117,6 +117,7 @@ RunSummary Optimizer::run_with(const Evaluator& evaluate, EvaluationPool* pool,
   const Algorithm algorithm = resolve_algorithm(options_);
   RunSummary sum;
   sum.algorithm = to_string(algorithm);
+  sum.objective = std::string(to_string(options_.objective.metric));
   sum.variables = variables_;
   sum.failure_policy = failure_policy(options_);
   detail::EvaluationSession s(variables_, options_, evaluate, files, progress);

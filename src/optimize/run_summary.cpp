@@ -32,7 +32,7 @@ std::string RunSummary::brief_report() const {
     return o.str();
   }
   o << "optimum (" << best_fidelity << ", " << best_replicas << " replicas"
-    << (best_feasible ? "" : ", INFEASIBLE") << "): pore volume ratio " << best_value << " +- "
+    << (best_feasible ? "" : ", INFEASIBLE") << "): " << objective << ' ' << best_value << " +- "
     << best_std_dev << " (std-dev) at";
   for (std::size_t i = 0; i < variables.size() && i < best_x.size(); ++i)
     o << ' ' << variables[i].name << '=' << best_x[i];

@@ -124,13 +124,14 @@ std::optional<ChartSpec> particle_counts(const io::Series& s) {
   return c;
 }
 
-std::optional<ChartSpec> history(const io::EvaluationRows& r) {
+std::optional<ChartSpec> history(const io::EvaluationRows& r, const std::string& objective_label) {
   if (r.size() == 0) return std::nullopt;
   std::ostringstream screen, confirm, failed, best;
   double best_so_far = -1.0;
   bool any_screen = false, any_confirm = false, any_failed = false, any_best = false;
+  // What the optimizer maximised (the objective column: C in tables from before it).
   for (std::size_t i = 0; i < r.size(); ++i) {
-    const double c = r.pore_volume_ratio[i];
+    const double c = r.objective[i];
     const bool ok = r.status[i] == "ok" && std::isfinite(c);
     if (!ok) {
       failed << i + 1 << " 0\n";
@@ -176,7 +177,7 @@ std::optional<ChartSpec> history(const io::EvaluationRows& r) {
   }
   std::ostringstream g;
   g << kChartStyle << "set key above nobox\n"
-    << "set xlabel 'evaluation (order of completion)'\nset ylabel 'pore volume ratio C'\n"
+    << "set xlabel 'evaluation (order of completion)'\nset ylabel '" << objective_label << "'\n"
     << "set xrange [0:" << r.size() + 1 << "]\nset yrange [0:*]\nplot ";
   for (std::size_t i = 0; i < plots.size(); ++i) g << (i ? ", " : "") << plots[i];
   g << '\n';
@@ -184,7 +185,8 @@ std::optional<ChartSpec> history(const io::EvaluationRows& r) {
   return c;
 }
 
-std::optional<ChartSpec> variables(const io::EvaluationRows& r, const nlohmann::json& optimum) {
+std::optional<ChartSpec> variables(const io::EvaluationRows& r, const nlohmann::json& optimum,
+                                   const std::string& objective_label) {
   std::vector<std::size_t> shown;
   for (std::size_t v = 0; v < r.variable_names.size(); ++v)
     if (variable_label(r.variable_names[v])) shown.push_back(v);
@@ -239,7 +241,7 @@ std::optional<ChartSpec> variables(const io::EvaluationRows& r, const nlohmann::
     std::ostringstream all, near, best;
     bool any_all = false, any_near = false;
     for (std::size_t i = 0; i < r.size(); ++i) {
-      const double cv = r.pore_volume_ratio[i];
+      const double cv = r.objective[i];
       if (r.status[i] != "ok" || !std::isfinite(cv)) continue;
       bool is_near = true;
       for (std::size_t w = 0; w < nv; ++w) {
@@ -274,7 +276,7 @@ std::optional<ChartSpec> variables(const io::EvaluationRows& r, const nlohmann::
       g << "set xrange [*:*]\n";
     }
     g << "set xlabel '" << *variable_label(r.variable_names[v]) << "'\n"
-      << "set ylabel 'C'\nset yrange [0:*]\n";
+      << "set ylabel '" << objective_label << "'\nset yrange [0:*]\n";
     if (plots.empty()) {
       g << "plot [0:1][0:1] -1 notitle\n";
       continue;

@@ -17,10 +17,14 @@ std::optional<ChartSpec> sandbank(const io::Snapshot& snapshot, const design::De
 std::optional<ChartSpec> pore_ratio_and_height(const io::Series& series);
 /// Injected, settled, exited and in-flight particles against model time.
 std::optional<ChartSpec> particle_counts(const io::Series& series);
-/// C per evaluation (screen / confirm / failed) and the best so far.
-std::optional<ChartSpec> history(const io::EvaluationRows& rows);
-/// C against each known variable, evaluations near the optimum highlighted.
-std::optional<ChartSpec> variables(const io::EvaluationRows& rows, const nlohmann::json& optimum);
+/// The maximised objective (`objective_label`, e.g. "pore score S") per evaluation (screen /
+/// confirm / failed) and the best so far.
+std::optional<ChartSpec> history(const io::EvaluationRows& rows,
+                                 const std::string& objective_label);
+/// The maximised objective against each known variable, evaluations near the optimum
+/// highlighted; the star is /optimum's mean, which is of the same objective.
+std::optional<ChartSpec> variables(const io::EvaluationRows& rows, const nlohmann::json& optimum,
+                                   const std::string& objective_label);
 
 /// The axis label of a design variable name, nullopt for a name the report does not know
 /// (unknown names never reach a gnuplot script).

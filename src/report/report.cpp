@@ -49,12 +49,13 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
     Section hist{"Optimization history", {}};
     if (in.extra.evaluations) {
       const auto& rows = *in.extra.evaluations;
-      draw(charts::history(rows), "Pore volume ratio per evaluation",
+      const std::string maximised = sections::objective_label(in);
+      draw(charts::history(rows, maximised), sections::capitalised(maximised) + " per evaluation",
            "Each evaluation in the order it finished, with the best value found so far. "
-           "Failed evaluations are drawn at C = 0; the optimizer saw the documented penalty.",
+           "Failed evaluations are drawn at 0; the optimizer saw the documented penalty.",
            hist.blocks);
-      draw(charts::variables(rows, in.extra.optimum.value_or(nlohmann::json::object())),
-           "Pore volume ratio against each variable",
+      draw(charts::variables(rows, in.extra.optimum.value_or(nlohmann::json::object()), maximised),
+           sections::capitalised(maximised) + " against each variable",
            "Blue: evaluations whose other variables lie within 25 % of their explored range "
            "of the optimum; grey: the rest; red star: the confirmed optimum.",
            hist.blocks);
@@ -81,9 +82,7 @@ Document build_report(const ReportInput& in, const ReportOptions& options,
     Section sur{"Surrogate: partial dependence and bounds", {}};
     const RunAnalysis analysis = analyse_run(in);
     sur.blocks = sections::surrogate_text(in, analysis);
-    const bool score = in.design.optimization &&
-                       in.design.optimization->objective == design::Objective::kMaxPoreScore;
-    const std::string objective = score ? "pore score S" : "pore volume ratio C";
+    const std::string objective = sections::objective_label(in);
     for (std::size_t v = 0; v < analysis.partial_dependence.size(); ++v) {
       const auto label = charts::variable_label(analysis.variables[v].name);
       draw(charts::partial_dependence(analysis, v, objective),

@@ -77,6 +77,18 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
+std::string objective_label(const ReportInput& in) {
+  const bool score = in.design.optimization &&
+                     in.design.optimization->objective == design::Objective::kMaxPoreScore;
+  return score ? "pore score S" : "pore volume ratio C";
+}
+
+std::string capitalised(std::string text) {
+  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z')
+    text[0] = static_cast<char>(text[0] - 'a' + 'A');
+  return text;
+}
+
 Section overview(const ReportInput& in) {
   Section s{"Overview", {}};
   KeyValues kv;
@@ -87,7 +99,7 @@ Section overview(const ReportInput& in) {
   if (in.optimize && in.extra.optimum) {
     const auto& pv = sub(*in.extra.optimum, "pore_volume_ratio");
     const double mean = pv.is_number() ? pv.get<double>() : num_at(pv, "mean");
-    kv.items.push_back({"confirmed pore volume ratio C",
+    kv.items.push_back({"confirmed " + objective_label(in),
                         fixed(mean, 3) + " ± " + fixed(num_at(pv, "std_dev"), 3) +
                             " (std-dev over " + sig(num_at(pv, "replicas"), 3) + " replicas)"});
   } else if (in.summary) {
@@ -162,7 +174,7 @@ Section optimum(const ReportInput& in) {
        design_string(o, "termination") +
            (o.contains("nlopt_result") ? " [" + design_string(o, "nlopt_result") + "]" : "")});
   kv.items.push_back({"completed", design_string(o, "completed")});
-  kv.items.push_back({"pore volume ratio at the optimum",
+  kv.items.push_back({objective_label(in) + " at the optimum",
                       fixed(pv.is_number() ? pv.get<double>() : num_at(pv, "mean"), 3) + " ± " +
                           fixed(num_at(pv, "std_dev"), 3) + " (std-dev), " +
                           sig(num_at(pv, "replicas"), 3) + " replicas at fidelity " +

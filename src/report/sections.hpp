@@ -15,6 +15,11 @@ std::string design_string(const nlohmann::json& object, const char* key);
 bool stage_available(const nlohmann::json& stage);
 /// Fixed-point text with `digits` decimals ("–" for a non-finite value).
 std::string fixed(double v, int digits);
+/// What the run maximised, as the report names it: "pore score S" or "pore volume ratio C"
+/// (/optimum's mean and the objective column hold it).
+std::string objective_label(const ReportInput& in);
+/// `text` with its first letter upper-case (ASCII).
+std::string capitalised(std::string text);
 
 Section overview(const ReportInput& in);
 Section stage_and_well(const ReportInput& in);

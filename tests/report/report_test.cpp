@@ -373,6 +373,26 @@ TEST_F(Report, OptimizeFileScheduleMatchesTheStoredOptimum) {
   }
 }
 
+// What the run maximised is named wherever its numbers are: /optimum's mean and the objective
+// column are the pore score S for a max_pore_score run (the well-X main job), C otherwise.
+TEST_F(Report, TheMaximisedObjectiveIsNamedWhereItsNumbersStand) {
+  const std::string c_md =
+      slurp(write_report(write_optimize(hostile_well_x()), dir_ / "c").markdown);
+  EXPECT_NE(c_md.find("confirmed pore volume ratio C: **0.395"), std::string::npos);
+  EXPECT_NE(c_md.find("pore volume ratio C at the optimum: **0.395"), std::string::npos);
+  json d = hostile_well_x();
+  d["optimization"]["objective"] = "max_pore_score";
+  const std::string s_md = slurp(write_report(write_optimize(d), dir_ / "s").markdown);
+  EXPECT_NE(s_md.find("confirmed pore score S: **0.395"), std::string::npos);
+  EXPECT_NE(s_md.find("pore score S at the optimum: **0.395"), std::string::npos);
+  EXPECT_EQ(s_md.find("confirmed pore volume ratio C"), std::string::npos);
+  if (Gnuplot().available()) {
+    EXPECT_NE(s_md.find("![Pore score S per evaluation]"), std::string::npos);
+    EXPECT_NE(s_md.find("![Pore score S against each variable]"), std::string::npos);
+    EXPECT_NE(slurp(dir_ / "s/charts/history.svg").find("pore score S"), std::string::npos);
+  }
+}
+
 TEST_F(Report, NoStageBlockSaysSoInsteadOfGuessing) {
   json d = json::parse(slurp(fs::path(FRACOPT_SOURCE_DIR) / "designs/paper-base-case.json"));
   ASSERT_FALSE(d.contains("stage"));

@@ -46,9 +46,10 @@ struct TierUse {
 
 /// @brief Summary of a run (Ceres-style): a few numbers, BriefReport and JSON.
 struct RunSummary {
-  bool completed = false;      ///< false: stopped by the evaluator; no confirmed optimum
-  std::string algorithm;       ///< the algorithm that ran (auto resolved), e.g. "surrogate"
-  std::string termination;     ///< why the search ended, in words
+  bool completed = false;  ///< false: stopped by the evaluator; no confirmed optimum
+  std::string algorithm;   ///< the algorithm that ran (auto resolved), e.g. "surrogate"
+  std::string objective = "pore_volume_ratio";  ///< the metric maximised (Metric's name)
+  std::string termination;                      ///< why the search ended, in words
   std::string nlopt_result;    ///< NLopt's result code name, "n/a" for the surrogate
   std::string failure_policy;  ///< the penalty rule in force, in words
 
