@@ -169,7 +169,7 @@ SearchOutcome run_multi_fidelity_search(EvaluationSession& s, const OptimizerOpt
   }
   MultiFidelityGp gp;
   fit(gp, s, o);
-  int low_ei = 0;
+  StopRule stop_rule(o.stop_ei_noise.value_or(1.0), "high tier's", o.batch_size);
   int proposal = 0;  // seeds the fallback candidates; one per round when batch_size is 1
   for (int it = 0; !budget; ++it) {
     const auto rank = ranking(&gp, s);
@@ -200,17 +200,10 @@ SearchOutcome run_multi_fidelity_search(EvaluationSession& s, const OptimizerOpt
       const Acquisition acq{&model, best, o.ei_xi * spread};
       const auto [u, ei] = propose(acq, s, batch, o, proposal++);
       if (j == 0) {
-        const double noise = gp.noise_std_dev(kHigh);
-        const double stop_ei_noise = o.stop_ei_noise.value_or(1.0);
-        if (stop_ei_noise > 0 && ei < stop_ei_noise * noise) {
-          if (++low_ei >= kStopPatience) {
-            out.termination =
-                stop_rule_termination(ei, stop_ei_noise, "high tier's", noise, o.batch_size);
-            stop = true;
-            break;
-          }
-        } else {
-          low_ei = 0;
+        if (auto t = stop_rule.observe(ei, gp.noise_std_dev(kHigh))) {
+          out.termination = std::move(*t);
+          stop = true;
+          break;
         }
       }
       batch.push_back({u, choose_tier(model, u, s)});

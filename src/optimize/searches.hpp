@@ -2,6 +2,7 @@
 // The two search phases: NLopt's algorithms and the Gaussian-process surrogate. Both screen
 // through an EvaluationSession and hand back candidates for confirmation, best first.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,13 +32,25 @@ SearchOutcome run_multi_fidelity_search(EvaluationSession& session,
 /// Observed ranking of the screened points: feasible first, then by objective, descending.
 std::vector<Candidate> observed_ranking(const EvaluationSession& session);
 
-/// The surrogate searches' stop rule must hold at this many rounds in a row (one low expected
-/// improvement can be a refit's accident).
-inline constexpr int kStopPatience = 3;
+/// The surrogate searches' stop rule: a round's first expected improvement below `multiple` x
+/// the fitted noise std-dev at kPatience rounds in a row (one low value can be a refit's
+/// accident); `multiple` 0: never.
+class StopRule {
+ public:
+  static constexpr int kPatience = 3;
+  /// `noise_of` names whose noise it is in the termination text ("objective's").
+  StopRule(double multiple, const char* noise_of, int batch_size)
+      : multiple_(multiple), noise_of_(noise_of), batch_size_(batch_size) {}
+  /// A round's first expected improvement and the noise std-dev it is judged against: the
+  /// termination text ("expected improvement E below K x the <noise_of> noise std-dev N at 3
+  /// proposals in a row", rounds with batches) once the rule holds, else none.
+  std::optional<std::string> observe(double ei, double noise);
 
-/// The stop rule's termination text: "expected improvement E below K x the <noise> noise
-/// std-dev N at 3 proposals in a row" (or rounds, with batches).
-std::string stop_rule_termination(double ei, double multiple, const char* noise_of, double noise,
-                                  int batch_size);
+ private:
+  double multiple_;
+  const char* noise_of_;
+  int batch_size_;
+  int low_ = 0;
+};
 
 }  // namespace fracopt::optimize::detail

@@ -173,29 +173,19 @@ SearchOutcome run_surrogate_search(EvaluationSession& s, const OptimizerOptions&
   }
   fit(m, s, o);
   int proposal = 0;  // seeds the fallback candidates; one per round when batch_size is 1
-  // The stop rule (off unless the design asks): the round's first expected improvement below
-  // stop_ei_noise x the objective's fitted noise std-dev, kStopPatience rounds in a row, as
-  // multi_fidelity's. With noisy evaluations an improvement smaller than the noise cannot be
-  // told from it, so spending more evaluations there buys nothing a confirmation would show.
-  const double stop_ei_noise = o.stop_ei_noise.value_or(0.0);
-  int low_ei = 0;
+  // The stop rule (off unless the design asks), as multi_fidelity's on the objective's noise.
+  // With noisy evaluations an improvement smaller than the noise cannot be told from it, so
+  // spending more evaluations there buys nothing a confirmation would show.
+  StopRule stop_rule(o.stop_ei_noise.value_or(0.0), "objective's", o.batch_size);
   for (int it = 0; !budget; ++it) {
     const auto ranking = model_ranking(m, s);
     const double best = ranking.front().value;
     if (it > 0) s.push_trace(s.to_model(ranking.front().u));
     double ei = 0.0;
     const auto batch = propose_batch(m, best, s, o, proposal, ei);
-    if (stop_ei_noise > 0) {
-      const double noise = m.objective.noise_std_dev();
-      if (ei < stop_ei_noise * noise) {
-        if (++low_ei >= kStopPatience) {
-          out.termination =
-              stop_rule_termination(ei, stop_ei_noise, "objective's", noise, o.batch_size);
-          break;
-        }
-      } else {
-        low_ei = 0;
-      }
+    if (auto stop = stop_rule.observe(ei, m.objective.noise_std_dev())) {
+      out.termination = std::move(*stop);
+      break;
     }
     // One proposal is screened as before batches existed (no prefetch): batch_size 1 is the
     // serial path bit for bit.
@@ -218,14 +208,18 @@ SearchOutcome run_surrogate_search(EvaluationSession& s, const OptimizerOptions&
   return out;
 }
 
-std::string stop_rule_termination(double ei, double multiple, const char* noise_of, double noise,
-                                  int batch_size) {
+std::optional<std::string> StopRule::observe(double ei, double noise) {
+  if (!(multiple_ > 0 && ei < multiple_ * noise)) {
+    low_ = 0;
+    return std::nullopt;
+  }
+  if (++low_ < kPatience) return std::nullopt;
   char buf[256];
   std::snprintf(buf, sizeof buf, "expected improvement %.3g below %.3g x the %s noise std-dev %.3g",
-                ei, multiple, noise_of, noise);
-  return std::string(buf) + " at " + std::to_string(kStopPatience) +
-         (batch_size > 1 ? " rounds in a row (each round's first proposal)"
-                         : " proposals in a row");
+                ei, multiple_, noise_of_, noise);
+  return std::string(buf) + " at " + std::to_string(kPatience) +
+         (batch_size_ > 1 ? " rounds in a row (each round's first proposal)"
+                          : " proposals in a row");
 }
 
 }  // namespace fracopt::optimize::detail

@@ -15,11 +15,8 @@
 
 namespace fracopt::report::sections {
 
-namespace {
-
 using nlohmann::json;
 
-// A number member of an untrusted JSON object; NaN when absent or not a number.
 double num_at(const json& j, const char* key) {
   if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return NAN;
   return j[key].get<double>();
@@ -29,6 +26,8 @@ const json& sub(const json& j, const char* key) {
   static const json kNull;
   return j.is_object() && j.contains(key) ? j[key] : kNull;
 }
+
+namespace {
 
 std::string sig(double v, int digits) {
   if (!std::isfinite(v)) return "–";

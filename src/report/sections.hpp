@@ -13,6 +13,10 @@ namespace fracopt::report::sections {
 std::string design_string(const nlohmann::json& object, const char* key);
 /// True when a stage-design JSON is an object with "available": true (untrusted input).
 bool stage_available(const nlohmann::json& stage);
+/// A number member of an untrusted JSON object; NaN when absent or not a number.
+double num_at(const nlohmann::json& object, const char* key);
+/// A member of an untrusted JSON object; null when absent or `object` is not an object.
+const nlohmann::json& sub(const nlohmann::json& object, const char* key);
 /// Fixed-point text with `digits` decimals ("–" for a non-finite value).
 std::string fixed(double v, int digits);
 /// What the run maximised, as the report names it: "pore score S" or "pore volume ratio C"

@@ -12,16 +12,6 @@ namespace {
 
 using nlohmann::json;
 
-double member(const json& j, const char* key) {
-  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return NAN;
-  return j[key].get<double>();
-}
-
-const json& object_at(const json& j, const char* key) {
-  static const json kNull;
-  return j.is_object() && j.contains(key) && j[key].is_object() ? j[key] : kNull;
-}
-
 // "12.3 t saved (4.5 %)", "12.3 t more (4.5 %)" or "the same", as ours stands to theirs.
 std::string difference(double ours, double theirs, double scale, const char* unit, int digits) {
   if (!std::isfinite(ours) || !std::isfinite(theirs)) return "–";
@@ -39,11 +29,12 @@ std::string cell(double v, double scale, int digits, const char* absent) {
 }  // namespace
 
 std::vector<Block> stage_comparison(const json& stage) {
-  const json& cmp = object_at(stage, "comparison");
-  const json& ours = object_at(cmp, "as_scheduled");
-  const json& cont = object_at(cmp, "continuous");
-  const json& ref = object_at(cmp, "reference");
-  if (ours.is_null() || cont.is_null() || ref.is_null()) return {};  // a file from before it
+  const json& cmp = sub(stage, "comparison");
+  const json& ours = sub(cmp, "as_scheduled");
+  const json& cont = sub(cmp, "continuous");
+  const json& ref = sub(cmp, "reference");
+  if (!ours.is_object() || !cont.is_object() || !ref.is_object())
+    return {};  // a file from before it
 
   Table t;
   t.caption = "Against the stage's plan";
@@ -59,18 +50,18 @@ std::vector<Block> stage_comparison(const json& stage) {
        {Row{"pump rate (m³/min)", "rate_m3_min", 1.0, 2},
         Row{"proppant (t)", "proppant_kg", 1e3, 1}, Row{"clean fluid (m³)", "clean_m3", 1.0, 0},
         Row{"slurry (m³)", "slurry_m3", 1.0, 0}, Row{"pumping time (min)", "time_min", 1.0, 0}})
-    t.rows.push_back({r.label, cell(member(ours, r.key), r.scale, r.digits, "–"),
-                      cell(member(cont, r.key), r.scale, r.digits, "–"),
-                      cell(member(ref, r.key), r.scale, r.digits, "not given")});
+    t.rows.push_back({r.label, cell(num_at(ours, r.key), r.scale, r.digits, "–"),
+                      cell(num_at(cont, r.key), r.scale, r.digits, "–"),
+                      cell(num_at(ref, r.key), r.scale, r.digits, "not given")});
 
   const auto against = [&](const json& other) {
     return "proppant " +
-           difference(member(ours, "proppant_kg"), member(other, "proppant_kg"), 1e3, "t", 1) +
+           difference(num_at(ours, "proppant_kg"), num_at(other, "proppant_kg"), 1e3, "t", 1) +
            "; clean fluid " +
-           difference(member(ours, "clean_m3"), member(other, "clean_m3"), 1.0, "m³", 0) +
+           difference(num_at(ours, "clean_m3"), num_at(other, "clean_m3"), 1.0, "m³", 0) +
            "; pumping time " +
-           (std::isfinite(member(other, "time_min"))
-                ? difference(member(ours, "time_min"), member(other, "time_min"), 1.0, "min", 0)
+           (std::isfinite(num_at(other, "time_min"))
+                ? difference(num_at(ours, "time_min"), num_at(other, "time_min"), 1.0, "min", 0)
                 : std::string("not compared (the stage names no pump rate for its plan: "
                               "/stage/reference_pump_rate_m3_min)"));
   };
@@ -80,8 +71,8 @@ std::vector<Block> stage_comparison(const json& stage) {
       "same concentration and rate): " +
       against(cont) + ".");
   b.items.push_back("Against the stage's own plan (its planned fluid and proppant mass" +
-                    std::string(std::isfinite(member(ref, "rate_m3_min"))
-                                    ? " at " + fixed(member(ref, "rate_m3_min"), 1) + " m³/min"
+                    std::string(std::isfinite(num_at(ref, "rate_m3_min"))
+                                    ? " at " + fixed(num_at(ref, "rate_m3_min"), 1) + " m³/min"
                                     : "") +
                     "): " + against(ref) + ".");
   b.items.push_back(

@@ -16,17 +16,13 @@ namespace fracopt::report {
 namespace {
 
 using nlohmann::json;
+using sections::sub;
 
 std::string sig(double v, int digits) {
   if (!std::isfinite(v)) return "–";
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
-}
-
-const json& sub(const json& j, const char* key) {
-  static const json kNull;
-  return j.is_object() && j.contains(key) ? j[key] : kNull;
 }
 
 bool number_pair(const json& j) {
