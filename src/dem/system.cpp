@@ -24,7 +24,6 @@ System::System(Params params) : p_(params) {
     ncell_[d] = std::max(1, static_cast<int>(std::floor(p_.box[d] / cell_)));
   update_pair_constants();
   set_sleep(p_.sleep);
-  wake_foreign_.resize(p_.threads);
   for (int c = 0; c < 3; ++c) {
     hxi_[c] = Column<double>(40 + c);
     hroll_[c] = Column<double>(43 + c);
@@ -36,10 +35,18 @@ System::System(Params params) : p_(params) {
     old_hroll_[c] = Column<double>(104 + c);
   }
   p_ratio_ = Column<double>(47);
-  foreign_.resize(p_.threads);
-  scratch_.resize(p_.threads);
-  for (int t = 0; t < p_.threads; ++t)
-    for (int c = 0; c < 6; ++c) foreign_[t][c] = Column<double>(48 + 6 * t + c);
+  size_block_buffers();
+}
+
+void System::size_block_buffers() {
+  const std::size_t nb = std::max<std::size_t>(1, block_.empty() ? 1 : block_.size() - 1);
+  // Scratch is per thread (a call's temporaries), buffers per block (read by later blocks).
+  if (scratch_.size() < static_cast<std::size_t>(p_.threads)) scratch_.resize(p_.threads);
+  if (wake_foreign_.size() < nb) wake_foreign_.resize(nb);
+  for (std::size_t b = foreign_.size(); b < nb; ++b) {
+    foreign_.emplace_back();
+    for (int c = 0; c < 6; ++c) foreign_[b][c] = Column<double>(48 + 6 * b + c);
+  }
 }
 
 void System::update_pair_constants() {

@@ -22,6 +22,12 @@ constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
 // scatter cost about 3.5 list-entry checks, a particle's update and wall test about 2.8.
 constexpr double kEntryWork = 1.0, kContactWork = 3.5, kParticleWork = 2.8;
 
+// At most this many force blocks (Params::block_particles each, at least one block). Several
+// blocks per thread let the threads' split move by less than a thread's share; a block's law
+// scratch stays in cache; each block boundary costs a zeroed and summed buffer about one cell
+// column long. The count depends on n alone, so the result does not depend on the threads.
+constexpr std::size_t kMaxBlocks = 64;
+
 }  // namespace
 
 void System::rebuild(const std::vector<std::uint32_t>* drop) {
@@ -263,6 +269,8 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
   }
   for (std::size_t i = 0; i < n; ++i) nb_start_[i + 1] += nb_start_[i];
   const std::size_t total = nb_start_[n];
+  const std::size_t blocks =
+      std::clamp<std::size_t>(n / std::max<std::size_t>(p_.block_particles, 8), 1, kMaxBlocks);
   nb_j_.resize(total);
   nb_i_.resize(total);
   nb_live_.resize(total);
@@ -293,8 +301,9 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       for (int c = 0; c < nh; ++c) has |= pt.h[c][e] != 0.0;
       nb_live_[off + e] = has ? 1 : 0;
     }
-    // Each particle's share of a step's work, for the thread blocks below (one thread: one block).
-    for (std::uint32_t i = a0; p_.threads > 1 && i < a1; ++i) {
+    // Each particle's share of a step's work, for the force blocks below (few particles: one
+    // block).
+    for (std::uint32_t i = a0; blocks > 1 && i < a1; ++i) {
       std::uint32_t touching = 0;
       for (std::uint32_t k = nb_start_[i]; k < nb_start_[i + 1]; ++k) touching += nb_live_[k];
       work_[i + 1] =
@@ -306,28 +315,31 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     std::copy(z + a0, z + a1, zr + a0);
   }
 
-  // 5. Thread blocks, balanced by a step's work (kEntryWork...) and not by list entries alone: a
-  // contact that touched at the build (a live history) stands for one that will touch. The
-  // weights only move the block boundaries: the result stays the same for a fixed thread count.
-  const int nt = p_.threads;
-  block_.assign(nt + 1, 0);
-  block_reach_.assign(nt, 0);
-  if (nt > 1) {
+  // 5. Force blocks of equal work (kEntryWork...), not of equal list entries: a contact that
+  // touched at the build (a live history) stands for one that will touch. The weights only
+  // move the block boundaries, which depend on the particles and the list, not on the threads.
+  block_.assign(blocks + 1, 0);
+  block_reach_.assign(blocks, 0);
+  if (blocks > 1) {
     for (std::size_t i = 0; i < n; ++i) work_[i + 1] += work_[i];
     std::size_t i = 0;
-    for (int t = 1; t < nt; ++t) {
-      const double target = work_[n] * t / nt;
+    for (std::size_t b = 1; b < blocks; ++b) {
+      const double target = work_[n] * static_cast<double>(b) / static_cast<double>(blocks);
       while (i < n && work_[i] < target) ++i;
-      block_[t] = static_cast<std::uint32_t>(i);
+      // On a multiple of 8 particles: every column is 64-byte aligned, so the update's vector
+      // loads of each block stay on whole cache lines (about 15 % of the update otherwise).
+      i = std::min(n, (i + 7) / 8 * 8);
+      block_[b] = static_cast<std::uint32_t>(i);
     }
   }
-  block_[nt] = static_cast<std::uint32_t>(n);
-  for (int t = 0; t < nt; ++t) {
-    std::uint32_t reach = block_[t + 1];
-    for (std::uint32_t i = block_[t]; i < block_[t + 1]; ++i)
+  block_[blocks] = static_cast<std::uint32_t>(n);
+  size_block_buffers();
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::uint32_t reach = block_[b + 1];
+    for (std::uint32_t i = block_[b]; i < block_[b + 1]; ++i)
       if (nb_start_[i + 1] > nb_start_[i]) reach = std::max(reach, nb_j_[nb_start_[i + 1] - 1] + 1);
-    block_reach_[t] = reach;
-    for (auto& col : foreign_[t]) col.resize(n);
+    block_reach_[b] = reach;
+    for (auto& col : foreign_[b]) col.resize(reach - block_[b + 1]);
   }
   parked_.clear();
   parked_flag_.assign(n, 0);

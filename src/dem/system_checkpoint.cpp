@@ -2,7 +2,7 @@
 // step hands to the next is here, so that a restored System takes the same next step bit for
 // bit: the particles in their sorted order with their wall histories and rebuild reference
 // positions (x_ref), the half neighbour list with its tangential and rolling histories, the
-// thread blocks of the last build, the softening ratios, the injector's schedule and random
+// force blocks of the last build, the softening ratios, the injector's schedule and random
 // engine, the counters. Rebuild and per-step scratch is not: every build and every step writes
 // it before reading it.
 #include <stdexcept>
@@ -13,7 +13,7 @@
 namespace fracopt::dem {
 
 namespace {
-constexpr std::size_t kSystemSize = 7696;
+constexpr std::size_t kSystemSize = 7864;
 }  // namespace
 
 template <class Ar>
@@ -73,7 +73,9 @@ void System::checkpoint_fields(Ar& ar) {
   // law_pw_: the same design builds them), and the scratch of rebuild() and of a step
   // (dwell_steps_ from p_.sleep; wake_ and wake_foreign_, zeroed
   // at the start of every force pass; cell_start_, cell_pos_, old_*, cell_of_, order_, member_,
-  // range_total_, parts_, work_, scratch_): each writes it before it reads it.
+  // range_total_, parts_, work_, scratch_): each writes it before it reads it. Nor the threads'
+  // split of the blocks (split_*): it moves which thread computes a block, not what it computes,
+  // and starts even again on a resume.
   static_assert(state::SizeIs<sizeof(System), kSystemSize>::value,
                 "a member was added to System: list it above (or say why not) and update "
                 "kSystemSize");
@@ -100,10 +102,21 @@ void System::checkpoint_fields(Ar& ar) {
         if (hxi_[c].size() != nb_j_.size() || hroll_[c].size() != (epsd2 ? nb_j_.size() : 0))
           bad("contact history lengths");
     }
-    if (block_.size() != static_cast<std::size_t>(p_.threads) + 1 ||
-        block_reach_.size() != static_cast<std::size_t>(p_.threads) ||
-        foreign_.size() != static_cast<std::size_t>(p_.threads))
-      if (!(block_.empty() && block_reach_.empty())) bad("thread blocks");
+    // The force blocks: ranges that tile [0, n) in order, each boundary buffer as long as the
+    // block's reach beyond its end (or longer: engines before the count of blocks left the
+    // thread count sized them n).
+    if (!(block_.empty() && block_reach_.empty())) {
+      const std::size_t nb = block_reach_.size();
+      if (nb == 0 || block_.size() != nb + 1 || foreign_.size() != nb || block_.front() != 0 ||
+          block_.back() != n)
+        bad("force blocks");
+      for (std::size_t b = 0; b < nb; ++b) {
+        if (block_[b] > block_[b + 1] || block_reach_[b] < block_[b + 1] || block_reach_[b] > n)
+          bad("force blocks");
+        for (const auto& col : foreign_[b])
+          if (col.size() < block_reach_[b] - block_[b + 1]) bad("force block buffers");
+      }
+    }
   }
 }
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <immintrin.h>
 
+#include <omp.h>
+
 #include "fracopt/dem/system.hpp"
 #include "fracopt/physics/adhesion.hpp"
 #include "fracopt/physics/contact_law.hpp"
@@ -76,7 +78,7 @@ double pair_law(const ph::ContactLawConstants& c, double K, bool lens, const Pai
 
 void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* const* G,
                          std::size_t& contacts, double& max_ov) {
-  PairScratch& sc = scratch_[t];
+  PairScratch& sc = scratch_[omp_get_thread_num()];  // per thread: stays in its cache
   const double* x = pa_.x.data();
   const double* y = pa_.y.data();
   const double* z = pa_.z.data();
@@ -95,10 +97,11 @@ void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* cons
   std::uint8_t* live = nb_live_.data();
 
   // (A) contact check; the history of entries not touching is reset.
-  sc.touch.resize(k1 - k0 + 8);
+  // Scratch is written before it is read: no zeroing (a thread's blocks differ in size).
+  sc.touch.resize_for_overwrite(k1 - k0 + 8);
   std::uint32_t* tl = sc.touch.data();
   // The touching entries' separation, kept for the law pass (saves six of its gathers).
-  for (auto* c : {&sc.dx, &sc.dy, &sc.dz}) c->resize(k1 - k0 + 8);
+  for (auto* c : {&sc.dx, &sc.dy, &sc.dz}) c->resize_for_overwrite(k1 - k0 + 8);
   double* __restrict sdx = sc.dx.data();
   double* __restrict sdy = sc.dy.data();
   double* __restrict sdz = sc.dz.data();
@@ -163,7 +166,7 @@ void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* cons
 
   // (B) the contact law over the touching entries.
   for (auto* c : {&sc.f0, &sc.f1, &sc.f2, &sc.ti0, &sc.ti1, &sc.ti2, &sc.tj0, &sc.tj1, &sc.tj2})
-    c->resize(nt);
+    c->resize_for_overwrite(nt);
   const PairLawArrays arrays{
       tl,
       nbi,
@@ -201,19 +204,22 @@ void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* cons
     F[3][i] += a0[q];
     F[4][i] += a1[q];
     F[5][i] += a2[q];
-    double* const* dst = j < i1 ? F : G;
-    dst[0][j] -= f0[q];
-    dst[1][j] -= f1[q];
-    dst[2][j] -= f2[q];
-    dst[3][j] += b0[q];
-    dst[4][j] += b1[q];
-    dst[5][j] += b2[q];
+    // A partner past the block's end goes to the block's boundary buffer, which starts at i1.
+    const bool own = j < i1;
+    double* const* dst = own ? F : G;
+    const std::uint32_t jd = own ? j : j - i1;
+    dst[0][jd] -= f0[q];
+    dst[1][jd] -= f1[q];
+    dst[2][jd] -= f2[q];
+    dst[3][jd] += b0[q];
+    dst[4][jd] += b1[q];
+    dst[5][jd] += b2[q];
   }
 }
 
 std::uint32_t System::pair_check_sleeping(int t, std::uint32_t i0, std::uint32_t i1,
                                           double* const* h, int nh, std::size_t& frozen) {
-  PairScratch& sc = scratch_[t];
+  PairScratch& sc = scratch_[omp_get_thread_num()];  // per thread: stays in its cache
   const double* x = pa_.x.data();
   const double* y = pa_.y.data();
   const double* z = pa_.z.data();
@@ -259,7 +265,12 @@ std::uint32_t System::pair_check_sleeping(int t, std::uint32_t i0, std::uint32_t
     const double near = rs + margin;
     if ((si == kAsleep || sj == kAsleep) && d2 < near * near) {
       if (si == kAsleep && sj == kAwake && restless[j]) wake[i] = 1;
-      if (sj == kAsleep && si == kAwake && restless[i]) (j < i1 ? wake : wake_far)[j] = 1;
+      if (sj == kAsleep && si == kAwake && restless[i]) {
+        if (j < i1)
+          wake[j] = 1;
+        else
+          wake_far[j - i1] = 1;
+      }
     }
   }
   frozen = fr;

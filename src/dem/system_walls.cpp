@@ -6,6 +6,8 @@
 #include <cmath>
 #include <immintrin.h>
 
+#include <omp.h>
+
 #include "fracopt/dem/system.hpp"
 #include "fracopt/physics/adhesion.hpp"
 #include "fracopt/physics/contact_law.hpp"
@@ -61,9 +63,9 @@ double wall_law(const ph::ContactLawConstants& c, double K, bool lens, int face,
 
 }  // namespace
 
-void System::wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t& contacts,
+void System::wall_forces(std::uint32_t i0, std::uint32_t i1, std::size_t& contacts,
                          double& max_ov) {
-  PairScratch& sc = scratch_[t];
+  PairScratch& sc = scratch_[omp_get_thread_num()];  // per thread: stays in its cache
   const double* P[3] = {pa_.x.data(), pa_.y.data(), pa_.z.data()};
   const double* rad = pa_.radius.data();
   std::uint8_t* wtouch = pa_.wall_touch.data();
@@ -76,7 +78,8 @@ void System::wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t&
   std::uint32_t nw[6] = {0, 0, 0, 0, 0, 0};
   for (int f = 0; f < 6; ++f) {
     solid[f] = !p_.open[f];
-    sc.wall[f].resize(i1 - i0 + 8);  // eight spare for the full-width compressed stores
+    // Eight spare for the full-width compressed stores; written before read, so not zeroed.
+    sc.wall[f].resize_for_overwrite(i1 - i0 + 8);
   }
   // (W1) which particles touch which face.
   std::uint32_t i = i0;
@@ -119,7 +122,7 @@ void System::wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t&
   // One face at a time, branch-free (which faces a grain touches is data the branch predictor
   // cannot learn), its count in a register; then the contacts that just ended, which are rare.
   if (i < i1) {
-    sc.now.resize(i1 - i0);
+    sc.now.resize_for_overwrite(i1 - i0);
     std::uint8_t* now = sc.now.data();  // index k − i0
     std::fill(now + (i - i0), now + (i1 - i0), std::uint8_t{0});
     for (int f = 0; f < 6; ++f) {

@@ -163,31 +163,87 @@ TEST(Energy, SettlingPackWithSleepingOnGainsNoEnergy) {
   EXPECT_GT(s.asleep_count(), 400u / 20);
 }
 
-TEST(Determinism, FixedThreadCountGivesIdenticalResults) {
+// A dense layer on the floor, stirred: many collisions, and with blocks of 48 particles five
+// force blocks, so that forces cross block boundaries.
+fd::System stirred_layer(int threads, std::size_t block_particles) {
+  fd::Params p = small_slot(threads);
+  p.block_particles = block_particles;
+  fd::System s(p);
+  fd::FillSpec f;
+  f.count = 250;
+  f.hi = {0.01, 0.0015, 0.002};
+  s.fill_random(f);
+  auto& pa = s.particles();
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    pa.vx[i] = 0.05 * std::sin(1.0 + i);
+    pa.vy[i] = 0.05 * std::cos(2.0 * i);
+    pa.vz[i] = 0.05 * std::sin(3.0 * i);
+  }
+  return s;
+}
+
+TEST(Determinism, TheResultDoesNotDependOnTheThreadCount) {
+  // The force blocks depend on the particles only and their boundary buffers are summed in
+  // block order, whichever thread computed them and however the threads split the blocks
+  // (which follows their measured times): 1, 2 and 3 threads give the same bits.
   auto run = [](int threads) {
-    fd::System s(small_slot(threads));
-    fd::FillSpec f;
-    f.count = 250;
-    f.hi = {0.01, 0.0015, 0.002};  // a dense layer on the floor, stirred: many collisions
-    s.fill_random(f);
-    auto& pa = s.particles();
-    for (std::size_t i = 0; i < pa.size(); ++i) {
-      pa.vx[i] = 0.05 * std::sin(1.0 + i);
-      pa.vy[i] = 0.05 * std::cos(2.0 * i);
-      pa.vz[i] = 0.05 * std::sin(3.0 * i);
-    }
+    fd::System s = stirred_layer(threads, 48);
     s.run(1000);
     std::vector<double> y(s.particles().y.data(), s.particles().y.data() + s.particles().size());
     return std::make_pair(y, s.contact_count());
   };
-  const auto a = run(2), b = run(2), c = run(1);
-  EXPECT_EQ(a.first, b.first);
+  const auto a = run(1), b = run(2), c = run(3), again = run(2);
   EXPECT_GT(a.second, 0u);  // collisions happened
-  // Other thread counts sum forces in another order: equal to round-off growth only.
-  double diff = 0;
-  for (std::size_t i = 0; i < a.first.size(); ++i)
-    diff = std::max(diff, std::fabs(a.first[i] - c.first[i]));
-  EXPECT_LT(diff, 2 * kR);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_EQ(a.first, c.first);
+  EXPECT_EQ(b.first, again.first);
+}
+
+TEST(Determinism, ForceBlocksChangeTheForceSumsInTheRoundOffOnly) {
+  // One block against five from the same state: each particle's force and torque are the same
+  // sums in another order, so they agree to round-off. A partner's force put in the wrong
+  // block's buffer, or at the wrong place in it, would move whole contact forces.
+  // A slightly overlapping lattice (spacing 1.95 R): neighbour pairs touch at the first step.
+  auto lattice = [](std::size_t block_particles) {
+    fd::Params p = small_slot(2);
+    p.block_particles = block_particles;
+    fd::System s(p);
+    const int nx = 10, ny = 5, nz = 5;
+    const double h = 1.95 * kR;
+    // Jittered by up to 0.02 R, so that the force sums are not exact in any order.
+    for (int k = 0; k < nx * ny * nz; ++k) {
+      const double e = 0.02 * kR;
+      s.add_particle(at(kR + h * (k % nx) + e * std::sin(1.0 + k),
+                        kR + h * ((k / nx) % ny) + e * std::sin(2.0 + 3.0 * k),
+                        kR + h * (k / (nx * ny)) + e * std::sin(3.0 + 7.0 * k)));
+    }
+    s.step();
+    return s;
+  };
+  const fd::System one = lattice(1u << 20), five = lattice(48);
+  const auto& a = one.particles();
+  const auto& b = five.particles();
+  ASSERT_EQ(a.size(), b.size());
+  const double* fa[6] = {a.fx.data(), a.fy.data(), a.fz.data(),
+                         a.tx.data(), a.ty.data(), a.tz.data()};
+  const double* fb[6] = {b.fx.data(), b.fy.data(), b.fz.data(),
+                         b.tx.data(), b.ty.data(), b.tz.data()};
+  double largest[2] = {0, 0}, worst[2] = {0, 0};
+  for (int c = 0; c < 6; ++c)
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.id[i], b.id[i]);  // the same sort: blocks do not move particles
+      largest[c / 3] = std::max(largest[c / 3], std::fabs(fa[c][i]));
+      worst[c / 3] = std::max(worst[c / 3], std::fabs(fa[c][i] - fb[c][i]));
+    }
+  ASSERT_GT(largest[0], 0.0);
+  EXPECT_GT(five.contact_count(), 100u);  // enough contacts that some cross block boundaries
+  EXPECT_LT(worst[0], 1e-12 * largest[0]);
+  EXPECT_LE(worst[1], 1e-12 * largest[1]);
+  // ... and at least one sum did change order (else the test would not see the buffers).
+  bool differs = false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    differs |= fa[0][i] != fb[0][i] || fa[1][i] != fb[1][i];
+  EXPECT_TRUE(differs);
 }
 
 TEST(Determinism, CellSortAndListDoNotDependOnTheThreadCount) {

@@ -183,7 +183,10 @@ TEST_F(SweepCli, RunsWritesTheReportAndResumesWithoutRepeating) {
 TEST_F(SweepCli, SignalStopsTheEvaluationInFlightAndJournalsNothingFalse) {
   std::ifstream in(design_);
   auto d = nlohmann::json::parse(in);
-  d["injection"]["schedule"]["duration_s"] = 0.15;
+  // Long enough (about a second each here) that the second evaluation is still running when
+  // the signal comes: at 0.15 s an evaluation took about 0.3 s, under the wait below, and on a
+  // loaded machine the second one sometimes finished first.
+  d["injection"]["schedule"]["duration_s"] = 0.3;
   const fs::path design = dir_ / "sweep.json", out = dir_ / "sweep.h5", log = dir_ / "log.txt";
   std::ofstream(design) << d.dump();
   const std::string journal = out.string() + ".journal";
@@ -199,7 +202,7 @@ TEST_F(SweepCli, SignalStopsTheEvaluationInFlightAndJournalsNothingFalse) {
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(fracopt::testing::wait_until([&] { return journal_lines().size() >= 2; },
                                            std::chrono::seconds(120)));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the second one is under way
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the second one is under way
   ::kill(pid, SIGTERM);
   EXPECT_EQ(fracopt::testing::wait_child(pid), 143);
   const auto lines = journal_lines();

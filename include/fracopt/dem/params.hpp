@@ -114,7 +114,10 @@ struct Params {
   double dt_impact_speed = 1.0;  ///< fastest expected impact for the automatic step [m/s]
   double skin = 0.0;             ///< Verlet skin [m]; 0: 0.25 × max_radius (docs/dem.md)
   double max_radius = 2e-4;      ///< largest radius the scene will hold (sets the cell size) [m]
-  int threads = 1;               ///< OpenMP threads (results deterministic for a fixed count)
+  int threads = 1;  ///< OpenMP threads (the result does not depend on the count: docs/dem.md)
+  /// Particles per force block (the units the threads share a step in; docs/dem.md "Threads").
+  /// The result depends on it in the round-off only: the force sums' order changes.
+  std::size_t block_particles = 1024;
   int sort_every = 1;  ///< re-sort by cell every this many list rebuilds (1: every one, which
                        ///< lets the build use the forward half stencil; docs/dem.md)
   int softening_update_steps = 100;  ///< steps between refreshes of each particle's P/P_max

@@ -174,12 +174,19 @@ class System {
 
  private:
   void rebuild(const std::vector<std::uint32_t>* drop);
-  /// One parallel region per step: each thread computes its block's contact and wall forces,
-  /// then (after one barrier) adds the boundary buffers of lower blocks in thread order and
-  /// integrates its own block.
+  /// One parallel region per step: the threads take the blocks' contact and wall forces in
+  /// turn, then (after one barrier) each block adds the boundary buffers of lower blocks in
+  /// block order and integrates itself. The blocks do not depend on the thread count, so
+  /// neither does the result.
   void forces_and_integrate();
-  /// The particle–particle contacts of block [i0, i1): forces on partners beyond the block go
-  /// to `foreign`.
+  struct Split;
+  /// After a step: moves the threads' range boundaries towards balance (forces_and_integrate).
+  void rebalance_split(Split& split, int blocks);
+  /// The threads' scratch, and the blocks' boundary buffers and wake flags for the blocks of the
+  /// last build.
+  void size_block_buffers();
+  /// The particle–particle contacts of block b = [i0, i1): forces on partners beyond the block
+  /// go to `foreign`, indexed from i1.
   void pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* const* foreign,
                    std::size_t& contacts, double& max_ov);
   /// Pass (A) of pair_forces with sleeping on: pairs of two sleepers are skipped (history and
@@ -188,8 +195,7 @@ class System {
   std::uint32_t pair_check_sleeping(int t, std::uint32_t i0, std::uint32_t i1, double* const* h,
                                     int nh, std::size_t& frozen);
   /// The particle–wall contacts of block [i0, i1).
-  void wall_forces(int t, std::uint32_t i0, std::uint32_t i1, std::size_t& contacts,
-                   double& max_ov);
+  void wall_forces(std::uint32_t i0, std::uint32_t i1, std::size_t& contacts, double& max_ov);
   /// Symplectic Euler for particles [i0, i1); true if one moved more than skin/2 since the build.
   bool integrate_block(std::uint32_t i0, std::uint32_t i1);
   /// Sleeping (Params::sleep) after the block's update: counts the quiet steps, puts grains to
@@ -219,7 +225,7 @@ class System {
   // Sleeping: whether grains fell asleep or woke in the last step (the sleepers then take their
   // force reference again: the set of pairs evaluated on them changed); the dwell in steps;
   // per particle, whether a restless partner came near (this step); the same for partners
-  // beyond a thread's block, per thread, merged in thread order.
+  // beyond a block, per block (indexed from its end), merged in block order.
   bool sleep_rebase_ = true;
   std::uint32_t dwell_steps_ = 1;
   std::uint64_t sleeps_ = 0, wakes_ = 0;
@@ -274,12 +280,25 @@ class System {
   };
   std::vector<PairScratch> scratch_;
 
-  // Thread blocks: thread t owns particles [block_[t], block_[t+1]); forces on higher-index
-  // partners outside the block go to that thread's buffer, summed in thread order.
+  // Force blocks: block b owns particles [block_[b], block_[b+1]); forces on higher-index
+  // partners outside it go to its boundary buffer foreign_[b] (index j - block_[b+1], up to
+  // block_reach_[b]), summed in block order. How many blocks, and where they split, depends on
+  // the particles and their list only (Params::block_particles), never on the thread count.
   std::vector<std::uint32_t> block_;
   std::vector<std::uint32_t> block_reach_;
   std::vector<double> work_;  ///< prefix sum of the per-particle work estimate (rebuild scratch)
   std::vector<std::array<Column<double>, 6>> foreign_;
+  // Per pass (forces, update), the threads' contiguous ranges of blocks: boundaries as
+  // fractions of the block count (they outlive a rebuild that changes it), this step's first
+  // block per thread, and the threads' seconds in the pass over the current window. Timing
+  // only: not stored.
+  struct Split {
+    std::vector<double> at;
+    std::vector<int> first;
+    std::vector<double> seconds;
+    int steps = 0;
+  };
+  std::array<Split, 2> split_;
 
   Column<double> p_ratio_;  ///< per particle P/P_max (1 when softening is off)
 
