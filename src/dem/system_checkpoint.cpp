@@ -21,7 +21,9 @@ void System::checkpoint_fields(Ar& ar) {
   // What the construction derived from the design: a checkpoint of another engine set-up is
   // refused here, before anything is read into this one.
   ar.same("dt", dt_, "DEM time step");
-  ar.same("threads", p_.threads, "threads:");
+  // The thread count is kept for the record: the force blocks follow the particles, so a state
+  // continues under any count to the same bits (Determinism.TheResultDoesNotDependOnThe...).
+  ar.note("threads", p_.threads);
   ar.same("cells", static_cast<std::int64_t>(ncell_[0]) * ncell_[1] * ncell_[2],
           "neighbour cells:");
 

@@ -182,10 +182,8 @@ void CheckpointReader::check(const CheckpointIdentity& expected) const {
     refuse("fidelity", got.fidelity, "fidelity " + expected.fidelity);
   if (got.seed != expected.seed)
     refuse("seed", std::to_string(got.seed), "seed " + std::to_string(expected.seed));
-  if (got.threads != expected.threads)
-    refuse("a run with threads", std::to_string(got.threads),
-           std::to_string(expected.threads) + " threads (give --threads " +
-               std::to_string(got.threads) + ")");
+  // The thread count is not compared: the result does not depend on it (docs/dem.md, "Force
+  // blocks"), so a run resumes on a machine with another number of cores to the same bits.
 }
 
 CheckpointReader::~CheckpointReader() {

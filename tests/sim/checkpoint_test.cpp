@@ -107,14 +107,19 @@ class Checkpoint : public ::testing::Test {
     return wait_child(pid);
   }
 
-  // Summary (wall times aside), series and every snapshot of `out` equal those of the reference.
-  void expect_identical_to_reference(const fs::path& out) {
+  // Summary (wall times aside, and the thread count the run had when `other_threads`), series
+  // and every snapshot of `out` equal those of the reference.
+  void expect_identical_to_reference(const fs::path& out, bool other_threads = false) {
     const fs::path& ref = reference();
     auto a = nlohmann::json::parse(read_text(ref.string() + ".json"));
     auto b = nlohmann::json::parse(read_text(out.string() + ".json"));
+    if (other_threads) {
+      EXPECT_NE(a.at("fidelity").at("threads"), b.at("fidelity").at("threads"));
+    }
     for (auto* j : {&a, &b}) {
       j->erase("wall_time_s");
       j->erase("timing");
+      if (other_threads) j->at("fidelity").erase("threads");
     }
     EXPECT_EQ(a.dump(1), b.dump(1));
     fracopt::io::ResultsReader ra(ref), rb(out);
@@ -254,7 +259,18 @@ TEST_F(Checkpoint, DamagedCheckpointIsExitTwoWithTheFileAndWhatWasExpected) {
   }
 }
 
-// A checkpoint of another design, seed or thread count is refused (exit 2), and left alone.
+// A checkpoint of a one-thread run continues on two threads to the uninterrupted one-thread
+// run's bits: the force blocks, and so every sum, do not depend on the thread count.
+TEST_F(Checkpoint, CheckpointResumesIdenticallyUnderAnotherThreadCount) {
+  const fs::path out = dir_ / "run.h5";
+  const fs::path cp = signal_checkpoint(out);
+  std::string log;
+  ASSERT_EQ(run(args(design_, out, {"--resume", "--threads", "2"}), &log), 0) << log;
+  EXPECT_NE(log.find("continued from " + cp.string() + " at t = "), std::string::npos) << log;
+  expect_identical_to_reference(out, true);
+}
+
+// A checkpoint of another design or seed is refused (exit 2), and left alone.
 TEST_F(Checkpoint, CheckpointOfAnotherRunIsRefused) {
   const fs::path out = dir_ / "run.h5";
   const fs::path cp = signal_checkpoint(out);
@@ -267,8 +283,6 @@ TEST_F(Checkpoint, CheckpointOfAnotherRunIsRefused) {
   EXPECT_NE(log.find("expected a checkpoint of this run"), std::string::npos) << log;
   EXPECT_EQ(run(args(design_, out, {"--resume", "--seed", "99"}), &log), 2) << log;
   EXPECT_NE(log.find("a checkpoint of seed 1; this run has seed 99"), std::string::npos) << log;
-  EXPECT_EQ(run(args(design_, out, {"--resume", "--threads", "2"}), &log), 2) << log;
-  EXPECT_NE(log.find("this run has 2 threads (give --threads 1)"), std::string::npos) << log;
   EXPECT_EQ(read_text(cp), before);
 }
 

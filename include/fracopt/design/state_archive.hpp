@@ -231,6 +231,13 @@ class Archive {
     }
   }
 
+  /// @brief A value kept for the record only (the thread count a run had): written, read back
+  /// and not compared.
+  template <class T>
+  void note(std::string_view name, T value) {
+    static_cast<Derived&>(*this).scalar(name, value);
+  }
+
   /// @brief A value that must be the same on reading as on writing (a count, an identity):
   /// the writer stores `expected`, the reader fails with both values when they differ.
   template <class T>

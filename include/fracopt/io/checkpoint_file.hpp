@@ -30,7 +30,7 @@ struct CheckpointIdentity {
   std::uint64_t design_hash = 0;  ///< of the design's JSON text, variables included
   std::string fidelity;           ///< preset name
   std::uint64_t seed = 0;
-  std::int64_t threads = 0;
+  std::int64_t threads = 0;  ///< recorded, not compared: the result does not depend on it
 };
 
 /// @brief The checksum design_hash uses (state::Checksum of the text).
