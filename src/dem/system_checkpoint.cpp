@@ -119,6 +119,8 @@ void System::checkpoint_fields(Ar& ar) {
           if (col.size() < block_reach_[b] - block_[b + 1]) bad("force block buffers");
       }
     }
+    // The blocks came back without their wake buffers (scratch, not stored).
+    size_block_buffers();
   }
 }
 

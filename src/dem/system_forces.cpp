@@ -23,8 +23,6 @@ void System::forces_and_integrate() {
   int moved = 0;
   const bool sleep_on = p_.sleep.enabled;
   const std::size_t n = pa_.size();
-  // A restored checkpoint brings blocks but not their scratch.
-  size_block_buffers();
   const int blocks = std::max(0, static_cast<int>(block_.size()) - 1);
   if (sleep_on) {
     wake_.resize(n);

@@ -76,7 +76,7 @@ double pair_law(const ph::ContactLawConstants& c, double K, bool lens, const Pai
 
 }  // namespace
 
-void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* const* G,
+void System::pair_forces(int b, std::uint32_t i0, std::uint32_t i1, double* const* G,
                          std::size_t& contacts, double& max_ov) {
   PairScratch& sc = scratch_[omp_get_thread_num()];  // per thread: stays in its cache
   const double* x = pa_.x.data();
@@ -109,7 +109,7 @@ void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* cons
   std::uint32_t kc = k0;
   std::size_t frozen = 0;
   if (p_.sleep.enabled) {
-    nt = pair_check_sleeping(t, i0, i1, h, nh, frozen);
+    nt = pair_check_sleeping(b, i0, i1, h, nh, frozen);
     kc = k1;
   }
 #if defined(__AVX512F__) && defined(__AVX512VL__)
@@ -141,7 +141,7 @@ void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* cons
       nt += static_cast<std::uint32_t>(__builtin_popcount(m));
       const __mmask8 off = static_cast<__mmask8>(~m);
       for (int c = 0; c < nh; ++c) _mm512_mask_storeu_pd(h[c] + kc, off, zero);
-      for (int b = 0; b < 8; ++b) live[kc + b] = static_cast<std::uint8_t>((m >> b) & 1u);
+      for (int l = 0; l < 8; ++l) live[kc + l] = static_cast<std::uint8_t>((m >> l) & 1u);
     }
   }
 #endif
@@ -217,7 +217,7 @@ void System::pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* cons
   }
 }
 
-std::uint32_t System::pair_check_sleeping(int t, std::uint32_t i0, std::uint32_t i1,
+std::uint32_t System::pair_check_sleeping(int b, std::uint32_t i0, std::uint32_t i1,
                                           double* const* h, int nh, std::size_t& frozen) {
   PairScratch& sc = scratch_[omp_get_thread_num()];  // per thread: stays in its cache
   const double* x = pa_.x.data();
@@ -230,7 +230,7 @@ std::uint32_t System::pair_check_sleeping(int t, std::uint32_t i0, std::uint32_t
   const std::uint8_t* restless = pa_.restless.data();
   std::uint8_t* live = nb_live_.data();
   std::uint8_t* wake = wake_.data();
-  std::uint8_t* wake_far = wake_foreign_[t].data();
+  std::uint8_t* wake_far = wake_foreign_[b].data();  // block b's, indexed from i1
   std::uint32_t* tl = sc.touch.data();
   double* __restrict sdx = sc.dx.data();
   double* __restrict sdy = sc.dy.data();

@@ -187,12 +187,12 @@ class System {
   void size_block_buffers();
   /// The particle–particle contacts of block b = [i0, i1): forces on partners beyond the block
   /// go to `foreign`, indexed from i1.
-  void pair_forces(int t, std::uint32_t i0, std::uint32_t i1, double* const* foreign,
+  void pair_forces(int b, std::uint32_t i0, std::uint32_t i1, double* const* foreign,
                    std::size_t& contacts, double& max_ov);
   /// Pass (A) of pair_forces with sleeping on: pairs of two sleepers are skipped (history and
   /// live flag kept), a sleeper near a restless awake partner is marked to wake. Returns the
   /// touching entries to evaluate; `frozen` counts the skipped ones that touch.
-  std::uint32_t pair_check_sleeping(int t, std::uint32_t i0, std::uint32_t i1, double* const* h,
+  std::uint32_t pair_check_sleeping(int b, std::uint32_t i0, std::uint32_t i1, double* const* h,
                                     int nh, std::size_t& frozen);
   /// The particle–wall contacts of block [i0, i1).
   void wall_forces(std::uint32_t i0, std::uint32_t i1, std::size_t& contacts, double& max_ov);
