@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "fracopt/io/hdf5_file.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 
 namespace fracopt::io {
@@ -255,7 +256,7 @@ void write_optimization_results(const std::string& path, const EvaluationTable& 
                                 const std::function<void(H5::H5File&)>& also_write) {
   const std::string tmp = path + ".tmp";
   {
-    H5::H5File file(tmp, H5F_ACC_TRUNC);
+    H5::H5File file = create_hdf5_file(tmp);
     write_evaluation_table(file, table);
     write_optimum(file, optimum);
     if (also_write) also_write(file);

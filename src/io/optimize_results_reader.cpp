@@ -8,7 +8,7 @@
 #include <H5Cpp.h>
 
 #include "fracopt/design/errors.hpp"
-#include "fracopt/io/global_heap_check.hpp"
+#include "fracopt/io/hdf5_file.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 
 namespace fracopt::io {
@@ -121,26 +121,9 @@ std::optional<nlohmann::json> json_attribute_of(const H5::H5File& file, const ch
 
 }  // namespace
 
-OptimizeResults read_optimize_results(const std::filesystem::path& path) {
+OptimizeResults read_optimize_results(const std::filesystem::path& path, OldFormat old) {
   const std::string fname = path.string();
-  H5::Exception::dontPrint();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(fname + ": no such results file");
-  bool hdf5 = false;
-  try {
-    hdf5 = H5::H5File::isHdf5(fname);
-  } catch (const H5::Exception&) {
-  }
-  if (!hdf5) throw InputError(fname + ": not an HDF5 file");
-  check_global_heaps(fname);  // HDF5 would crash or hang on a damaged one
-  H5::H5File file;
-  try {
-    file = H5::H5File(fname, H5F_ACC_RDONLY);
-  } catch (const H5::Exception& e) {
-    throw InputError(fname +
-                     ": cannot open the HDF5 file (truncated or damaged?): " + e.getDetailMsg());
-  }
+  const H5::H5File file = open_results_file(path, old);
   OptimizeResults out;
   std::string where = "root attribute \"schema\"";
   try {

@@ -7,7 +7,7 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/json_text.hpp"
-#include "fracopt/io/global_heap_check.hpp"
+#include "fracopt/io/hdf5_file.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/results_writer.hpp"
 
@@ -35,25 +35,9 @@ auto guarded(const std::string& file, const std::string& what, F&& f) {
 
 }  // namespace
 
-ResultsReader::ResultsReader(const std::filesystem::path& path)
+ResultsReader::ResultsReader(const std::filesystem::path& path, OldFormat old)
     : name_(path.string()), state_(std::make_unique<State>()) {
-  H5::Exception::dontPrint();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(name_ + ": no such results file");
-  bool hdf5 = false;
-  try {
-    hdf5 = H5::H5File::isHdf5(name_);
-  } catch (const H5::Exception&) {
-  }
-  if (!hdf5) throw InputError(name_ + ": not an HDF5 file");
-  check_global_heaps(path);  // HDF5 would crash or hang on a damaged one
-  try {
-    state_->file = H5::H5File(name_, H5F_ACC_RDONLY);
-  } catch (const H5::Exception& e) {
-    throw InputError(name_ +
-                     ": cannot open the HDF5 file (truncated or damaged?): " + e.getDetailMsg());
-  }
+  state_->file = open_results_file(path, old);
   const std::string schema = guarded(name_, "root attribute \"schema\"", [&] {
     if (!state_->file.attrExists("schema"))
       throw InputError(name_ + ": not a fracopt results file (no root attribute \"schema\")");

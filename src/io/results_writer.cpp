@@ -11,6 +11,7 @@
 #include <H5Cpp.h>
 
 #include "fracopt/io/atomic_file.hpp"
+#include "fracopt/io/hdf5_file.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/xdmf.hpp"
 
@@ -102,7 +103,7 @@ ResultsWriter::ResultsWriter(std::filesystem::path path, const std::string& desi
   try {
     State& s = *state_;
     s.grid = grid;
-    s.file = H5::H5File(tmp.string(), H5F_ACC_TRUNC);
+    s.file = create_hdf5_file(tmp.string());
     h5::write_string_attribute(s.file, "schema", std::string(kResultsSchema));
     H5::Group design = s.file.createGroup("/design");
     h5::write_string_attribute(design, "json", design_json);
@@ -127,7 +128,7 @@ ResultsWriter::ResultsWriter(std::filesystem::path path, const ResultsWriterStat
   const auto tmp = partial_path(path_);
   try {
     State& s = *state_;
-    s.file = H5::H5File(tmp.string(), H5F_ACC_RDWR);
+    s.file = open_hdf5_file_for_append(tmp.string());
     s.series = s.file.openGroup("/series");
     for (std::size_t c = 0; c < kSeries.size(); ++c) {
       s.columns[c] = s.series.openDataSet(kSeries[c].name);

@@ -16,6 +16,7 @@
 #include "fracopt/design/errors.hpp"
 #include "fracopt/io/atomic_file.hpp"
 #include "fracopt/io/evaluation_table.hpp"
+#include "fracopt/io/hdf5_file.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/journal_file.hpp"
 #include "fracopt/io/results_extras.hpp"
@@ -235,7 +236,7 @@ void write_sweep_results(const std::string& path, const design::Design& d, const
   table.records = outcome.records;
   const std::string tmp = io::partial_path(path).string();
   {
-    H5::H5File file(tmp, H5F_ACC_TRUNC);
+    H5::H5File file = io::create_hdf5_file(tmp);
     io::write_design_echo(file, d);
     io::write_evaluation_table(file, table);
     H5::Group s = file.createGroup("/sweep");

@@ -8,7 +8,7 @@
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/io/atomic_file.hpp"
-#include "fracopt/io/global_heap_check.hpp"
+#include "fracopt/io/hdf5_file.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 
 #include "sweep_charts.hpp"
@@ -42,12 +42,9 @@ struct SweepFile {
 
 SweepFile read_sweep_file(const std::filesystem::path& path) {
   const std::string name = path.string();
-  if (!std::filesystem::exists(path)) throw InputError(name + ": no such results file");
   SweepFile f;
+  const H5::H5File file = io::open_results_file(path);
   try {
-    H5::Exception::dontPrint();
-    io::check_global_heaps(path);  // HDF5 would crash or hang on a damaged one
-    H5::H5File file(name, H5F_ACC_RDONLY);
     if (!file.nameExists("/sweep"))
       throw InputError(name + ": /sweep: missing (not a fracopt sweep results file)");
     const H5::Group g = file.openGroup("/sweep");

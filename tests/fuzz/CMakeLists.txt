@@ -10,7 +10,7 @@ add_library(fracopt_fuzz_readers STATIC
   ${io_dir}/summary.cpp ${io_dir}/atomic_file.cpp ${io_dir}/journal_file.cpp
   ${io_dir}/evaluation_record.cpp ${io_dir}/evaluation_table.cpp ${io_dir}/hdf5_util.cpp
   ${io_dir}/results_reader.cpp ${io_dir}/optimize_results_reader.cpp
-  ${io_dir}/checkpoint_file.cpp ${io_dir}/global_heap_check.cpp)
+  ${io_dir}/checkpoint_file.cpp ${io_dir}/global_heap_check.cpp ${io_dir}/hdf5_file.cpp)
 target_link_libraries(fracopt_fuzz_readers PUBLIC fracopt_options fracopt_design HDF5::HDF5
                       nlohmann_json::nlohmann_json)
 

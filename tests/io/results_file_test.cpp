@@ -10,6 +10,7 @@
 #include "fracopt/design/errors.hpp"
 #include "fracopt/io/atomic_file.hpp"
 #include "fracopt/io/global_heap_check.hpp"
+#include "fracopt/io/hdf5_file.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/optimize_results_reader.hpp"
 #include "fracopt/io/results_reader.hpp"
@@ -224,11 +225,19 @@ TEST_F(ResultsFile, ReaderNamesWhatIsWrongWithAFile) {
       .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   EXPECT_NE(input_error(dir_ / "cut.h5").find("truncated or damaged"), std::string::npos);
 
-  H5::H5File(std::string(dir_ / "plain.h5"), H5F_ACC_TRUNC).close();
+  create_hdf5_file(std::string(dir_ / "plain.h5")).close();
   EXPECT_NE(input_error(dir_ / "plain.h5").find("not a fracopt results file"), std::string::npos);
 
+  // HDF5's default, older format: refused before HDF5 parses it, with the conversion command.
+  H5::H5File(std::string(dir_ / "old.h5"), H5F_ACC_TRUNC).close();
+  EXPECT_EQ(superblock_version(dir_ / "old.h5"), 0);
+  const auto old = input_error(dir_ / "old.h5");
+  EXPECT_NE(old.find("superblock version 0"), std::string::npos) << old;
+  EXPECT_NE(old.find("h5repack --low=2 --high=2 " + (dir_ / "old.h5").string()), std::string::npos)
+      << old;
+
   {
-    H5::H5File other(std::string(dir_ / "other.h5"), H5F_ACC_TRUNC);
+    H5::H5File other = create_hdf5_file(std::string(dir_ / "other.h5"));
     h5::write_string_attribute(other, "schema", "fracopt.results/9");
   }
   const auto e = input_error(dir_ / "other.h5");
@@ -244,15 +253,42 @@ TEST_F(ResultsFile, ReaderNamesWhatIsWrongWithAFile) {
 }
 
 // Inputs the fuzzer found (tests/fuzz/hdf5-inputs/): damaged files on which HDF5 itself
-// misbehaves must still end in an InputError from every reader, never another exception.
+// misbehaves must still end in an InputError from every reader, never another exception. They
+// are in HDF5's older format, which the readers now refuse before HDF5 sees it (the first test);
+// the others read them past that gate (OldFormat::accept) to pin the checks behind it, which
+// still guard what the 1.10 format leaves unchecksummed (global heaps, raw data, extents).
+constexpr auto kOld = OldFormat::accept;
+
+TEST_F(ResultsFile, OldFormatInputsAreRefusedBeforeHdf5ReadsThem) {
+  int n = 0;
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs")) {
+    ++n;
+    EXPECT_EQ(superblock_version(entry.path()), 0) << entry.path();
+    for (int reader = 0; reader < 2; ++reader) {
+      try {
+        if (reader == 0)
+          (void)read_optimize_results(entry.path());
+        else
+          (void)ResultsReader(entry.path());
+        ADD_FAILURE() << entry.path() << ": no InputError";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("superblock version 0"), std::string::npos)
+            << e.what();
+      }
+    }
+  }
+  EXPECT_EQ(n, 8);
+}
+
 TEST_F(ResultsFile, DamagedAttributeHeaderIsInputError) {
   const fs::path file =
       fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/attribute-name-overread.h5";
   ASSERT_TRUE(fs::exists(file));
-  EXPECT_THROW(read_optimize_results(file), InputError);
+  EXPECT_THROW(read_optimize_results(file, kOld), InputError);
   EXPECT_THROW(
       {
-        const ResultsReader r(file);
+        const ResultsReader r(file, kOld);
         r.read_design_json();
         r.read_summary();
         r.read_series();
@@ -271,9 +307,9 @@ TEST_F(ResultsFile, DamagedGlobalHeapIsInputErrorNotACrashOrAHang) {
     for (int reader = 0; reader < 2; ++reader) {
       try {
         if (reader == 0)
-          (void)read_optimize_results(file);
+          (void)read_optimize_results(file, kOld);
         else
-          (void)ResultsReader(file);
+          (void)ResultsReader(file, kOld);
         ADD_FAILURE() << name << ": no InputError";
       } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("damaged HDF5 global heap"), std::string::npos)
@@ -291,7 +327,7 @@ TEST_F(ResultsFile, NullVariableLengthStringIsInputError) {
   ASSERT_TRUE(fs::exists(file));
   EXPECT_THROW(
       {
-        const ResultsReader r(file);
+        const ResultsReader r(file, kOld);
         r.read_summary();
       },
       InputError);
@@ -311,10 +347,10 @@ TEST_F(ResultsFile, MetadataEntryClaimingHugeSizeIsInputError) {
   const fs::path file =
       fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/huge-metadata-entry.h5";
   ASSERT_TRUE(fs::exists(file));
-  EXPECT_THROW((void)read_optimize_results(file), InputError);
+  EXPECT_THROW((void)read_optimize_results(file, kOld), InputError);
   EXPECT_THROW(
       {
-        const ResultsReader r(file);
+        const ResultsReader r(file, kOld);
         r.read_design_json();
         r.read_summary();
         r.read_series();
@@ -331,7 +367,7 @@ TEST_F(ResultsFile, HeapIdPastItsCollectionIsInputErrorNotACrash) {
       fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/heap-index-past-collection.h5";
   ASSERT_TRUE(fs::exists(file));
   try {
-    (void)read_optimize_results(file);
+    (void)read_optimize_results(file, kOld);
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("which it does not hold"), std::string::npos) << e.what();
@@ -348,9 +384,9 @@ TEST_F(ResultsFile, NullStringWithALengthIsInputError) {
   for (int reader = 0; reader < 2; ++reader) {
     try {
       if (reader == 0) {
-        (void)read_optimize_results(file);
+        (void)read_optimize_results(file, kOld);
       } else {
-        const ResultsReader r(file);
+        const ResultsReader r(file, kOld);
         (void)r.read_summary();
       }
       ADD_FAILURE() << "no InputError from reader " << reader;
@@ -362,38 +398,46 @@ TEST_F(ResultsFile, NullStringWithALengthIsInputError) {
 
 // The same damage in a string attribute: the heap ID's object index moved past the
 // collection's objects (found in the bytes by the string's length and the collection's address).
+// In HDF5's older format nothing but fracopt's own check stands in the way; in the 1.10 format
+// the attribute sits in a checksummed object header, and HDF5 refuses the changed header first.
 TEST_F(ResultsFile, AttributeHeapIdPastItsCollectionIsInputError) {
-  const auto file = dir_ / "attr.h5";
   const std::string text = "a string attribute of 37 bytes, say..";
-  {
-    H5::H5File f(file.string(), H5F_ACC_TRUNC);
-    h5::write_string_attribute(f, "note", text);
-  }
-  EXPECT_EQ(h5::read_string_attribute(H5::H5File(file.string(), H5F_ACC_RDONLY), "note"), text);
-  std::string bytes;
-  {
-    std::ifstream in(file, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  const auto gcol = bytes.find("GCOL");
-  ASSERT_NE(gcol, std::string::npos);
-  std::string id(12, '\0');  // length (4 bytes), then the collection's address (8), little-endian
-  for (int i = 0; i < 4; ++i) id[i] = static_cast<char>((text.size() >> (8 * i)) & 0xff);
-  for (int i = 0; i < 8; ++i) id[4 + i] = static_cast<char>((gcol >> (8 * i)) & 0xff);
-  const auto at = bytes.find(id);
-  ASSERT_NE(at, std::string::npos) << "the attribute's heap ID";
-  bytes[at + 12 + 2] = '\x7f';  // object index 1 -> 0x7f0001
-  {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    out << bytes;
-  }
+  const auto damaged = [&](bool old_format) {
+    const auto file = dir_ / (old_format ? "attr-old.h5" : "attr.h5");
+    {
+      H5::H5File f =
+          old_format ? H5::H5File(file.string(), H5F_ACC_TRUNC) : create_hdf5_file(file.string());
+      h5::write_string_attribute(f, "note", text);
+    }
+    EXPECT_EQ(superblock_version(file), old_format ? 0 : kRequiredSuperblockVersion);
+    EXPECT_EQ(h5::read_string_attribute(H5::H5File(file.string(), H5F_ACC_RDONLY), "note"), text);
+    std::string bytes;
+    {
+      std::ifstream in(file, std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const auto gcol = bytes.find("GCOL");
+    EXPECT_NE(gcol, std::string::npos);
+    std::string id(12, '\0');  // length (4 bytes), then the collection's address (8), little-endian
+    for (int i = 0; i < 4; ++i) id[i] = static_cast<char>((text.size() >> (8 * i)) & 0xff);
+    for (int i = 0; i < 8; ++i) id[4 + i] = static_cast<char>((gcol >> (8 * i)) & 0xff);
+    const auto at = bytes.find(id);
+    EXPECT_NE(at, std::string::npos) << "the attribute's heap ID";
+    if (at != std::string::npos) bytes[at + 12 + 2] = '\x7f';  // object index 1 -> 0x7f0001
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+    return file;
+  };
+  const auto old_file = damaged(true);
   try {
-    (void)h5::read_string_attribute(H5::H5File(file.string(), H5F_ACC_RDONLY), "note");
+    (void)h5::read_string_attribute(H5::H5File(old_file.string(), H5F_ACC_RDONLY), "note");
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("attribute note"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("which it does not hold"), std::string::npos) << e.what();
   }
+  const auto file = damaged(false);
+  EXPECT_THROW((void)h5::read_string_attribute(H5::H5File(file.string(), H5F_ACC_RDONLY), "note"),
+               H5::Exception);
 }
 
 // A results file fracopt wrote passes the check: its collections tile exactly.
@@ -410,7 +454,7 @@ TEST_F(ResultsFile, DatasetClaimingMoreThanTheFileHoldsIsInputError) {
   const fs::path file = fs::path(FRACOPT_SOURCE_DIR) / "tests/fuzz/hdf5-inputs/huge-dataspace.h5";
   EXPECT_THROW(
       {
-        const ResultsReader r(file);
+        const ResultsReader r(file, kOld);
         for (std::size_t k = 0; k < r.snapshot_count(); ++k) r.read_snapshot(k);
         r.read_series();
         r.read_grid();

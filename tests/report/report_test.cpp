@@ -16,6 +16,7 @@
 #include "fracopt/design/errors.hpp"
 #include "fracopt/design/load.hpp"
 #include "fracopt/field/stage_design.hpp"
+#include "fracopt/io/hdf5_file.hpp"
 #include "fracopt/io/hdf5_util.hpp"
 #include "fracopt/io/results_writer.hpp"
 #include "fracopt/report/document.hpp"
@@ -421,7 +422,7 @@ TEST_F(Report, BadResultsFilesAreInputErrorsAndWriteNothing) {
   { std::ofstream(dir_ / "half.h5", std::ios::binary) << bytes.substr(0, bytes.size() / 2); }
   EXPECT_THROW(write_report(dir_ / "half.h5", rep), InputError);
   {
-    H5::H5File f((dir_ / "other.h5").string(), H5F_ACC_TRUNC);
+    H5::H5File f = fracopt::io::create_hdf5_file((dir_ / "other.h5").string());
     fracopt::io::h5::write_string_attribute(f, "schema", "fracopt.results/9");
   }
   try {
@@ -431,7 +432,8 @@ TEST_F(Report, BadResultsFilesAreInputErrorsAndWriteNothing) {
     EXPECT_NE(std::string(e.what()).find("fracopt.results/9"), std::string::npos);
   }
   {
-    H5::H5File f((dir_ / "plain.h5").string(), H5F_ACC_TRUNC);  // HDF5, but not ours
+    // HDF5, but not ours
+    H5::H5File f = fracopt::io::create_hdf5_file((dir_ / "plain.h5").string());
   }
   EXPECT_THROW(write_report(dir_ / "plain.h5", rep), InputError);
   EXPECT_FALSE(fs::exists(rep));

@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fracopt/io/hdf5_file.hpp"
+
 namespace fracopt::io {
 
 /// @brief The `/evaluations` table, one entry per row in each vector.
@@ -52,6 +54,7 @@ struct OptimizeResults {
 /// @brief Open `path` read-only and read the objects above that exist.
 /// @throws fracopt::InputError naming the file: missing, not HDF5, truncated or damaged, or an
 /// object that exists but cannot be read (bad JSON, a malformed table).
-OptimizeResults read_optimize_results(const std::filesystem::path& path);
+OptimizeResults read_optimize_results(const std::filesystem::path& path,
+                                      OldFormat old = OldFormat::refuse);
 
 }  // namespace fracopt::io

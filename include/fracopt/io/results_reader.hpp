@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "fracopt/io/hdf5_file.hpp"
 #include "fracopt/io/results_types.hpp"
 #include "fracopt/io/summary.hpp"
 
@@ -16,7 +17,7 @@ namespace fracopt::io {
 class ResultsReader {
  public:
   /// @brief Open and check the root schema attribute.
-  explicit ResultsReader(const std::filesystem::path& path);
+  explicit ResultsReader(const std::filesystem::path& path, OldFormat old = OldFormat::refuse);
   ~ResultsReader();
   ResultsReader(const ResultsReader&) = delete;
   ResultsReader& operator=(const ResultsReader&) = delete;
