@@ -1,6 +1,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <unistd.h>
 #include <vector>
 
@@ -438,6 +439,59 @@ TEST_F(ResultsFile, AttributeHeapIdPastItsCollectionIsInputError) {
   const auto file = damaged(false);
   EXPECT_THROW((void)h5::read_string_attribute(H5::H5File(file.string(), H5F_ACC_RDONLY), "note"),
                H5::Exception);
+}
+
+// One byte of a written file damaged at a time, at about 1 500 offsets spread over the whole
+// file: every reader either reads it (the byte was raw data) or gives an InputError, never
+// another exception or a crash. HDF5's checksums refuse damaged metadata before it is decoded,
+// fracopt's checks the global heaps and extents. The fuzzer's question, asked deterministically
+// in the regular suite (under ASan too, in the sanitizer leg).
+TEST_F(ResultsFile, DamageAnywhereInAWrittenFileIsAnInputErrorOrReadsBack) {
+  const auto good = dir_ / "good.h5";
+  write_sample(good);
+  std::string bytes;
+  {
+    std::ifstream in(good, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_GT(bytes.size(), 4096u);
+  const auto damaged = dir_ / "damaged.h5";
+  std::size_t read = 0, refused = 0;
+  // Counts the outcome of one reader on the damaged copy; anything but an InputError fails.
+  const auto outcome = [&](std::size_t k, const auto& read_it) {
+    try {
+      read_it();
+      ++read;
+    } catch (const InputError&) {
+      ++refused;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "byte " << k << ": not an InputError: " << e.what();
+    } catch (...) {
+      ADD_FAILURE() << "byte " << k << ": not an InputError";
+    }
+  };
+  // An odd stride, so that the offsets fall on every byte position within a word.
+  const std::size_t stride = bytes.size() / 1500 | 1;
+  for (std::size_t k = 0; k < bytes.size(); k += stride) {
+    std::string b = bytes;
+    b[k] = static_cast<char>(b[k] ^ 0x5a);
+    std::ofstream(damaged, std::ios::binary | std::ios::trunc) << b;
+    outcome(k, [&] {
+      const ResultsReader r(damaged);
+      (void)r.read_design_json();
+      (void)r.read_summary();
+      (void)r.read_series();
+      (void)r.read_grid();
+      for (std::size_t s = 0; s < r.snapshot_count(); ++s) (void)r.read_snapshot(s);
+    });
+    outcome(k, [&] { (void)read_optimize_results(damaged); });
+  }
+  // Both outcomes occur: the sample reaches the metadata and the raw data.
+  EXPECT_GT(read, 0u);
+  EXPECT_GT(refused, 0u);
+  std::cout << bytes.size() << " bytes, " << (bytes.size() + stride - 1) / stride
+            << " damaged copies, two readers each: " << read << " read back, " << refused
+            << " refused\n";
 }
 
 // A results file fracopt wrote passes the check: its collections tile exactly.
