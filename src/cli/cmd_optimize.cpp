@@ -1,6 +1,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <thread>
 
 #include <H5Cpp.h>
 #include <cxxopts.hpp>
@@ -98,10 +100,14 @@ int cmd_optimize(int argc, char** argv) {
   bool have_optimum_run = false;
   const io::EvaluationRecord* rec = summary.optimum_record();
   if (rec) {
+    const int rerun_threads = optimize::parallel::threads_after_pool(
+        threads, world.node_size(), static_cast<int>(std::thread::hardware_concurrency()));
     if (!quiet)
-      std::cerr << "fracopt optimize: re-running the optimum for its series and snapshots\n";
+      std::cerr << "fracopt optimize: re-running the optimum for its series and snapshots ("
+                << (rerun_threads > 0 ? std::to_string(rerun_threads) : std::string("all"))
+                << " threads)\n";
     const auto again = optimize::evaluate_with_results_file(
-        d, names, {rec->x, rec->fidelity, rec->seed}, threads, optimum_run);
+        d, names, {rec->x, rec->fidelity, rec->seed}, rerun_threads, optimum_run);
     have_optimum_run = std::filesystem::exists(optimum_run);
     if (again.pore_volume_ratio != rec->pore_volume_ratio) {
       std::cerr << "fracopt optimize: warning: the optimum's re-run gave C = "

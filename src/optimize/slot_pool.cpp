@@ -1,8 +1,11 @@
 #include "slot_pool.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <sstream>
+
+#include "fracopt/optimize/parallel.hpp"
 
 namespace fracopt::optimize::detail {
 namespace {
@@ -19,6 +22,20 @@ constexpr auto kIdleSleep = std::chrono::milliseconds(2);
 int running_evaluation_threads() {
   return g_running.load();
 }
+
+}  // namespace fracopt::optimize::detail
+
+namespace fracopt::optimize::parallel {
+
+int threads_after_pool(int threads, int node_ranks, int cores) {
+  if (threads <= 0) return 0;
+  const int wanted = threads * std::max(node_ranks, 1);
+  return cores > 0 ? std::max(threads, std::min(wanted, cores)) : wanted;
+}
+
+}  // namespace fracopt::optimize::parallel
+
+namespace fracopt::optimize::detail {
 
 ThreadSlot::~ThreadSlot() {
   if (!thread_.joinable()) return;

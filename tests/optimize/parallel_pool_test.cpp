@@ -27,6 +27,18 @@ std::vector<fo::EvaluationRequest> requests(std::initializer_list<double> xs) {
   return out;
 }
 
+// The optimum's re-run borrows the idle workers' cores on rank 0's node, within the node.
+TEST(ParallelPool, ThreadsAfterThePoolTakeTheNodesIdleRanksCores) {
+  EXPECT_EQ(fo::parallel::threads_after_pool(1, 2, 2), 2);  // run-main: 2 ranks x 1 thread
+  EXPECT_EQ(fo::parallel::threads_after_pool(1, 1, 2), 1);  // serial build: as asked
+  EXPECT_EQ(fo::parallel::threads_after_pool(2, 4, 6), 6);  // at most the node's cores
+  EXPECT_EQ(fo::parallel::threads_after_pool(4, 2, 2), 4);  // never fewer than asked
+  EXPECT_EQ(fo::parallel::threads_after_pool(0, 2, 2), 0);  // all cores stays all cores
+  EXPECT_EQ(fo::parallel::threads_after_pool(1, 3, 0), 3);  // cores unknown
+  const fo::parallel::World world;
+  EXPECT_EQ(world.node_size(), 1);
+}
+
 TEST(ParallelPool, OneRankWithoutMpiIsOneSlot) {
   const fo::parallel::World world;
   EXPECT_EQ(world.rank(), 0);

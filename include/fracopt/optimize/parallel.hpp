@@ -29,6 +29,9 @@ class World {
 
   int rank() const { return rank_; }
   int size() const { return size_; }
+  /// @brief How many of the job's ranks share this rank's node (MPI_COMM_TYPE_SHARED); 1
+  /// without MPI. Rank 0 uses it to borrow the idle workers' cores for work after the pool.
+  int node_size() const { return node_size_; }
 
   /// @brief End the job: rank 0 tells every worker to stop (a worker still in an evaluation
   /// that rank 0 gave up on exits without finishing it), MPI is finalised, and `exit_code` is
@@ -39,9 +42,18 @@ class World {
  private:
   int rank_ = 0;
   int size_ = 1;
+  int node_size_ = 1;
   bool initialised_ = false;
   bool finished_ = false;
 };
+
+/// @brief Threads for what rank 0 runs after the pool has finished (the optimum's re-run): the
+/// workers on its node are idle then (they sleep between probes), so it takes their cores too —
+/// `threads` per evaluation times the node's ranks, at most the node's `cores` but never fewer
+/// than `threads`; 0 (all cores) stays 0, and so does `cores` 0 (unknown). An evaluation's result
+/// does not depend on its thread count (the force blocks, docs/dem.md), so the re-run still
+/// reproduces the journalled one.
+int threads_after_pool(int threads, int node_ranks, int cores);
 
 /// @brief On a worker rank (rank ≠ 0): evaluate what rank 0 sends until it says stop. Each
 /// evaluation runs on a thread while the main thread keeps listening, so a stop arrives even
