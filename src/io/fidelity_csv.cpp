@@ -51,7 +51,7 @@ const char* const kFidelityCsvHeader =
     "variant,status,preset,stiffness_scale,dem_dt_s,rayleigh_fraction,steps_per_contact,cfd_dt_s,"
     "fluid_model,pore_volume_ratio,placed_fraction,exited_fraction,injected,settled,clusters,"
     "largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference,seed,scene,"
-    "adhesive_steps_per_contact,cpu_s,bank_height_m,baseline";
+    "adhesive_steps_per_contact,cpu_s,bank_height_m,baseline,sleeping";
 
 std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
                               const sim::FidelityMeasurement* ref, const std::string& scene) {
@@ -66,7 +66,7 @@ std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "%s,%s,%s,%g,%.4g,%g,%g,%.4g,%s,%.6f,%.6f,%.6f,%llu,%llu,%zu,%zu,%.6g,%.6g,%.6g,"
-                "%.2f,%.3g,%llu,%s,%g,%.2f,%.6g,%s",
+                "%.2f,%.3g,%llu,%s,%g,%.2f,%.6g,%s,%d",
                 m.variant.name.c_str(), m.ok ? "ok" : "failed",
                 std::string(design::to_string(f.preset)).c_str(), f.stiffness_scale, m.dem_dt_s,
                 f.rayleigh_fraction, f.steps_per_contact, f.cfd_dt_s,
@@ -75,7 +75,7 @@ std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
                 static_cast<unsigned long long>(m.settled), m.clusters, m.largest, dc, dp, de,
                 m.wall_s, speedup, static_cast<unsigned long long>(m.seed), scene.c_str(),
                 f.adhesive_steps_per_contact, m.cpu_s, m.bank_height_m,
-                ref ? ref->variant.name.c_str() : "");
+                ref ? ref->variant.name.c_str() : "", f.sleeping ? 1 : 0);
   return buf;
 }
 
@@ -142,6 +142,7 @@ std::optional<std::size_t> KeptRows::find(const sim::FidelityVariant& v, std::ui
                     c_seed = csv.column("seed"), c_preset = csv.column("preset");
   const std::string knobs = knob_cells(v.fidelity);
   const std::optional<std::size_t> c_adhesive = optional_column(csv, "adhesive_steps_per_contact");
+  const std::optional<std::size_t> c_sleeping = optional_column(csv, "sleeping");
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     const auto& cell = csv.rows[r];
     if (cell[c_name] != v.name || cell[c_status] != "ok") continue;
@@ -155,7 +156,13 @@ std::optional<std::size_t> KeptRows::find(const sim::FidelityVariant& v, std::ui
     // Rows from before the adhesive step knob have no such column: they resolved the adhesive
     // contact with steps_per_contact, which is what 0 asks for.
     const std::string adhesive = c_adhesive ? cell[*c_adhesive] : "0";
-    if (adhesive == adhesive_cell(v.fidelity)) return r;
+    if (adhesive != adhesive_cell(v.fidelity)) continue;
+    // Rows from before the sleeping column ran without sleeping, but for the one variant that
+    // had it then, whose name said so.
+    const std::string sleeping = c_sleeping                       ? cell[*c_sleeping]
+                                 : v.name == "reference+sleeping" ? "1"
+                                                                  : "0";
+    if (sleeping == (v.fidelity.sleeping ? "1" : "0")) return r;
   }
   return std::nullopt;
 }
@@ -187,11 +194,15 @@ std::vector<std::string> KeptRows::lines() const {
     for (std::size_t k = 0; k < header.size(); ++k) {
       const std::optional<std::size_t> c = optional_column(csv, header[k]);
       // A column the older file lacks: the adhesive step was steps_per_contact's (0), the
-      // baseline was reference, the CPU time and bank height were not recorded.
-      const std::string value = c                                           ? cell[*c]
-                                : header[k] == "adhesive_steps_per_contact" ? "0"
-                                : header[k] == "baseline"                   ? "reference"
-                                                                            : "nan";
+      // baseline was reference, sleeping was off but in the variant named for it, the CPU time
+      // and bank height were not recorded.
+      const std::string value =
+          c                                           ? cell[*c]
+          : header[k] == "adhesive_steps_per_contact" ? "0"
+          : header[k] == "baseline"                   ? "reference"
+          : header[k] == "sleeping"
+              ? (cell[csv.column("variant")] == "reference+sleeping" ? "1" : "0")
+              : "nan";
       line += (k ? "," : "") + value;
     }
     out.push_back(line);

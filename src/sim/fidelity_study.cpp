@@ -62,6 +62,10 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
   f.adhesive_steps_per_contact = 2.0;
   v.push_back({"screening+soft_0_05+adhesive_steps_2",
                "s = 0.05 and 2 steps per resting adhesive contact", f});
+  // Sleeping (item 3) on the preset the main job runs: where it would pay first.
+  f = screening;
+  f.sleeping = true;
+  v.push_back({"screening+sleeping", "screening with grains at rest in the bank asleep", f});
   if (ref.fluid_model == design::FluidModel::kDepthAveraged) {
     f = ref;
     f.fluid_model = design::FluidModel::k3d;

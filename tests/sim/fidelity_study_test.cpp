@@ -306,6 +306,9 @@ TEST(FidelityStudy, LeverVariantsAreScreeningWithTheirKnobs) {
   lever("screening+adhesive_steps_2", 0.25, 2.0);
   lever("screening+soft_0_05", 0.05, 0.0);
   lever("screening+soft_0_05+adhesive_steps_2", 0.05, 2.0);
+  const Fidelity& slept = find("screening+sleeping");
+  EXPECT_TRUE(slept.sleeping);
+  EXPECT_EQ(differing_knobs(slept, scr), 1);
 }
 
 // A file written before the adhesive step knob (no adhesive_steps_per_contact, cpu_s,
@@ -339,19 +342,20 @@ TEST(FidelityStudy, AppendKeepsTheRowsOfAFileFromBeforeTheAdhesiveStepKnob) {
   std::string header;
   std::getline(in, header);
   EXPECT_EQ(header.rfind(old_header.substr(0, old_header.size() - 1), 0), 0u) << header;
-  EXPECT_NE(header.find(",adhesive_steps_per_contact,cpu_s,bank_height_m,baseline"),
+  EXPECT_NE(header.find(",adhesive_steps_per_contact,cpu_s,bank_height_m,baseline,sleeping"),
             std::string::npos);
   const std::vector<std::string> rows = csv_rows(dir / "fidelity.csv");
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0], old_row.substr(0, old_row.size() - 1) + ",0,nan,nan,reference");
+  EXPECT_EQ(rows[0], old_row.substr(0, old_row.size() - 1) + ",0,nan,nan,reference,0");
   const auto scr = cells(rows[1]);
   ASSERT_EQ(scr.size(), cells(rows[0]).size());
   EXPECT_EQ(scr[0], "screening");
   // |ΔC| against the kept reference's C of 0.5.
   EXPECT_NEAR(std::stod(scr[16]), std::fabs(std::stod(scr[9]) - 0.5), 2e-6);
-  EXPECT_EQ(scr.back(), "reference");
-  EXPECT_EQ(scr[scr.size() - 4], "0");
-  EXPECT_GT(std::stod(scr[scr.size() - 3]), 0.0);  // CPU seconds of the run
+  EXPECT_EQ(scr.back(), "0");  // sleeping
+  EXPECT_EQ(scr[scr.size() - 2], "reference");
+  EXPECT_EQ(scr[scr.size() - 5], "0");
+  EXPECT_GT(std::stod(scr[scr.size() - 4]), 0.0);  // CPU seconds of the run
   fs::remove_all(dir);
 }
 
@@ -373,8 +377,8 @@ TEST(FidelityStudy, AnotherBaselineRunsFirstAndIsNamedInEveryRow) {
   const auto base = cells(rows[0]), lever = cells(rows[1]);
   EXPECT_EQ(base[0], "screening");
   EXPECT_EQ(lever[0], "screening+adhesive_steps_2");
-  EXPECT_EQ(base.back(), "screening");
-  EXPECT_EQ(lever.back(), "screening");
+  EXPECT_EQ(base[base.size() - 2], "screening");
+  EXPECT_EQ(lever[lever.size() - 2], "screening");
   EXPECT_NEAR(std::stod(lever[16]), std::fabs(std::stod(lever[9]) - std::stod(base[9])), 2e-6);
   EXPECT_EQ(fracopt::testing::run_command(bench(kTinyDesign, dir, "--baseline nonsense"), &out), 2)
       << out;
