@@ -30,33 +30,6 @@ constexpr std::size_t kMaxBlocks = 64;
 
 }  // namespace
 
-// The list build's work per particle: scanning its stencil's candidates and looking up each new
-// entry's history grow with the grains around it, tens in the bank and a few in the free stream,
-// so ranges of equal count leave one thread with the bank. The grain's row in the previous list
-// (`listed` rows, by old index) stands for its neighbourhood; a grain new since then counts as
-// one with an empty row. kBuildParticle: the stencil's fixed cost in list entries (not measured
-// separately; the split changes only which thread builds a row, never the list).
-void System::split_the_build(int nb, std::size_t n, std::size_t listed) {
-  constexpr std::uint64_t kBuildParticle = 4;
-  build_split_.assign(static_cast<std::size_t>(nb) + 1, 0);
-  build_split_[nb] = static_cast<std::uint32_t>(n);
-  if (nb == 1) return;
-  build_work_.resize(n + 1);
-  build_work_[0] = 0;
-  const std::uint32_t* ostart = old_start_.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t o = order_[i];
-    const std::uint64_t row = o < listed ? ostart[o + 1] - ostart[o] : 0;
-    build_work_[i + 1] = build_work_[i] + kBuildParticle + row;
-  }
-  std::size_t i = 0;
-  for (int t = 1; t < nb; ++t) {
-    const std::uint64_t target = build_work_[n] * static_cast<std::uint64_t>(t) / nb;
-    while (i < n && build_work_[i] < target) ++i;
-    build_split_[t] = static_cast<std::uint32_t>(i);
-  }
-}
-
 void System::rebuild(const std::vector<std::uint32_t>* drop) {
   const auto t_start = std::chrono::steady_clock::now();
   const std::size_t n_old = pa_.size();
@@ -185,10 +158,9 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
       member_[cell_pos_[cell[order[k]]]++] = static_cast<std::uint32_t>(k);
   }
   // Threads build contiguous ranges of i into their own buffers, concatenated in range order:
-  // the list is the same for any thread count and any split.
+  // the list is the same for any thread count.
   if (static_cast<int>(parts_.size()) < nb) parts_.resize(nb);
   const std::uint32_t* ostart = old_start_.data();
-  split_the_build(nb, n, listed);
   const std::uint32_t* oj = old_j_.data();
   const double* oh[6] = {old_hxi_[0].data(),   old_hxi_[1].data(),   old_hxi_[2].data(),
                          old_hroll_[0].data(), old_hroll_[1].data(), old_hroll_[2].data()};
@@ -198,7 +170,8 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
     BuildPart& pt = parts_[t];
     pt.j.clear();
     for (auto& h : pt.h) h.clear();
-    const std::uint32_t a0 = build_split_[t], a1 = build_split_[t + 1];
+    const std::uint32_t a0 = static_cast<std::uint32_t>(n * t / nb);
+    const std::uint32_t a1 = static_cast<std::uint32_t>(n * (t + 1) / nb);
     for (std::uint32_t i = a0; i < a1; ++i) {
       const std::uint32_t c0 = cell[order[i]];
       const int iz = static_cast<int>(c0 % nz), iy = static_cast<int>((c0 / nz) % ny),
@@ -313,7 +286,8 @@ void System::rebuild(const std::vector<std::uint32_t>* drop) {
 #pragma omp parallel for num_threads(nb) schedule(static, 1)
   for (int t = 0; t < nb; ++t) {
     const BuildPart& pt = parts_[t];
-    const std::uint32_t a0 = build_split_[t], a1 = build_split_[t + 1];
+    const std::uint32_t a0 = static_cast<std::uint32_t>(n * t / nb);
+    const std::uint32_t a1 = static_cast<std::uint32_t>(n * (t + 1) / nb);
     const std::size_t off = nb_start_[a0];
     std::copy(pt.j.data(), pt.j.data() + pt.j.size(), nb_j_.data() + off);
     for (std::uint32_t i = a0; i < a1; ++i)

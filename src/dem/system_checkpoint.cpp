@@ -13,7 +13,7 @@
 namespace fracopt::dem {
 
 namespace {
-constexpr std::size_t kSystemSize = 7912;
+constexpr std::size_t kSystemSize = 7864;
 }  // namespace
 
 template <class Ar>
@@ -75,8 +75,7 @@ void System::checkpoint_fields(Ar& ar) {
   // law_pw_: the same design builds them), and the scratch of rebuild() and of a step
   // (dwell_steps_ from p_.sleep; wake_ and wake_foreign_, zeroed
   // at the start of every force pass; cell_start_, cell_pos_, old_*, cell_of_, order_, member_,
-  // range_total_, build_split_, build_work_, parts_, work_, scratch_): each writes it before it
-  // reads it. Nor the threads'
+  // range_total_, parts_, work_, scratch_): each writes it before it reads it. Nor the threads'
   // split of the blocks (split_*): it moves which thread computes a block, not what it computes,
   // and starts even again on a resume.
   static_assert(state::SizeIs<sizeof(System), kSystemSize>::value,

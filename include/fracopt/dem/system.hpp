@@ -174,7 +174,6 @@ class System {
 
  private:
   void rebuild(const std::vector<std::uint32_t>* drop);
-  void split_the_build(int nb, std::size_t n, std::size_t listed);
   /// One parallel region per step: the threads take the blocks' contact and wall forces in
   /// turn, then (after one barrier) each block adds the boundary buffers of lower blocks in
   /// block order and integrates itself. The blocks do not depend on the thread count, so
@@ -266,8 +265,6 @@ class System {
   std::vector<std::uint32_t> order_;    ///< new index k holds old index order_[k]
   std::vector<std::uint32_t> member_;
   std::vector<std::uint32_t> range_total_;
-  std::vector<std::uint32_t> build_split_;  ///< the list build's ranges of i, one per thread
-  std::vector<std::uint64_t> build_work_;   ///< per new particle: cumulative estimated work
   struct BuildPart {
     Column<std::uint32_t> j;
     std::vector<double> h[6];
