@@ -31,6 +31,12 @@ std::string adhesive_cell(const sim::Fidelity& f) {
   return buf;
 }
 
+// The sleeping cell of a row from before the column: off, but for the one variant that had it
+// then, whose name said so.
+const char* sleeping_before_the_column(const std::string& variant) {
+  return variant == "reference+sleeping" ? "1" : "0";
+}
+
 std::optional<std::size_t> optional_column(const FidelityCsv& t, const std::string& name) {
   const auto it = std::find(t.header.begin(), t.header.end(), name);
   if (it == t.header.end()) return std::nullopt;
@@ -157,11 +163,8 @@ std::optional<std::size_t> KeptRows::find(const sim::FidelityVariant& v, std::ui
     // contact with steps_per_contact, which is what 0 asks for.
     const std::string adhesive = c_adhesive ? cell[*c_adhesive] : "0";
     if (adhesive != adhesive_cell(v.fidelity)) continue;
-    // Rows from before the sleeping column ran without sleeping, but for the one variant that
-    // had it then, whose name said so.
-    const std::string sleeping = c_sleeping                       ? cell[*c_sleeping]
-                                 : v.name == "reference+sleeping" ? "1"
-                                                                  : "0";
+    const std::string sleeping =
+        c_sleeping ? cell[*c_sleeping] : sleeping_before_the_column(cell[c_name]);
     if (sleeping == (v.fidelity.sleeping ? "1" : "0")) return r;
   }
   return std::nullopt;
@@ -196,13 +199,12 @@ std::vector<std::string> KeptRows::lines() const {
       // A column the older file lacks: the adhesive step was steps_per_contact's (0), the
       // baseline was reference, sleeping was off but in the variant named for it, the CPU time
       // and bank height were not recorded.
-      const std::string value =
-          c                                           ? cell[*c]
-          : header[k] == "adhesive_steps_per_contact" ? "0"
-          : header[k] == "baseline"                   ? "reference"
-          : header[k] == "sleeping"
-              ? (cell[csv.column("variant")] == "reference+sleeping" ? "1" : "0")
-              : "nan";
+      const std::string value = c                                           ? cell[*c]
+                                : header[k] == "adhesive_steps_per_contact" ? "0"
+                                : header[k] == "baseline"                   ? "reference"
+                                : header[k] == "sleeping"
+                                    ? sleeping_before_the_column(cell[csv.column("variant")])
+                                    : "nan";
       line += (k ? "," : "") + value;
     }
     out.push_back(line);

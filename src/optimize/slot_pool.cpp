@@ -23,20 +23,6 @@ int running_evaluation_threads() {
   return g_running.load();
 }
 
-}  // namespace fracopt::optimize::detail
-
-namespace fracopt::optimize::parallel {
-
-int threads_after_pool(int threads, int node_ranks, int cores) {
-  if (threads <= 0) return 0;
-  const int wanted = threads * std::max(node_ranks, 1);
-  return cores > 0 ? std::max(threads, std::min(wanted, cores)) : wanted;
-}
-
-}  // namespace fracopt::optimize::parallel
-
-namespace fracopt::optimize::detail {
-
 ThreadSlot::~ThreadSlot() {
   if (!thread_.joinable()) return;
   std::lock_guard<std::mutex> lock(shared_->mutex);
@@ -160,3 +146,13 @@ int launcher_world_size() {
 }
 
 }  // namespace fracopt::optimize::detail
+
+namespace fracopt::optimize::parallel {
+
+int threads_after_pool(int threads, int node_ranks, int cores) {
+  if (threads <= 0) return 0;
+  const int wanted = threads * std::max(node_ranks, 1);
+  return cores > 0 ? std::max(threads, std::min(wanted, cores)) : wanted;
+}
+
+}  // namespace fracopt::optimize::parallel
