@@ -36,6 +36,19 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
     f.cfd_dt_s = screening.cfd_dt_s;
     v.push_back({"reference+screening_cfd_step", "fluid step of screening", f});
   }
+  // The other side of the same question: the cheaper presets with reference's fluid step, to
+  // tell whether their placed and exited bias comes from the fluid step
+  // (reports/fidelity-levers/against-reference).
+  if (screening.cfd_dt_s != ref.cfd_dt_s) {
+    f = screening;
+    f.cfd_dt_s = ref.cfd_dt_s;
+    v.push_back({"screening+reference_cfd_step", "screening with reference's fluid step", f});
+  }
+  if (standard.cfd_dt_s != ref.cfd_dt_s) {
+    f = standard;
+    f.cfd_dt_s = ref.cfd_dt_s;
+    v.push_back({"standard+reference_cfd_step", "standard with reference's fluid step", f});
+  }
   f = ref;
   f.stiffness_scale = screening.stiffness_scale;
   v.push_back({"reference+soft_contacts",

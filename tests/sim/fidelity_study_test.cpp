@@ -311,6 +311,31 @@ TEST(FidelityStudy, LeverVariantsAreScreeningWithTheirKnobs) {
   EXPECT_EQ(differing_knobs(slept, scr), 1);
 }
 
+// The fluid-step cross variants answer one question each: the preset with reference's fluid step
+// differs from the preset in that step alone, and takes reference's value.
+TEST(FidelityStudy, PresetsWithReferencesFluidStepChangeOnlyTheFluidStep) {
+  const auto v = fidelity_variants(tiny());
+  const auto find = [&](const std::string& name) -> const Fidelity* {
+    for (const auto& x : v)
+      if (x.name == name) return &x.fidelity;
+    return nullptr;
+  };
+  const Fidelity* ref = find("reference");
+  ASSERT_NE(ref, nullptr);
+  for (const std::string preset : {"screening", "standard"}) {
+    const Fidelity* base = find(preset);
+    ASSERT_NE(base, nullptr);
+    const Fidelity* cross = find(preset + "+reference_cfd_step");
+    if (base->cfd_dt_s == ref->cfd_dt_s) {
+      EXPECT_EQ(cross, nullptr) << preset;
+      continue;
+    }
+    ASSERT_NE(cross, nullptr) << preset;
+    EXPECT_EQ(cross->cfd_dt_s, ref->cfd_dt_s) << preset;
+    EXPECT_EQ(differing_knobs(*cross, *base), 1) << preset;
+  }
+}
+
 // A file written before the adhesive step knob (no adhesive_steps_per_contact, cpu_s,
 // bank_height_m) is read and appended to: its rows are kept, in this version's columns, with the
 // adhesive step of 0 they ran with, and its reference is the baseline of the new rows.
