@@ -1,6 +1,8 @@
 // Fluid steps per second for both models at the paper's grid and at 2× refinement, and the
 // fluid's share of one coupled step with 50 000 particles (coupling work measured, the DEM side
 // estimated from its particle-step rate). Prints one JSON line per case.
+// Usage: bench_cfd [particles [steps [threads]]]; threads sets the coupling's passes (the fluid
+// solve is serial).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -52,14 +54,16 @@ Cloud synthetic(const FluidParams& fp, int n) {
   return c;
 }
 
-void run(FluidModel model, int refine, int particles, int steps, double dem_rate) {
+void run(FluidModel model, int refine, int particles, int steps, int threads, double dem_rate) {
   FluidParams fp;
   fp.model = model;
   fp.viscosity = 0.02;
   fp.inlet_velocity = 0.27;
   fp.cell = {0.003 / refine, 0.002 / refine, 0.001 / refine};
   Fluid fluid(fp);
-  Coupling coupling(fluid, {});
+  fracopt::cfd::CouplingParams cp;
+  cp.threads = threads;
+  Coupling coupling(fluid, cp);
   const Cloud c = synthetic(fp, particles);
   const ParticleArrays p = c.arrays();
   std::vector<double> eps;
@@ -98,12 +102,13 @@ void run(FluidModel model, int refine, int particles, int steps, double dem_rate
   const double share_min = (min_fluid + min_couple) / (min_fluid + min_couple + t_dem);
   const auto& g = fluid.grid();
   std::printf(
-      "{\"model\":\"%s\",\"grid\":[%d,%d,%d],\"particles\":%d,\"fluid_step_s\":%.3e,"
+      "{\"model\":\"%s\",\"grid\":[%d,%d,%d],\"particles\":%d,\"threads\":%d,\"fluid_step_s\":%.3e,"
       "\"fluid_steps_per_s\":%.1f,\"coupling_s\":%.3e,\"dem_estimate_s\":%.3e,"
       "\"dem_rate_particle_steps_per_s\":%.3g,\"fluid_share\":%.4f,\"min_fluid_step_s\":%.3e,"
       "\"min_coupling_s\":%.3e,\"fluid_share_min\":%.4f,\"clamped_cells\":%d}\n",
-      model == FluidModel::k3d ? "3d" : "depth_averaged", g.nx, g.ny, g.nz, particles, t_fluid,
-      1.0 / t_fluid, t_couple, t_dem, dem_rate, share, min_fluid, min_couple, share_min, clamped);
+      model == FluidModel::k3d ? "3d" : "depth_averaged", g.nx, g.ny, g.nz, particles, threads,
+      t_fluid, 1.0 / t_fluid, t_couple, t_dem, dem_rate, share, min_fluid, min_couple, share_min,
+      clamped);
 }
 
 }  // namespace
@@ -111,9 +116,10 @@ void run(FluidModel model, int refine, int particles, int steps, double dem_rate
 int main(int argc, char** argv) {
   const int particles = argc > 1 ? std::stoi(argv[1]) : 50000;
   const int steps = argc > 2 ? std::stoi(argv[2]) : 20;
+  const int threads = argc > 3 ? std::stoi(argv[3]) : 1;
   const double dem_rate = 1e7;  // particle-steps per second on one core (DEM target)
   for (FluidModel m : {FluidModel::kDepthAveraged, FluidModel::k3d}) {
-    for (int refine : {1, 2}) run(m, refine, particles, steps, dem_rate);
+    for (int refine : {1, 2}) run(m, refine, particles, steps, threads, dem_rate);
   }
   return 0;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <omp.h>
+
 #include "fracopt/design/errors.hpp"
 
 namespace fracopt::cfd {
@@ -18,6 +20,7 @@ Coupling::Coupling(const Fluid& fluid, const CouplingParams& params)
   if (!(params.void_fraction_floor > 0.0 && params.void_fraction_floor < 1.0)) {
     throw InputError("cfd: void fraction floor must lie in (0, 1)");
   }
+  params_.threads = std::max(1, params.threads);
 }
 
 double Coupling::profile_factor(double z) const {
@@ -34,6 +37,40 @@ double near_wall_ratio(double d, double h, double brinkman_length) {
   d = std::max(d, 0.0);
   if (brinkman_length <= 0.0) return d / h;
   return std::expm1(-d / brinkman_length) / std::expm1(-h / brinkman_length);
+}
+
+/// Spreads every particle into `fields` per-cell fields: `spread(i, add)` calls
+/// `add(field, cell, value)` for particle i. Each chunk of kCouplingChunk particles fills its own
+/// buffer; the buffers are then added per cell in chunk order, the cells split among the
+/// threads. One chunk gives the bits of a plain serial loop, and no thread count changes them.
+template <class Spread>
+void spread_in_chunks(std::size_t particles, int cells, int fields, int threads,
+                      std::vector<double>& buffer, const Spread& spread,
+                      const std::span<double>* out) {
+  const std::size_t chunks =
+      std::max<std::size_t>(1, (particles + kCouplingChunk - 1) / kCouplingChunk);
+  const std::size_t stride = static_cast<std::size_t>(cells) * fields;
+  buffer.assign(chunks * stride, 0.0);
+  const int team = static_cast<int>(std::min<std::size_t>(threads, chunks));
+#pragma omp parallel for schedule(static) num_threads(team)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    double* own = buffer.data() + c * stride;
+    const auto add = [own, cells](int field, int cell, double v) {
+      own[static_cast<std::size_t>(field) * cells + cell] += v;
+    };
+    const std::size_t i1 = std::min(particles, (c + 1) * kCouplingChunk);
+    for (std::size_t i = c * kCouplingChunk; i < i1; ++i) spread(i, add);
+  }
+  const int sum_team = chunks > 1 ? threads : 1;
+#pragma omp parallel for schedule(static) num_threads(sum_team)
+  for (int cell = 0; cell < cells; ++cell) {
+    for (int f = 0; f < fields; ++f) {
+      const std::size_t at = static_cast<std::size_t>(f) * cells + cell;
+      double sum = buffer[at];
+      for (std::size_t c = 1; c < chunks; ++c) sum += buffer[c * stride + at];
+      out[f][cell] = sum;
+    }
+  }
 }
 
 }  // namespace
@@ -59,11 +96,18 @@ VoidFractionStats Coupling::void_fraction(const ParticleArrays& p, std::vector<d
   VoidFractionStats stats;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = p.radius[i];
-    const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    stats.solid_volume += vp;
-    const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
-    for (int q = 0; q < st.size; ++q) solid[st.cell[q]] += st.weight[q] * vp;
+    stats.solid_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   }
+  const std::span<double> out[1] = {solid};
+  spread_in_chunks(
+      p.size(), n, 1, params_.threads, buffer_,
+      [&](std::size_t i, const auto& add) {
+        const double r = p.radius[i];
+        const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+        const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
+        for (int q = 0; q < st.size; ++q) add(0, st.cell[q], st.weight[q] * vp);
+      },
+      out);
   eps.resize(n);
   const double inv_v = 1.0 / grid_.cell_volume();
   for (int c = 0; c < n; ++c) {
@@ -89,6 +133,8 @@ void Coupling::particle_terms(const Fluid& fluid, const ParticleArrays& p,
     out.fluid_velocity[a].resize(np);
     out.fluid_force[a].resize(np);
   }
+  // Each particle writes its own entries only: any split of them gives the same bits.
+#pragma omp parallel for schedule(static) num_threads(params_.threads) if (np >= kCouplingChunk)
   for (std::size_t i = 0; i < np; ++i) {
     const FluidSample s = fluid.sample(p.x[i], p.y[i], p.z[i]);
     const double phi = shape_factor(p.y[i], p.z[i]);
@@ -119,16 +165,20 @@ void Coupling::exchange_fields(const ParticleArrays& p, const ParticleTerms& ter
   fields.reset(n);
   const double inv_v = 1.0 / grid_.cell_volume();
   const std::array<std::span<const double>, 3> v{p.vx, p.vy, p.vz};
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
-    const double k = terms.k[i];
-    for (int q = 0; q < st.size; ++q) {
-      const double w = st.weight[q] * inv_v;
-      const int c = st.cell[q];
-      fields.k[c] += w * k * terms.shape[i];
-      for (int a = 0; a < 3; ++a) fields.kv[a][c] += w * k * v[a][i];
-    }
-  }
+  const std::span<double> out[4] = {fields.k, fields.kv[0], fields.kv[1], fields.kv[2]};
+  spread_in_chunks(
+      p.size(), n, 4, params_.threads, buffer_,
+      [&](std::size_t i, const auto& add) {
+        const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
+        const double k = terms.k[i];
+        for (int q = 0; q < st.size; ++q) {
+          const double w = st.weight[q] * inv_v;
+          const int c = st.cell[q];
+          add(0, c, w * k * terms.shape[i]);
+          for (int a = 0; a < 3; ++a) add(1 + a, c, w * k * v[a][i]);
+        }
+      },
+      out);
 }
 
 void Coupling::spread_reaction(const ParticleArrays& p, std::span<const double> jx,
@@ -138,13 +188,17 @@ void Coupling::spread_reaction(const ParticleArrays& p, std::span<const double> 
   for (int a = 0; a < 3; ++a) force[a].assign(n, 0.0);
   const double scale = -1.0 / (grid_.cell_volume() * dt);
   const std::array<std::span<const double>, 3> j{jx, jy, jz};
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
-    for (int q = 0; q < st.size; ++q) {
-      const double w = st.weight[q] * scale;
-      for (int a = 0; a < 3; ++a) force[a][st.cell[q]] += w * j[a][i];
-    }
-  }
+  const std::span<double> out[3] = {force[0], force[1], force[2]};
+  spread_in_chunks(
+      p.size(), n, 3, params_.threads, buffer_,
+      [&](std::size_t i, const auto& add) {
+        const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
+        for (int q = 0; q < st.size; ++q) {
+          const double w = st.weight[q] * scale;
+          for (int a = 0; a < 3; ++a) add(a, st.cell[q], w * j[a][i]);
+        }
+      },
+      out);
 }
 
 void Coupling::momentum_correction(const Fluid& fluid, const ParticleArrays& p,

@@ -194,6 +194,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   s.coupling.fluid_force = d.numerics.fluid_force;
   s.coupling.fluid_density = d.fluid.density_kg_m3;
   s.coupling.viscosity = d.fluid.viscosity_Pa_s;
+  s.coupling.threads = s.dem.threads;
 
   // Whole DEM steps per fluid step.
   s.substeps =

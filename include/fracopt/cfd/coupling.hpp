@@ -46,7 +46,14 @@ struct CouplingParams {
   /// The fluid force besides drag: consistent V_p (−∇p + ∇·τ), pressure_gradient −V_p ∇p, or
   /// paper_eq5 none (physics/fluid_force.hpp, docs/cfd.md).
   physics::FluidForce fluid_force = physics::FluidForce::kConsistent;
+  /// Threads for the per-particle passes. The result does not depend on it: particles are
+  /// spread in fixed chunks of `kCouplingChunk`, whose per-cell sums are added in chunk order.
+  int threads = 1;
 };
+
+/// @brief Particles per chunk of the spreading passes: fixed, so that the per-cell sums, and
+/// everything downstream, are the same bits on any number of threads.
+inline constexpr std::size_t kCouplingChunk = 4096;
 
 /// @brief What the void-fraction pass saw.
 struct VoidFractionStats {
@@ -134,6 +141,8 @@ class Coupling {
   bool depth_averaged_;
   double gap_, z_mid_;
   double brinkman_length_;
+  /// The spreading passes' per-chunk sums, kept between calls so that a step allocates nothing.
+  mutable std::vector<double> buffer_;
 };
 
 }  // namespace fracopt::cfd
