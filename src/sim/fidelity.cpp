@@ -5,10 +5,13 @@ namespace fracopt::sim {
 namespace {
 
 // Knob values per preset. `standard` keeps the paper's materials and runs at its DEM step
-// (3e-6 s for Table 1, 0.93 of the Rayleigh time) and fluid step (3e-4 s); `reference` resolves
-// contacts three times finer; `screening` softens the contacts fourfold, which doubles the
-// Rayleigh-limited step (T_R ∝ G^-1/2), resolves the fastest contact with 4 steps (restitution
-// about 10 % off, reports/stability) and takes a longer fluid step.
+// (3e-6 s for Table 1, 0.93 of the Rayleigh time); `reference` resolves contacts three times
+// finer; `screening` softens the contacts fourfold, which doubles the Rayleigh-limited step
+// (T_R ∝ G^-1/2) and resolves the fastest contact with 4 steps (restitution about 10 % off,
+// reports/stability). All three take the fluid step of 1e-4 s: the paper's 3e-4 s and
+// screening's former 5e-4 s, on reference with nothing else changed, kept 5 % more of the
+// injected grains in the slot and let 6 % fewer leave, on every seed of the calibration scene,
+// while 1e-4 cost nothing there and 11 % on the paper window (docs/simulation.md).
 Fidelity preset_knobs(design::FidelityPreset preset) {
   Fidelity f;
   f.preset = preset;
@@ -21,13 +24,13 @@ Fidelity preset_knobs(design::FidelityPreset preset) {
     case design::FidelityPreset::kStandard:
       f.rayleigh_fraction = 0.93;
       f.steps_per_contact = 6.0;
-      f.cfd_dt_s = 3e-4;
+      f.cfd_dt_s = 1e-4;
       break;
     case design::FidelityPreset::kScreening:
       f.stiffness_scale = 0.25;
       f.rayleigh_fraction = 0.93;
       f.steps_per_contact = 4.0;
-      f.cfd_dt_s = 5e-4;
+      f.cfd_dt_s = 1e-4;
       break;
   }
   return f;

@@ -24,30 +24,24 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
   Fidelity f = ref;
   f.rayleigh_fraction = standard.rayleigh_fraction;
   f.steps_per_contact = standard.steps_per_contact;
-  v.push_back({"reference+standard_dem_step", "DEM step of standard", f});
+  // While standard takes reference's fluid step, this is standard itself: not run twice.
+  if (standard.cfd_dt_s != ref.cfd_dt_s)
+    v.push_back({"reference+standard_dem_step", "DEM step of standard", f});
 
-  if (standard.cfd_dt_s != ref.cfd_dt_s) {
+  // The fluid steps the presets had until 2026-12-23 (standard 3e-4 s, the paper's; screening
+  // 5e-4 s), which biased the placed and exited fractions (reports/fidelity-levers/
+  // against-reference): on reference alone, and screening as it was.
+  for (const double dt : {3e-4, 5e-4}) {
+    if (dt == ref.cfd_dt_s) continue;
     f = ref;
-    f.cfd_dt_s = standard.cfd_dt_s;
-    v.push_back({"reference+standard_cfd_step", "fluid step of standard", f});
+    f.cfd_dt_s = dt;
+    const std::string step = dt == 3e-4 ? "3e-4" : "5e-4";
+    v.push_back({"reference+cfd_step_" + step, "reference with a fluid step of " + step + " s", f});
   }
-  if (screening.cfd_dt_s != ref.cfd_dt_s && screening.cfd_dt_s != standard.cfd_dt_s) {
-    f = ref;
-    f.cfd_dt_s = screening.cfd_dt_s;
-    v.push_back({"reference+screening_cfd_step", "fluid step of screening", f});
-  }
-  // The other side of the same question: the cheaper presets with reference's fluid step, to
-  // tell whether their placed and exited bias comes from the fluid step
-  // (reports/fidelity-levers/against-reference).
-  if (screening.cfd_dt_s != ref.cfd_dt_s) {
+  if (screening.cfd_dt_s != 5e-4) {
     f = screening;
-    f.cfd_dt_s = ref.cfd_dt_s;
-    v.push_back({"screening+reference_cfd_step", "screening with reference's fluid step", f});
-  }
-  if (standard.cfd_dt_s != ref.cfd_dt_s) {
-    f = standard;
-    f.cfd_dt_s = ref.cfd_dt_s;
-    v.push_back({"standard+reference_cfd_step", "standard with reference's fluid step", f});
+    f.cfd_dt_s = 5e-4;
+    v.push_back({"screening+cfd_step_5e-4", "screening with its former fluid step, 5e-4 s", f});
   }
   f = ref;
   f.stiffness_scale = screening.stiffness_scale;

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <unistd.h>
 #include <vector>
 
@@ -219,20 +220,20 @@ TEST(FidelityStudy, AppendRunsOnlyWhatTheFileLacksAgainstTheKeptReference) {
   fs::remove(dir / "fidelity.png");
   ASSERT_EQ(fracopt::testing::run_command(
                 bench(design.string(), dir,
-                      "--append --only screening,reference+standard_dem_step --seeds 3"),
+                      "--append --only screening,reference+cfd_step_3e-4 --seeds 3"),
                 &out),
             0)
       << out;
   EXPECT_EQ(printed_row(out, "reference"), "reference 3 kept from line 2") << out;
   EXPECT_EQ(printed_row(out, "screening"), "screening 3 kept from line 3") << out;
-  EXPECT_EQ(printed_row(out, "reference+standard_dem_step").find("kept"), std::string::npos) << out;
+  EXPECT_EQ(printed_row(out, "reference+cfd_step_3e-4").find("kept"), std::string::npos) << out;
   const std::vector<std::string> after = csv_rows(dir / "fidelity.csv");
   ASSERT_EQ(after.size(), 3u);
   EXPECT_EQ(after[0], before[0]);
   EXPECT_EQ(after[1], before[1]);
   const auto ref = cells(after[0]), knob = cells(after[2]);
   ASSERT_EQ(knob.size(), ref.size());
-  EXPECT_EQ(knob[0], "reference+standard_dem_step");
+  EXPECT_EQ(knob[0], "reference+cfd_step_3e-4");
   // Column 9 is C, 16 |ΔC|: the new row's error is against the kept reference's C.
   EXPECT_NEAR(std::stod(knob[16]), std::fabs(std::stod(knob[9]) - std::stod(ref[9])), 2e-6);
   EXPECT_EQ(knob.at(kSceneCol), ref.at(kSceneCol));
@@ -311,28 +312,33 @@ TEST(FidelityStudy, LeverVariantsAreScreeningWithTheirKnobs) {
   EXPECT_EQ(differing_knobs(slept, scr), 1);
 }
 
-// The fluid-step cross variants answer one question each: the preset with reference's fluid step
-// differs from the preset in that step alone, and takes reference's value.
-TEST(FidelityStudy, PresetsWithReferencesFluidStepChangeOnlyTheFluidStep) {
+// The fluid step: every preset takes reference's (the coarser ones biased the transport,
+// docs/simulation.md), and the variants that keep the former steps measurable differ from their
+// base in the fluid step alone.
+TEST(FidelityStudy, PresetsTakeReferencesFluidStepAndTheFormerStepsStayVariants) {
   const auto v = fidelity_variants(tiny());
   const auto find = [&](const std::string& name) -> const Fidelity* {
     for (const auto& x : v)
       if (x.name == name) return &x.fidelity;
+    ADD_FAILURE() << name;
     return nullptr;
   };
   const Fidelity* ref = find("reference");
   ASSERT_NE(ref, nullptr);
-  for (const std::string preset : {"screening", "standard"}) {
-    const Fidelity* base = find(preset);
-    ASSERT_NE(base, nullptr);
-    const Fidelity* cross = find(preset + "+reference_cfd_step");
-    if (base->cfd_dt_s == ref->cfd_dt_s) {
-      EXPECT_EQ(cross, nullptr) << preset;
-      continue;
-    }
-    ASSERT_NE(cross, nullptr) << preset;
-    EXPECT_EQ(cross->cfd_dt_s, ref->cfd_dt_s) << preset;
-    EXPECT_EQ(differing_knobs(*cross, *base), 1) << preset;
+  EXPECT_EQ(ref->cfd_dt_s, 1e-4);
+  for (const char* preset : {"standard", "screening"}) {
+    const Fidelity* f = find(preset);
+    ASSERT_NE(f, nullptr);
+    EXPECT_EQ(f->cfd_dt_s, ref->cfd_dt_s) << preset;
+  }
+  for (const auto& [name, base, dt] : {std::tuple{"reference+cfd_step_3e-4", "reference", 3e-4},
+                                       std::tuple{"reference+cfd_step_5e-4", "reference", 5e-4},
+                                       std::tuple{"screening+cfd_step_5e-4", "screening", 5e-4}}) {
+    const Fidelity* f = find(name);
+    const Fidelity* b = find(base);
+    ASSERT_TRUE(f && b) << name;
+    EXPECT_EQ(f->cfd_dt_s, dt) << name;
+    EXPECT_EQ(differing_knobs(*f, *b), 1) << name;
   }
 }
 
