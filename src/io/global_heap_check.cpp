@@ -15,7 +15,6 @@
 namespace fracopt::io {
 namespace {
 
-constexpr std::string_view kSuperblock{"\x89HDF\r\n\x1a\n", 8};
 constexpr std::string_view kCollection{"GCOL", 4};
 
 // A read-only view of the whole file; unmapped on scope exit.
@@ -58,7 +57,7 @@ std::uint64_t little_endian(const unsigned char* p, int bytes) {
 // default, when the superblock is elsewhere.
 int length_size(const MappedFile& f) {
   const unsigned char* d = f.data();
-  if (f.size() < 16 || std::memcmp(d, kSuperblock.data(), kSuperblock.size()) != 0) return 8;
+  if (f.size() < 16 || std::memcmp(d, kHdf5Signature.data(), kHdf5Signature.size()) != 0) return 8;
   const int version = d[8];
   const int size = version <= 1 ? d[14] : d[10];
   return size == 2 || size == 4 || size == 8 ? size : 8;

@@ -37,18 +37,17 @@ H5::H5File open_hdf5_file_for_append(const std::string& path) {
 }
 
 int superblock_version(const std::filesystem::path& path) {
-  static constexpr std::array<char, 8> kSignature{'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
   std::ifstream in(path, std::ios::binary);
   if (!in) return -1;
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) return -1;
   // Where HDF5 looks (H5FD_locate_signature): byte 0, then 512 and each power of two after it.
-  for (std::uintmax_t at = 0; at + kSignature.size() + 1 <= size; at = at == 0 ? 512 : 2 * at) {
-    std::array<char, kSignature.size() + 1> head{};
+  for (std::uintmax_t at = 0; at + kHdf5Signature.size() + 1 <= size; at = at == 0 ? 512 : 2 * at) {
+    std::array<char, kHdf5Signature.size() + 1> head{};
     in.seekg(static_cast<std::streamoff>(at));
     if (!in.read(head.data(), static_cast<std::streamsize>(head.size()))) return -1;
-    if (std::memcmp(head.data(), kSignature.data(), kSignature.size()) == 0)
+    if (std::memcmp(head.data(), kHdf5Signature.data(), kHdf5Signature.size()) == 0)
       return static_cast<unsigned char>(head.back());
   }
   return -1;

@@ -14,9 +14,13 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fracopt::io {
+
+/// @brief The 8 bytes that open an HDF5 superblock (File Format Specification §II.A).
+inline constexpr std::string_view kHdf5Signature{"\x89HDF\r\n\x1a\n", 8};
 
 /// @brief Throws InputError (naming the file, the collection's byte offset and what is wrong)
 /// when a global heap collection of `path` is damaged; does nothing for a file with none, or one
