@@ -4,47 +4,20 @@
 
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "fracopt/physics/implicit_drag.hpp"
 
+#include "particle_cloud.hpp"
+
 namespace fracopt::cfd {
 namespace {
 
-struct Cloud {
-  std::vector<double> x, y, z, vx, vy, vz, r;
-  ParticleArrays arrays() const { return {x, y, z, vx, vy, vz, r}; }
-};
-
-Cloud random_cloud(const FluidParams& fp, int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> ux(0.0, fp.length), uy(0.0, fp.height),
-      uz(fp.z_min + 2e-4, fp.z_min + fp.width - 2e-4), uv(-0.01, 0.01), ur(1.5e-4, 2.5e-4);
-  Cloud c;
-  for (int i = 0; i < n; ++i) {
-    c.x.push_back(ux(rng));
-    c.y.push_back(uy(rng));
-    c.z.push_back(uz(rng));
-    c.vx.push_back(uv(rng));
-    c.vy.push_back(uv(rng));
-    c.vz.push_back(uv(rng));
-    c.r.push_back(ur(rng));
-  }
-  return c;
-}
-
-FluidParams small_slot(FluidModel model) {
-  FluidParams fp;
-  fp.model = model;
-  fp.length = 0.03;
-  fp.height = 0.02;
-  fp.viscosity = 0.02;
-  fp.inlet_velocity = 0.05;
-  return fp;
-}
+using fixtures::Cloud;
+using fixtures::random_cloud;
+using fixtures::small_slot;
 
 class CouplingBothModels : public ::testing::TestWithParam<FluidModel> {};
 

@@ -3,51 +3,19 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
-#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "fracopt/cfd/coupling.hpp"
 
+#include "particle_cloud.hpp"
+
 namespace fracopt::cfd {
 namespace {
 
-struct Cloud {
-  std::vector<double> x, y, z, vx, vy, vz, r, jx, jy, jz;
-  ParticleArrays arrays() const { return {x, y, z, vx, vy, vz, r}; }
-};
-
-Cloud random_cloud(const FluidParams& fp, std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> ux(0.0, fp.length), uy(0.0, fp.height),
-      uz(fp.z_min + 2e-4, fp.z_min + fp.width - 2e-4), uv(-0.01, 0.01), ur(1.5e-4, 2.5e-4),
-      uj(-1e-9, 1e-9);
-  Cloud c;
-  for (std::size_t i = 0; i < n; ++i) {
-    c.x.push_back(ux(rng));
-    c.y.push_back(uy(rng));
-    c.z.push_back(uz(rng));
-    c.vx.push_back(uv(rng));
-    c.vy.push_back(uv(rng));
-    c.vz.push_back(uv(rng));
-    c.r.push_back(ur(rng));
-    c.jx.push_back(uj(rng));
-    c.jy.push_back(uj(rng));
-    c.jz.push_back(uj(rng));
-  }
-  return c;
-}
-
-FluidParams slot(FluidModel model) {
-  FluidParams fp;
-  fp.model = model;
-  fp.length = 0.03;
-  fp.height = 0.02;
-  fp.viscosity = 0.02;
-  fp.inlet_velocity = 0.05;
-  return fp;
-}
+using fixtures::Cloud;
+using fixtures::random_cloud;
 
 /// Every field the coupling writes, in one vector, for comparison bit by bit.
 std::vector<double> all_outputs(const FluidParams& fp, const Cloud& c, int threads) {
@@ -79,7 +47,7 @@ std::vector<double> all_outputs(const FluidParams& fp, const Cloud& c, int threa
 class CouplingThreads : public ::testing::TestWithParam<FluidModel> {};
 
 TEST_P(CouplingThreads, SameBitsOnAnyNumberOfThreads) {
-  const FluidParams fp = slot(GetParam());
+  const FluidParams fp = fixtures::small_slot(GetParam());
   // Three and a half chunks: the last one partial, more chunks than two threads.
   const Cloud c = random_cloud(fp, 7 * kCouplingChunk / 2, 3);
   const std::vector<double> one = all_outputs(fp, c, 1);
@@ -95,7 +63,7 @@ TEST_P(CouplingThreads, SameBitsOnAnyNumberOfThreads) {
 // One chunk is a plain serial loop: the void fraction of a cloud smaller than a chunk equals,
 // bit for bit, the sum in particle order; a cloud of several chunks agrees with it to round-off.
 TEST_P(CouplingThreads, OneChunkIsTheSerialSumAndMoreAgreeToRoundOff) {
-  const FluidParams fp = slot(GetParam());
+  const FluidParams fp = fixtures::small_slot(GetParam());
   for (const std::size_t n : {kCouplingChunk / 2, 3 * kCouplingChunk}) {
     const Cloud c = random_cloud(fp, n, 4);
     Fluid fluid(fp);
