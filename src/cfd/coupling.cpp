@@ -4,8 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include <omp.h>
-
 #include "fracopt/design/errors.hpp"
 
 namespace fracopt::cfd {
@@ -39,14 +37,14 @@ double near_wall_ratio(double d, double h, double brinkman_length) {
   return std::expm1(-d / brinkman_length) / std::expm1(-h / brinkman_length);
 }
 
-/// Spreads every particle into `fields` per-cell fields: `spread(i, add)` calls
+/// Spreads every particle into the per-cell fields `out`: `spread(i, add)` calls
 /// `add(field, cell, value)` for particle i. Each chunk of kCouplingChunk particles fills its own
 /// buffer; the buffers are then added per cell in chunk order, the cells split among the
 /// threads. One chunk gives the bits of a plain serial loop, and no thread count changes them.
 template <class Spread>
-void spread_in_chunks(std::size_t particles, int cells, int fields, int threads,
-                      std::vector<double>& buffer, const Spread& spread,
-                      const std::span<double>* out) {
+void spread_in_chunks(std::size_t particles, int cells, int threads, std::vector<double>& buffer,
+                      const Spread& spread, std::span<const std::span<double>> out) {
+  const int fields = static_cast<int>(out.size());
   const std::size_t chunks =
       std::max<std::size_t>(1, (particles + kCouplingChunk - 1) / kCouplingChunk);
   const std::size_t stride = static_cast<std::size_t>(cells) * fields;
@@ -100,7 +98,7 @@ VoidFractionStats Coupling::void_fraction(const ParticleArrays& p, std::vector<d
   }
   const std::span<double> out[1] = {solid};
   spread_in_chunks(
-      p.size(), n, 1, params_.threads, buffer_,
+      p.size(), n, params_.threads, buffer_,
       [&](std::size_t i, const auto& add) {
         const double r = p.radius[i];
         const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -167,7 +165,7 @@ void Coupling::exchange_fields(const ParticleArrays& p, const ParticleTerms& ter
   const std::array<std::span<const double>, 3> v{p.vx, p.vy, p.vz};
   const std::span<double> out[4] = {fields.k, fields.kv[0], fields.kv[1], fields.kv[2]};
   spread_in_chunks(
-      p.size(), n, 4, params_.threads, buffer_,
+      p.size(), n, params_.threads, buffer_,
       [&](std::size_t i, const auto& add) {
         const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
         const double k = terms.k[i];
@@ -190,7 +188,7 @@ void Coupling::spread_reaction(const ParticleArrays& p, std::span<const double> 
   const std::array<std::span<const double>, 3> j{jx, jy, jz};
   const std::span<double> out[3] = {force[0], force[1], force[2]};
   spread_in_chunks(
-      p.size(), n, 3, params_.threads, buffer_,
+      p.size(), n, params_.threads, buffer_,
       [&](std::size_t i, const auto& add) {
         const Stencil st = trilinear_stencil(grid_, p.x[i], p.y[i], p.z[i]);
         for (int q = 0; q < st.size; ++q) {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <sys/resource.h>
+#include <utility>
 
 #include "fracopt/design/errors.hpp"
 #include "fracopt/sim/scene.hpp"
@@ -31,12 +32,12 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
   // The fluid steps the presets had until 2026-12-23 (standard 3e-4 s, the paper's; screening
   // 5e-4 s), which biased the placed and exited fractions (reports/fidelity-levers/
   // against-reference): on reference alone, and screening as it was.
-  for (const double dt : {3e-4, 5e-4}) {
+  for (const auto& [dt, step] : {std::pair{3e-4, "3e-4"}, std::pair{5e-4, "5e-4"}}) {
     if (dt == ref.cfd_dt_s) continue;
     f = ref;
     f.cfd_dt_s = dt;
-    const std::string step = dt == 3e-4 ? "3e-4" : "5e-4";
-    v.push_back({"reference+cfd_step_" + step, "reference with a fluid step of " + step + " s", f});
+    v.push_back({std::string("reference+cfd_step_") + step,
+                 std::string("reference with a fluid step of ") + step + " s", f});
   }
   if (screening.cfd_dt_s != 5e-4) {
     f = screening;
