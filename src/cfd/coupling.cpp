@@ -152,8 +152,10 @@ void Coupling::particle_terms(const Fluid& fluid, const ParticleArrays& p,
     const double eps = std::max(s.void_fraction, params_.void_fraction_floor);
     out.void_fraction[i] = eps;
     out.shape[i] = phi;
-    out.k[i] = physics::drag_coefficient(
-        params_.drag, {eps, std::sqrt(slip2), 2.0 * r, params_.fluid_density, params_.viscosity});
+    const double cg = params_.coarse_grain;
+    out.k[i] = cg * cg * cg *
+               physics::drag_coefficient(params_.drag, {eps, std::sqrt(slip2), 2.0 * r / cg,
+                                                        params_.fluid_density, params_.viscosity});
   }
 }
 

@@ -128,6 +128,18 @@ void check_cross_rules(const Design& d, const json& root, const std::set<std::st
     out.push_back({"/proppant/diameter_mm", "must be < /slot/width_mm (" + mm(d.slot.width_m) +
                                                 "), got " + mm(d.proppant.diameter_m)});
   }
+  // A parcel of the largest grains (sim::largest_radius: 3 size spreads above the mean) must
+  // fit across the gap, as a grain must.
+  const auto& cg = d.numerics.coarse_grain;
+  if (cg && ok({"/numerics/coarse_grain", "/proppant/diameter_mm", "/proppant/size_spread",
+                "/slot/width_mm"})) {
+    const double largest = *cg * d.proppant.diameter_m * (1.0 + 3.0 * d.proppant.size_spread);
+    if (largest >= d.slot.width_m)
+      out.push_back(
+          {"/numerics/coarse_grain", "must make the largest parcel narrower than /slot/width_mm (" +
+                                         mm(d.slot.width_m) + "): k x the largest grain is " +
+                                         mm(largest) + " mm, got k = " + format_number(*cg)});
+  }
   const auto& overlap = d.proppant.coating.reference_overlap_m;
   if (ok({"/proppant/coating/reference_overlap_um", "/proppant/diameter_mm"}) && !overlap.rule &&
       overlap.value >= d.proppant.diameter_m) {

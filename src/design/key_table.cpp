@@ -224,7 +224,8 @@ void add_model_keys(KeyBuilder& b) {
                     "particle time step; null: from the Rayleigh and Hertz contact times",
                     FRACOPT_ACC(numerics.dem_dt_s));
   b.optional_number("/numerics/coarse_grain", ge(1), kNone,
-                    "parcel size ratio k (>= 1); null: none. Weak in a 2 mm slot, see DESIGN.md",
+                    "parcels of k^3 grains, k grain diameters across (>= 1); null: grains. "
+                    "A fidelity lever with its measured error: docs/simulation.md",
                     FRACOPT_ACC(numerics.coarse_grain));
   b.integer("/numerics/seed", 1, closed(0, kSeedMax), "random seed of injection and fill",
             FRACOPT_ACC(numerics.seed));

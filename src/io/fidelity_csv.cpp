@@ -31,6 +31,12 @@ std::string adhesive_cell(const sim::Fidelity& f) {
   return buf;
 }
 
+std::string coarse_grain_cell(const sim::Fidelity& f) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", f.coarse_grain);
+  return buf;
+}
+
 // The sleeping cell of a row from before the column: off, but for the one variant that had it
 // then, whose name said so.
 const char* sleeping_before_the_column(const std::string& variant) {
@@ -57,7 +63,7 @@ const char* const kFidelityCsvHeader =
     "variant,status,preset,stiffness_scale,dem_dt_s,rayleigh_fraction,steps_per_contact,cfd_dt_s,"
     "fluid_model,pore_volume_ratio,placed_fraction,exited_fraction,injected,settled,clusters,"
     "largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference,seed,scene,"
-    "adhesive_steps_per_contact,cpu_s,bank_height_m,baseline,sleeping";
+    "adhesive_steps_per_contact,cpu_s,bank_height_m,baseline,sleeping,coarse_grain";
 
 std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
                               const sim::FidelityMeasurement* ref, const std::string& scene) {
@@ -70,18 +76,18 @@ std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
   const double speedup = ref && m.wall_s > 0 ? ref->wall_s / m.wall_s : NAN;
   const auto& f = m.variant.fidelity;
   char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "%s,%s,%s,%g,%.4g,%g,%g,%.4g,%s,%.6f,%.6f,%.6f,%llu,%llu,%zu,%zu,%.6g,%.6g,%.6g,"
-                "%.2f,%.3g,%llu,%s,%g,%.2f,%.6g,%s,%d",
-                m.variant.name.c_str(), m.ok ? "ok" : "failed",
-                std::string(design::to_string(f.preset)).c_str(), f.stiffness_scale, m.dem_dt_s,
-                f.rayleigh_fraction, f.steps_per_contact, f.cfd_dt_s,
-                std::string(design::to_string(f.fluid_model)).c_str(), m.c, m.placed,
-                m.exited_fraction, static_cast<unsigned long long>(m.injected),
-                static_cast<unsigned long long>(m.settled), m.clusters, m.largest, dc, dp, de,
-                m.wall_s, speedup, static_cast<unsigned long long>(m.seed), scene.c_str(),
-                f.adhesive_steps_per_contact, m.cpu_s, m.bank_height_m,
-                ref ? ref->variant.name.c_str() : "", f.sleeping ? 1 : 0);
+  std::snprintf(
+      buf, sizeof buf,
+      "%s,%s,%s,%g,%.4g,%g,%g,%.4g,%s,%.6f,%.6f,%.6f,%llu,%llu,%zu,%zu,%.6g,%.6g,%.6g,"
+      "%.2f,%.3g,%llu,%s,%g,%.2f,%.6g,%s,%d,%s",
+      m.variant.name.c_str(), m.ok ? "ok" : "failed",
+      std::string(design::to_string(f.preset)).c_str(), f.stiffness_scale, m.dem_dt_s,
+      f.rayleigh_fraction, f.steps_per_contact, f.cfd_dt_s,
+      std::string(design::to_string(f.fluid_model)).c_str(), m.c, m.placed, m.exited_fraction,
+      static_cast<unsigned long long>(m.injected), static_cast<unsigned long long>(m.settled),
+      m.clusters, m.largest, dc, dp, de, m.wall_s, speedup, static_cast<unsigned long long>(m.seed),
+      scene.c_str(), f.adhesive_steps_per_contact, m.cpu_s, m.bank_height_m,
+      ref ? ref->variant.name.c_str() : "", f.sleeping ? 1 : 0, coarse_grain_cell(f).c_str());
   return buf;
 }
 
@@ -149,6 +155,7 @@ std::optional<std::size_t> KeptRows::find(const sim::FidelityVariant& v, std::ui
   const std::string knobs = knob_cells(v.fidelity);
   const std::optional<std::size_t> c_adhesive = optional_column(csv, "adhesive_steps_per_contact");
   const std::optional<std::size_t> c_sleeping = optional_column(csv, "sleeping");
+  const std::optional<std::size_t> c_coarse = optional_column(csv, "coarse_grain");
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     const auto& cell = csv.rows[r];
     if (cell[c_name] != v.name || cell[c_status] != "ok") continue;
@@ -163,6 +170,8 @@ std::optional<std::size_t> KeptRows::find(const sim::FidelityVariant& v, std::ui
     // contact with steps_per_contact, which is what 0 asks for.
     const std::string adhesive = c_adhesive ? cell[*c_adhesive] : "0";
     if (adhesive != adhesive_cell(v.fidelity)) continue;
+    // Rows from before coarse graining ran grains: k = 1.
+    if ((c_coarse ? cell[*c_coarse] : "1") != coarse_grain_cell(v.fidelity)) continue;
     const std::string sleeping =
         c_sleeping ? cell[*c_sleeping] : sleeping_before_the_column(cell[c_name]);
     if (sleeping == (v.fidelity.sleeping ? "1" : "0")) return r;
@@ -197,11 +206,12 @@ std::vector<std::string> KeptRows::lines() const {
     for (std::size_t k = 0; k < header.size(); ++k) {
       const std::optional<std::size_t> c = optional_column(csv, header[k]);
       // A column the older file lacks: the adhesive step was steps_per_contact's (0), the
-      // baseline was reference, sleeping was off but in the variant named for it, the CPU time
-      // and bank height were not recorded.
+      // baseline was reference, sleeping was off but in the variant named for it, every
+      // element was a grain (coarse_grain 1), the CPU time and bank height were not recorded.
       const std::string value = c                                           ? cell[*c]
                                 : header[k] == "adhesive_steps_per_contact" ? "0"
                                 : header[k] == "baseline"                   ? "reference"
+                                : header[k] == "coarse_grain"               ? "1"
                                 : header[k] == "sleeping"
                                     ? sleeping_before_the_column(cell[csv.column("variant")])
                                     : "nan";

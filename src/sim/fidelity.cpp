@@ -45,6 +45,7 @@ Fidelity make_fidelity(const design::Design& design, design::FidelityPreset pres
   f.cell_m = n.cell_m;
   if (n.dem_dt_s) f.dem_dt_s = *n.dem_dt_s;
   if (n.cfd_dt_s) f.cfd_dt_s = *n.cfd_dt_s;
+  if (n.coarse_grain) f.coarse_grain = *n.coarse_grain;
   return f;
 }
 
@@ -68,6 +69,7 @@ nlohmann::json to_json(const Fidelity& f) {
       {"steady_tolerance", f.steady_tolerance},
       {"steady_window_s", f.steady_window_s},
       {"sleeping", f.sleeping},
+      {"coarse_grain", f.coarse_grain},
   };
 }
 

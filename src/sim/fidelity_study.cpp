@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sys/resource.h>
 #include <utility>
 
@@ -74,6 +75,22 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
   f = screening;
   f.sleeping = true;
   v.push_back({"screening+sleeping", "screening with grains at rest in the bank asleep", f});
+  // Coarse graining: parcels of 2, 4 and 8 grains, on reference (its own error) and on
+  // screening (where the main job would take it).
+  for (const auto& [base, base_name] :
+       {std::pair{ref, "reference"}, std::pair{screening, "screening"}}) {
+    for (const int grains : {2, 4, 8}) {
+      f = base;
+      f.coarse_grain = std::cbrt(static_cast<double>(grains));
+      const std::string n = std::to_string(grains);
+      char k[16];
+      std::snprintf(k, sizeof k, "%.3g", f.coarse_grain);
+      v.push_back({std::string(base_name) + "+parcels_of_" + n,
+                   std::string(base_name) + " with parcels of " + n + " grains (k = " + k +
+                       ") instead of grains",
+                   f});
+    }
+  }
   if (ref.fluid_model == design::FluidModel::kDepthAveraged) {
     f = ref;
     f.fluid_model = design::FluidModel::k3d;

@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include "fracopt/dem/timestep.hpp"
+#include "fracopt/design/errors.hpp"
 #include "fracopt/field/softening_clock.hpp"
 #include "fracopt/physics/adhesion.hpp"
 #include "fracopt/sim/coating.hpp"
@@ -46,9 +47,19 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   s.plan = plan_run(d, d.injection.velocity_m_s > 0.0 && d.injection.concentration > 0.0);
   s.duration_s = s.plan.end_s;
 
-  const double radius = 0.5 * d.proppant.diameter_m;
-  const double r_max = largest_radius(d.proppant);
+  // A discrete element is a parcel of k³ grains, k grain diameters across (Fidelity::coarse_grain).
+  const double k = f.coarse_grain;
+  if (!(k >= 1.0) || 2.0 * k * largest_radius(d.proppant) >= d.slot.width_m)
+    throw InputError("coarse_grain " + fmt(k) + ": must be >= 1 and make the largest parcel (" +
+                     fmt(2e3 * k * largest_radius(d.proppant)) + " mm) narrower than the slot (" +
+                     fmt(d.slot.width_m * 1e3) + " mm)");
+  const double radius = 0.5 * k * d.proppant.diameter_m;
+  const double r_max = k * largest_radius(d.proppant);
   const double r_min = radius * std::max(0.5, 1.0 - 3.0 * d.proppant.size_spread);
+  if (k != 1.0)
+    s.notes.push_back("coarse-grained: parcels of " + fmt(k * k * k) + " grains, " +
+                      fmt(2e3 * radius) +
+                      " mm across, the drag of their grains (the bond line below is a grain's)");
 
   // --- particles, walls, contacts ---------------------------------------------------------
   dem::Params& p = s.dem;
@@ -154,7 +165,9 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   }
   if (d.initial.fill.count > 0) {
     dem::FillSpec fs;
-    fs.count = static_cast<std::size_t>(d.initial.fill.count);
+    // The fill's volume, in parcels (at least one).
+    fs.count = static_cast<std::size_t>(
+        std::max(1.0, std::round(static_cast<double>(d.initial.fill.count) / (k * k * k))));
     fs.lo = {d.initial.fill.x_m[0], d.initial.fill.y_m[0], 0.0};
     fs.hi = {d.initial.fill.x_m[1], d.initial.fill.y_m[1], d.slot.width_m};
     fs.radius = radius;
@@ -195,6 +208,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   s.coupling.fluid_density = d.fluid.density_kg_m3;
   s.coupling.viscosity = d.fluid.viscosity_Pa_s;
   s.coupling.threads = s.dem.threads;
+  s.coupling.coarse_grain = k;
 
   // Whole DEM steps per fluid step.
   s.substeps =

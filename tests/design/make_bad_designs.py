@@ -91,6 +91,7 @@ case("null-duration", lambda d: setp(d, "/injection/schedule/duration_s", None),
 case("gap-sweep-continuous", lambda d: (setp(d, "/injection/schedule/mode", "continuous"), setp(d, "/sweep/vary/gap_s", [0.1, 0.5])), "/sweep/vary/gap_s", 'needs /injection/schedule/mode "pulsed"')
 
 case("softening-never-positive", lambda d: setp(d, "/proppant/coating/softening", {"a": -10, "b": 1}), "/proppant/coating/softening/saturation_min", "P_max = a ln(saturation_min) + b must be > 0")
+case("parcel-not-below-width", lambda d: setp(d, "/numerics/coarse_grain", 5), "/numerics/coarse_grain", "must make the largest parcel narrower than /slot/width_mm (2): k x the largest grain is 2 mm, got k = 5")
 case("cell-wider-than-slot", lambda d: setp(d, "/numerics/cell_mm", [3, 2, 3]), "/numerics/cell_mm/2", "must be <= /slot/width_mm (2), got 3")
 case("sweep-without-variable", lambda d: setp(d, "/sweep", {"seeds": [1]}), "/sweep/vary", "at least one of")
 case("pump-limits-inverted", lambda d: setp(d, "/stage", dict(STAGE, pump_rate_limits_m3_min=[14, 3])), "/stage/pump_rate_limits_m3_min", "lo < hi, got [14, 3]")

@@ -97,6 +97,7 @@ int differing_knobs(const Fidelity& a, const Fidelity& b) {
   n += a.fluid_model != b.fluid_model;
   n += a.sleeping != b.sleeping;
   n += a.adhesive_steps_per_contact != b.adhesive_steps_per_contact;
+  n += a.coarse_grain != b.coarse_grain;
   return n;
 }
 
@@ -310,6 +311,18 @@ TEST(FidelityStudy, LeverVariantsAreScreeningWithTheirKnobs) {
   const Fidelity& slept = find("screening+sleeping");
   EXPECT_TRUE(slept.sleeping);
   EXPECT_EQ(differing_knobs(slept, scr), 1);
+  // Coarse graining: no preset uses it; its variants differ from their base in k alone, with
+  // k³ the parcel's grains.
+  for (const char* base : {"reference", "screening"}) {
+    EXPECT_EQ(find(base).coarse_grain, 1.0) << base;
+    for (const int grains : {2, 4, 8}) {
+      const std::string name = std::string(base) + "+parcels_of_" + std::to_string(grains);
+      const Fidelity& f = find(name);
+      EXPECT_EQ(differing_knobs(f, find(base)), 1) << name;
+      EXPECT_NEAR(f.coarse_grain * f.coarse_grain * f.coarse_grain, grains, 1e-12) << name;
+    }
+  }
+  EXPECT_EQ(find("standard").coarse_grain, 1.0);
 }
 
 // The fluid step: every preset takes reference's (the coarser ones biased the transport,
@@ -377,16 +390,17 @@ TEST(FidelityStudy, AppendKeepsTheRowsOfAFileFromBeforeTheAdhesiveStepKnob) {
             std::string::npos);
   const std::vector<std::string> rows = csv_rows(dir / "fidelity.csv");
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0], old_row.substr(0, old_row.size() - 1) + ",0,nan,nan,reference,0");
+  EXPECT_EQ(rows[0], old_row.substr(0, old_row.size() - 1) + ",0,nan,nan,reference,0,1");
   const auto scr = cells(rows[1]);
   ASSERT_EQ(scr.size(), cells(rows[0]).size());
   EXPECT_EQ(scr[0], "screening");
   // |ΔC| against the kept reference's C of 0.5.
   EXPECT_NEAR(std::stod(scr[16]), std::fabs(std::stod(scr[9]) - 0.5), 2e-6);
-  EXPECT_EQ(scr.back(), "0");  // sleeping
-  EXPECT_EQ(scr[scr.size() - 2], "reference");
-  EXPECT_EQ(scr[scr.size() - 5], "0");
-  EXPECT_GT(std::stod(scr[scr.size() - 4]), 0.0);  // CPU seconds of the run
+  EXPECT_EQ(scr.back(), "1");           // coarse_grain: grains
+  EXPECT_EQ(scr[scr.size() - 2], "0");  // sleeping
+  EXPECT_EQ(scr[scr.size() - 3], "reference");
+  EXPECT_EQ(scr[scr.size() - 6], "0");
+  EXPECT_GT(std::stod(scr[scr.size() - 5]), 0.0);  // CPU seconds of the run
   fs::remove_all(dir);
 }
 
@@ -408,8 +422,9 @@ TEST(FidelityStudy, AnotherBaselineRunsFirstAndIsNamedInEveryRow) {
   const auto base = cells(rows[0]), lever = cells(rows[1]);
   EXPECT_EQ(base[0], "screening");
   EXPECT_EQ(lever[0], "screening+adhesive_steps_2");
-  EXPECT_EQ(base[base.size() - 2], "screening");
-  EXPECT_EQ(lever[lever.size() - 2], "screening");
+  // The last three columns: baseline, sleeping, coarse_grain.
+  EXPECT_EQ(base[base.size() - 3], "screening");
+  EXPECT_EQ(lever[lever.size() - 3], "screening");
   EXPECT_NEAR(std::stod(lever[16]), std::fabs(std::stod(lever[9]) - std::stod(base[9])), 2e-6);
   EXPECT_EQ(fracopt::testing::run_command(bench(kTinyDesign, dir, "--baseline nonsense"), &out), 2)
       << out;

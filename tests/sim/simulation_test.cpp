@@ -12,48 +12,15 @@
 #include "fracopt/sim/scene.hpp"
 
 #include "scene_json.hpp"
+#include "still_settling.hpp"
 
 namespace fracopt::sim {
 namespace {
 
+using testing::LastSnapshot;
+using testing::schiller_naumann_terminal;
+using testing::settling_design;
 using testing::small_design;
-
-// Keeps the last snapshot's particle velocities.
-class LastSnapshot : public Observer {
- public:
-  void on_start(const cfd::Grid*) override {}
-  void on_series(const SeriesPoint&) override {}
-  void on_snapshot(const SnapshotView& s) override {
-    time_s = s.time_s;
-    vy.assign(s.vy.begin(), s.vy.end());
-    cluster.assign(s.cluster.begin(), s.cluster.end());
-  }
-  double time_s = 0.0;
-  std::vector<double> vy;
-  std::vector<std::int32_t> cluster;
-};
-
-// One particle released in still fluid mid-slot, far from the floor.
-design::Design settling_design(double viscosity_mPa_s) {
-  return small_design(R"(
-    "fluid": {"viscosity_mPa_s": )" +
-                      std::to_string(viscosity_mPa_s) + R"(},
-    "proppant": {"coating": {"enabled": false}},
-    "injection": {"velocity_m_s": 0, "concentration": 0, "inlet": {"y_min_mm": 0, "y_max_mm": 20},
-                  "schedule": {"mode": "continuous", "duration_s": 0.15}},
-    "initial": {"fill": {"count": 1, "x_mm": [14, 16], "y_mm": [17, 19]}})");
-}
-
-// Terminal velocity from the force balance (ρ_p − ρ_f) V g = 3 π μ d v (1 + 0.15 Re^0.687)
-// (Schiller–Naumann), solved by fixed-point iteration.
-double schiller_naumann_terminal(double d, double rho_p, double rho_f, double mu) {
-  double v = (rho_p - rho_f) * 9.81 * d * d / (18 * mu);
-  for (int k = 0; k < 100; ++k) {
-    const double re = rho_f * v * d / mu;
-    v = (rho_p - rho_f) * 9.81 * d * d / (18 * mu * (1 + 0.15 * std::pow(re, 0.687)));
-  }
-  return v;
-}
 
 TEST(Simulation, StillFluidSceneSolvesNoFluidAndSettlesAtTerminalVelocity) {
   for (double mu_mPa : {20.0, 60.0}) {

@@ -49,6 +49,10 @@ struct CouplingParams {
   /// Threads for the per-particle passes. The result does not depend on it: particles are
   /// spread in fixed chunks of `kCouplingChunk`, whose per-cell sums are added in chunk order.
   int threads = 1;
+  /// Each particle is a parcel of k³ grains of diameter 2r/k (sim::Fidelity::coarse_grain): its
+  /// drag coefficient is k³ times a grain's at the same slip and void fraction, so that a free
+  /// parcel settles at a free grain's speed. 1: every particle is a grain.
+  double coarse_grain = 1.0;
 };
 
 /// @brief Particles per chunk of the spreading passes: fixed, so that the per-cell sums, and

@@ -44,6 +44,13 @@ struct Fidelity {
   /// docs/profile.md); `fracopt simulate --sleeping` switches it on, except in `reference`
   /// (the baseline the others are measured against never sleeps).
   bool sleeping = false;
+  /// Coarse graining (DESIGN.md §3): every discrete element is a parcel of k³ grains, k times
+  /// the grain's diameter, with the design's materials and coating (contact and adhesion forces
+  /// then scale with k², a cluster's strength per unit cross-section is kept) and the drag of its
+  /// k³ grains (the grain's correlation at the grain's diameter, times k³), so a free parcel
+  /// settles like a free grain. k³ fewer elements at a k times longer step. 1: grains. Off in
+  /// every preset; its error is measured (`fracopt bench fidelity`, docs/simulation.md).
+  double coarse_grain = 1.0;
   double steady_tolerance = 0.01;
   double steady_window_s = 0.25;
 };
