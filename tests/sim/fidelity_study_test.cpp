@@ -404,6 +404,51 @@ TEST(FidelityStudy, AppendKeepsTheRowsOfAFileFromBeforeTheAdhesiveStepKnob) {
   fs::remove_all(dir);
 }
 
+// A row written before the coarse_grain column ran grains: --append must not take it for a
+// parcel variant of the same name (it runs the variant), and keeps it as grains.
+TEST(FidelityStudy, RowsFromBeforeTheCoarseGrainColumnAreGrains) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("fracopt-bench-fidelity-cg-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::string out;
+  ASSERT_EQ(fracopt::testing::run_command(
+                bench(kTinyDesign, dir, "--baseline screening --only screening --seeds 3"), &out),
+            0)
+      << out;
+  std::vector<std::string> rows = csv_rows(dir / "fidelity.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  std::ifstream in(dir / "fidelity.csv");
+  std::string header;
+  std::getline(in, header);
+  in.close();
+  // The file as the build before the column wrote it: no coarse_grain column, and a row under
+  // the parcel variant's name that measured grains.
+  const auto drop_last = [](const std::string& line) { return line.substr(0, line.rfind(',')); };
+  ASSERT_EQ(header.substr(header.rfind(',') + 1), "coarse_grain");
+  std::string parcels_row = drop_last(rows[0]);
+  parcels_row.replace(0, std::string("screening").size(), "screening+parcels_of_8");
+  {
+    std::ofstream(dir / "fidelity.csv") << drop_last(header) << "\n"
+                                        << drop_last(rows[0]) << "\n"
+                                        << parcels_row << "\n";
+  }
+  ASSERT_EQ(fracopt::testing::run_command(
+                bench(kTinyDesign, dir,
+                      "--append --baseline screening --only screening+parcels_of_8 --seeds 3"),
+                &out),
+            0)
+      << out;
+  EXPECT_EQ(printed_row(out, "screening"), "screening 3 kept from line 2") << out;
+  EXPECT_EQ(printed_row(out, "screening+parcels_of_8").find("kept"), std::string::npos) << out;
+  rows = csv_rows(dir / "fidelity.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(cells(rows[0]).back(), "1");
+  EXPECT_EQ(cells(rows[1]).back(), "1") << "the old row stays what it measured: grains";
+  EXPECT_EQ(cells(rows[2])[0], "screening+parcels_of_8");
+  EXPECT_EQ(cells(rows[2]).back(), "2");
+  fs::remove_all(dir);
+}
+
 // Where reference cannot be afforded another variant is the baseline: it runs first, the others'
 // errors are against it, and every row says which it was.
 TEST(FidelityStudy, AnotherBaselineRunsFirstAndIsNamedInEveryRow) {
