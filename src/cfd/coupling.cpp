@@ -131,6 +131,9 @@ void Coupling::particle_terms(const Fluid& fluid, const ParticleArrays& p,
     out.fluid_velocity[a].resize(np);
     out.fluid_force[a].resize(np);
   }
+  // A parcel of cg³ grains takes their drag: the grain's law at the grain's diameter, cg³ times.
+  const double cg = params_.coarse_grain;
+  const double grains_per_parcel = cg * cg * cg;
   // Each particle writes its own entries only: any split of them gives the same bits.
 #pragma omp parallel for schedule(static) num_threads(params_.threads) if (np >= kCouplingChunk)
   for (std::size_t i = 0; i < np; ++i) {
@@ -152,8 +155,7 @@ void Coupling::particle_terms(const Fluid& fluid, const ParticleArrays& p,
     const double eps = std::max(s.void_fraction, params_.void_fraction_floor);
     out.void_fraction[i] = eps;
     out.shape[i] = phi;
-    const double cg = params_.coarse_grain;
-    out.k[i] = cg * cg * cg *
+    out.k[i] = grains_per_parcel *
                physics::drag_coefficient(params_.drag, {eps, std::sqrt(slip2), 2.0 * r / cg,
                                                         params_.fluid_density, params_.viscosity});
   }

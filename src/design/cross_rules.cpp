@@ -128,12 +128,11 @@ void check_cross_rules(const Design& d, const json& root, const std::set<std::st
     out.push_back({"/proppant/diameter_mm", "must be < /slot/width_mm (" + mm(d.slot.width_m) +
                                                 "), got " + mm(d.proppant.diameter_m)});
   }
-  // A parcel of the largest grains (sim::largest_radius: 3 size spreads above the mean) must
-  // fit across the gap, as a grain must.
+  // A parcel of the largest grains must fit across the gap, as a grain must.
   const auto& cg = d.numerics.coarse_grain;
   if (cg && ok({"/numerics/coarse_grain", "/proppant/diameter_mm", "/proppant/size_spread",
                 "/slot/width_mm"})) {
-    const double largest = *cg * d.proppant.diameter_m * (1.0 + 3.0 * d.proppant.size_spread);
+    const double largest = *cg * 2.0 * d.proppant.largest_radius_m();
     if (largest >= d.slot.width_m)
       out.push_back(
           {"/numerics/coarse_grain", "must make the largest parcel narrower than /slot/width_mm (" +

@@ -25,15 +25,10 @@ std::string knob_cells(const sim::Fidelity& f) {
   return buf;
 }
 
-std::string adhesive_cell(const sim::Fidelity& f) {
+// A knob's cell as fidelity_csv_line writes it (%g), for comparing a row's cell with a variant.
+std::string knob_cell(double value) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", f.adhesive_steps_per_contact);
-  return buf;
-}
-
-std::string coarse_grain_cell(const sim::Fidelity& f) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", f.coarse_grain);
+  std::snprintf(buf, sizeof buf, "%g", value);
   return buf;
 }
 
@@ -87,7 +82,7 @@ std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
       static_cast<unsigned long long>(m.injected), static_cast<unsigned long long>(m.settled),
       m.clusters, m.largest, dc, dp, de, m.wall_s, speedup, static_cast<unsigned long long>(m.seed),
       scene.c_str(), f.adhesive_steps_per_contact, m.cpu_s, m.bank_height_m,
-      ref ? ref->variant.name.c_str() : "", f.sleeping ? 1 : 0, coarse_grain_cell(f).c_str());
+      ref ? ref->variant.name.c_str() : "", f.sleeping ? 1 : 0, knob_cell(f.coarse_grain).c_str());
   return buf;
 }
 
@@ -169,9 +164,9 @@ std::optional<std::size_t> KeptRows::find(const sim::FidelityVariant& v, std::ui
     // Rows from before the adhesive step knob have no such column: they resolved the adhesive
     // contact with steps_per_contact, which is what 0 asks for.
     const std::string adhesive = c_adhesive ? cell[*c_adhesive] : "0";
-    if (adhesive != adhesive_cell(v.fidelity)) continue;
+    if (adhesive != knob_cell(v.fidelity.adhesive_steps_per_contact)) continue;
     // Rows from before coarse graining ran grains: k = 1.
-    if ((c_coarse ? cell[*c_coarse] : "1") != coarse_grain_cell(v.fidelity)) continue;
+    if ((c_coarse ? cell[*c_coarse] : "1") != knob_cell(v.fidelity.coarse_grain)) continue;
     const std::string sleeping =
         c_sleeping ? cell[*c_sleeping] : sleeping_before_the_column(cell[c_name]);
     if (sleeping == (v.fidelity.sleeping ? "1" : "0")) return r;

@@ -20,15 +20,11 @@ std::string sig(double v) {
 
 }  // namespace
 
-double largest_radius(const design::Proppant& proppant) {
-  return 0.5 * proppant.diameter_m * (1.0 + 3.0 * proppant.size_spread);
-}
-
 CoatingAdhesion coating_adhesion(const design::Design& d) {
   const auto& coat = d.proppant.coating;
   CoatingAdhesion a;
   // Two equal spheres of the largest radius give R*_max = r_max / 2 (eq (9)).
-  a.r_star_max_m = 0.5 * largest_radius(d.proppant);
+  a.r_star_max_m = 0.5 * d.proppant.largest_radius_m();
   const double e =
       physics::youngs_from_shear(d.proppant.shear_modulus_Pa, d.proppant.poisson_ratio);
   a.e_star_Pa = physics::effective_youngs(e, d.proppant.poisson_ratio, e, d.proppant.poisson_ratio);

@@ -49,15 +49,16 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
 
   // A discrete element is a parcel of k³ grains, k grain diameters across (Fidelity::coarse_grain).
   const double k = f.coarse_grain;
-  if (!(k >= 1.0) || 2.0 * k * largest_radius(d.proppant) >= d.slot.width_m)
-    throw InputError("coarse_grain " + fmt(k) + ": must be >= 1 and make the largest parcel (" +
-                     fmt(2e3 * k * largest_radius(d.proppant)) + " mm) narrower than the slot (" +
-                     fmt(d.slot.width_m * 1e3) + " mm)");
+  const double grains_per_parcel = k * k * k;
   const double radius = 0.5 * k * d.proppant.diameter_m;
-  const double r_max = k * largest_radius(d.proppant);
+  const double r_max = k * d.proppant.largest_radius_m();
+  if (!(k >= 1.0) || 2.0 * r_max >= d.slot.width_m)
+    throw InputError("coarse_grain " + fmt(k) + ": must be >= 1 and make the largest parcel (" +
+                     fmt(2e3 * r_max) + " mm) narrower than the slot (" +
+                     fmt(d.slot.width_m * 1e3) + " mm)");
   const double r_min = radius * std::max(0.5, 1.0 - 3.0 * d.proppant.size_spread);
   if (k != 1.0)
-    s.notes.push_back("coarse-grained: parcels of " + fmt(k * k * k) + " grains, " +
+    s.notes.push_back("coarse-grained: parcels of " + fmt(grains_per_parcel) + " grains, " +
                       fmt(2e3 * radius) +
                       " mm across, the drag of their grains (the bond line below is a grain's)");
 
@@ -167,7 +168,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
     dem::FillSpec fs;
     // The fill's volume, in parcels (at least one).
     fs.count = static_cast<std::size_t>(
-        std::max(1.0, std::round(static_cast<double>(d.initial.fill.count) / (k * k * k))));
+        std::max(1.0, std::round(static_cast<double>(d.initial.fill.count) / grains_per_parcel)));
     fs.lo = {d.initial.fill.x_m[0], d.initial.fill.y_m[0], 0.0};
     fs.hi = {d.initial.fill.x_m[1], d.initial.fill.y_m[1], d.slot.width_m};
     fs.radius = radius;

@@ -70,6 +70,9 @@ struct Proppant {
   double poisson_ratio = 0.25;
   double size_spread = 0.0;  ///< relative standard deviation of the diameter
   Coating coating;
+
+  /// @brief Radius of the largest grain the design injects [m]: mean + 3 standard deviations.
+  double largest_radius_m() const { return 0.5 * diameter_m * (1.0 + 3.0 * size_spread); }
 };
 
 struct Wall {

@@ -12,9 +12,6 @@
 
 namespace fracopt::sim {
 
-/// @brief Radius of the largest grain a design injects [m]: mean + 3 standard deviations.
-double largest_radius(const design::Proppant& proppant);
-
 /// @brief K of eq (9) and what it was formed from.
 struct CoatingAdhesion {
   bool resting = true;               ///< δ_n,max by the "resting" reading (else given)
