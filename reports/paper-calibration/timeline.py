@@ -111,7 +111,8 @@ def main():
             cells = []
             for te in (i * period + sched["pulse_s"], (i + 1) * period):
                 j = int(np.argmin(abs(ts - te)))
-                cells.append(f"{1000 * H[j]:.1f}, {C[j]:.3f}, {sett[j]}")
+                reached = te <= ts[-1] + 0.5 * (ts[1] - ts[0])  # an interrupted run ends early
+                cells.append(f"{1000 * H[j]:.1f}, {C[j]:.3f}, {sett[j]}" if reached else "not reached")
             print(f"| {i + 1} | {cells[0]} | {cells[1]} |")
     j = len(ts) - 1
     print(f"\nat {ts[j]:.2f} s: injected {inj[j]}, settled {sett[j]} ({sett[j] / max(inj[j], 1):.3f}), "
