@@ -106,11 +106,15 @@ void System::checkpoint_fields(Ar& ar) {
     }
     // The force blocks: ranges that tile [0, n) in order, each boundary buffer as long as the
     // block's reach beyond its end (or longer: engines before the count of blocks left the
-    // thread count sized them n).
+    // thread count sized them n). There may be more buffers than blocks: they are kept when the
+    // count of blocks falls (grains left), and only the first nb are used.
     if (!(block_.empty() && block_reach_.empty())) {
       const std::size_t nb = block_reach_.size();
-      if (nb == 0 || block_.size() != nb + 1 || foreign_.size() != nb || block_.front() != 0 ||
-          block_.back() != n)
+      // A state saved after a step that injected (stale_) has particles past the last build's
+      // blocks; the next step rebuilds before it uses them.
+      const bool tiled = stale_ ? block_.back() <= n : block_.back() == n;
+      if (nb == 0 || block_.size() != nb + 1 || foreign_.size() < nb || block_.front() != 0 ||
+          !tiled)
         bad("force blocks");
       for (std::size_t b = 0; b < nb; ++b) {
         if (block_[b] > block_[b + 1] || block_reach_[b] < block_[b + 1] || block_reach_[b] > n)
