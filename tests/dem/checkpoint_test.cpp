@@ -27,6 +27,30 @@ std::map<std::uint64_t, std::array<double, 6>> by_id(const fd::System& s) {
   return out;
 }
 
+// Writes `from`'s state and reads it into `to`, as a checkpoint file would.
+void round_trip(fd::System& from, fd::System& to) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  fracopt::state::StateWriter w(f, "dem-checkpoint");
+  from.checkpoint_fields(w);
+  const long end = std::ftell(f);
+  std::rewind(f);
+  fracopt::state::StateReader r(f, "dem-checkpoint", 0, static_cast<std::uint64_t>(end));
+  to.checkpoint_fields(r);
+  r.finish();
+  std::fclose(f);
+}
+
+// Runs both engines on and expects the same finite grains, bit for bit.
+void continue_both(fd::System& a, fd::System& b, std::uint64_t steps) {
+  a.run(steps);
+  b.run(steps);
+  const auto end_a = by_id(a);
+  for (const auto& [id, v] : end_a)
+    for (double c : v) ASSERT_TRUE(std::isfinite(c)) << "grain " << id;
+  EXPECT_TRUE(end_a == by_id(b));
+}
+
 }  // namespace
 
 // A run stopped by SIGTERM saves the state after whatever step it was on; after a step that
@@ -39,24 +63,10 @@ TEST(DemCheckpoint, StateSavedBetweenAnInjectionAndTheNextBuildResumesBitForBit)
   // Two grains injected above the settling bed, one thrown down into it.
   a.add_particle(at(0.002, 0.0055, 0.001, 0.0, -0.3, 0.0));
   a.add_particle(at(0.006, 0.0055, 0.001));
-  std::FILE* f = std::tmpfile();
-  ASSERT_NE(f, nullptr);
-  fracopt::state::StateWriter w(f, "after-injection");
-  a.checkpoint_fields(w);
-  const long end = std::ftell(f);
-  std::rewind(f);
   fd::System b(bed_params(false));
-  fracopt::state::StateReader r(f, "after-injection", 0, static_cast<std::uint64_t>(end));
-  b.checkpoint_fields(r);
-  r.finish();
-  std::fclose(f);
+  round_trip(a, b);
   ASSERT_EQ(b.particles().size(), a.particles().size());
-  a.run(3000);
-  b.run(3000);
-  const auto end_a = by_id(a);
-  for (const auto& [id, v] : end_a)
-    for (double c : v) ASSERT_TRUE(std::isfinite(c)) << "grain " << id;
-  EXPECT_TRUE(end_a == by_id(b));
+  continue_both(a, b, 3000);
 }
 
 // When grains leave, the build makes fewer force blocks but keeps the boundary buffers of the
@@ -72,22 +82,8 @@ TEST(DemCheckpoint, StateWithMoreBlockBuffersThanBlocksResumesBitForBit) {
   for (std::uint32_t i = 0; i < 80; ++i) leave.push_back(i);
   a.remove_particles(leave);
   a.run(200);
-  std::FILE* f = std::tmpfile();
-  ASSERT_NE(f, nullptr);
-  fracopt::state::StateWriter w(f, "fewer-blocks");
-  a.checkpoint_fields(w);
-  const long end = std::ftell(f);
-  std::rewind(f);
   fd::System b(p);
-  fracopt::state::StateReader r(f, "fewer-blocks", 0, static_cast<std::uint64_t>(end));
-  b.checkpoint_fields(r);
-  r.finish();
-  std::fclose(f);
+  round_trip(a, b);
   ASSERT_EQ(b.particles().size(), 40u);
-  a.run(2000);
-  b.run(2000);
-  const auto end_a = by_id(a);
-  for (const auto& [id, v] : end_a)
-    for (double c : v) ASSERT_TRUE(std::isfinite(c)) << "grain " << id;
-  EXPECT_TRUE(end_a == by_id(b));
+  continue_both(a, b, 2000);
 }
