@@ -2,25 +2,19 @@
 # Contact statistics of a fracopt checkpoint (format 1, docs/robustness.md): touching pairs,
 # wall contacts, clusters of touching grains, speeds. Standard library only.
 # Usage: contact_stats.py CHECKPOINT (a copy: the run replaces its checkpoint every 10 minutes).
-# The particle columns are numbered in dem::Particles::for_each_column's order as of 05d711c:
-# 1-3 position, 4-6 velocity, 16 radius, 43 wall_touch (bit f: touching face f).
-import struct, sys, array, math, collections
-path = sys.argv[1]
-b = open(path, 'rb').read()
-_, _, n = struct.unpack_from('<IIQ', b, 16)
-o, end, rec = 32, 32 + n, {}
-while o < end:
-    (ln,) = struct.unpack_from('<H', b, o); o += 2
-    name = b[o:o+ln].decode(); o += ln
-    t, size, count = struct.unpack_from('<BIQ', b, o); o += 13
-    rec[name] = (t, size, count, o); o += size * count
-def arr(name):
-    t, size, count, off = rec[name]
-    code = {(1, 8): 'd', (3, 8): 'Q', (3, 4): 'I', (3, 1): 'B'}[(t, size)]
-    a = array.array(code); a.frombytes(b[off:off+size*count]); return a
-col = lambda k: arr('dem.particles.column%d' % k)
-x, y, z, vx, vy, vz, r = col(1), col(2), col(3), col(4), col(5), col(6), col(16)
-wt = col(43)
+# The reader and the column names: reports/lib/fracopt_checkpoint.py.
+import collections
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'lib'))
+import fracopt_checkpoint  # noqa: E402
+
+ck = fracopt_checkpoint.Checkpoint(sys.argv[1])
+arr = ck.array
+x, y, z, vx, vy, vz, r, wt = (ck.column(c) for c in (
+    'x', 'y', 'z', 'vx', 'vy', 'vz', 'radius', 'wall_touch'))
 N = len(x)
 ni, nj, live = arr('dem.nb_i'), arr('dem.nb_j'), arr('dem.nb_live')
 parent = list(range(N))
