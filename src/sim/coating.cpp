@@ -50,6 +50,22 @@ std::string BondCheck::describe() const {
   return s;
 }
 
+std::string FaceCheck::describe() const {
+  std::string s = "face contact of a mean grain at full softening: rests at " + sig(rest_force_N) +
+                  " N, pull-off " + sig(pull_off_N) + " N; slides beyond " + sig(sliding_cap_N) +
+                  " N";
+  if (sliding_slip_m_s) s += " (the Stokes drag of a " + sig(*sliding_slip_m_s) + " m/s slip)";
+  if (rolling_cap_Nm > 0.0) {
+    s += ", rolls beyond " + sig(rolling_cap_Nm) + " N m";
+    if (rolling_slip_m_s)
+      s += " (the Stokes drag's torque about the contact at a " + sig(*rolling_slip_m_s) +
+           " m/s slip)";
+  } else {
+    s += ", rolls freely (no rolling resistance)";
+  }
+  return s;
+}
+
 BondCheck bond_check(const dem::Params& p, const design::Design& d, double fluid_density,
                      double viscosity, double slurry_velocity) {
   BondCheck b;
@@ -65,6 +81,29 @@ BondCheck bond_check(const dem::Params& p, const design::Design& d, double fluid
                                 viscosity};
     b.drag_N = physics::drag_coefficient(d.numerics.drag, in) * slurry_velocity;
     b.stokes_drag_N = 3.0 * std::numbers::pi * viscosity * d.proppant.diameter_m * slurry_velocity;
+  }
+  if (p.adhesion.wall) {
+    // The engine's wall law: R* = R, the particle–wall E*, the paper's area π(Rδ − δ²/4) or
+    // sjkr's π(2Rδ − δ²).
+    const double e_wall = physics::effective_youngs(p.particle.youngs, p.particle.poisson,
+                                                    p.wall.youngs, p.wall.poisson);
+    const bool lens = p.adhesion.area == physics::AdhesionArea::kSjkrLens;
+    const double rest = physics::adhesive_rest_overlap(
+        p.adhesion.k, radius, e_wall, lens ? 2.0 * radius : radius, lens ? 1.0 : 0.25);
+    FaceCheck f;
+    f.rest_force_N = physics::hertz_elastic_force(e_wall, radius, rest);
+    f.pull_off_N =
+        physics::adhesive_pull_off_force(p.adhesion.k * (lens ? 2.0 : 1.0), radius, e_wall);
+    f.sliding_cap_N = p.pw.static_friction * f.rest_force_N;
+    f.rolling_cap_Nm = p.rolling == physics::RollingModel::kNone
+                           ? 0.0
+                           : p.pw.rolling_friction * f.rest_force_N * radius;
+    if (fluid_density > 0.0 && viscosity > 0.0) {
+      const double stokes = 3.0 * std::numbers::pi * viscosity * d.proppant.diameter_m;
+      f.sliding_slip_m_s = f.sliding_cap_N / stokes;
+      f.rolling_slip_m_s = f.rolling_cap_Nm / (stokes * radius);
+    }
+    b.face = f;
   }
   return b;
 }

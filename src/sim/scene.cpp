@@ -221,6 +221,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
     s.bond = bond_check(p, d, wet ? d.fluid.density_kg_m3 : 0.0, d.fluid.viscosity_Pa_s,
                         s.fluid_role == FluidRole::kSolved ? inj.velocity_m_s : 0.0);
     s.notes.push_back(s.bond->describe());
+    if (s.bond->face) s.notes.push_back(s.bond->face->describe());
   }
 
   // --- observation ---------------------------------------------------------------------------

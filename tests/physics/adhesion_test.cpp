@@ -86,3 +86,39 @@ TEST(AdhesionResting, ForceAtRestAndPullOffSurviveStiffnessScaling) {
     EXPECT_NEAR(ph::adhesive_pull_off_force(ks, kRStar, e) / (4.0 / 27.0 * kFMax), 1.0, 1e-3) << s;
   }
 }
+
+// The resting overlap of any adhesive contact: for the pair with K from the resting reading it
+// is δ_n,max itself, and for a face (the paper's area with R* = R, the wall's E*) the
+// overlap where Hertz and the adhesion balance, checked against the residual and a bisection.
+// The paper's fracture model (G 7850 MPa, ν 0.12): E_w = 17 584 MPa, E* = 1 / ((1 − 0.25²) /
+// 250 MPa + (1 − 0.12²) / 17 584 MPa) = 262.7 MPa. To O(δ/R) a contact rests at
+// F = K π c δ with √δ = 3 K π c / (4 E* √R*), F = 9 K³ π³ c² / (16 E*²) (c = R*): the face's
+// R twice R* and its E* about twice the pair's nearly cancel, F_face / F_vis,max =
+// (R / R*)² (E*_pair / E*_face)² = 4 (133.33 / 262.7)² = 1.0304.
+TEST(AdhesionResting, RestOverlapOfAPairIsTheReferenceAndAFaceBalances) {
+  const double d = ph::resting_reference_overlap(kFMax, kEStar, kRStar);
+  const double k = ph::adhesion_k_from_max(kFMax, kRStar, d);
+  EXPECT_NEAR(ph::adhesive_rest_overlap(k, kRStar, kEStar, kRStar, 0.25) / d, 1.0, 1e-12);
+
+  const double e_wall = 2.0 * 7850e6 * 1.12;
+  const double e_star_wall = 1.0 / ((1.0 - 0.25 * 0.25) / 250e6 + (1.0 - 0.12 * 0.12) / e_wall);
+  EXPECT_NEAR(e_star_wall, 262.7e6, 0.1e6);
+  const double r = 2e-4;
+  const double face = ph::adhesive_rest_overlap(k, r, e_star_wall, r, 0.25);
+  const double hertz = ph::hertz_elastic_force(e_star_wall, r, face);
+  EXPECT_NEAR(hertz / ph::paper_adhesion_force(k, r, face, 1.0), 1.0, 1e-12);
+  EXPECT_NEAR(hertz / kFMax, 4.0 * std::pow(kEStar / e_star_wall, 2.0), 1e-3);
+  double lo = 1e-12, hi = 1e-5;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = std::sqrt(lo * hi);
+    const bool attract =
+        ph::hertz_elastic_force(e_star_wall, r, mid) < ph::paper_adhesion_force(k, r, mid, 1.0);
+    (attract ? lo : hi) = mid;
+  }
+  EXPECT_NEAR(face / lo, 1.0, 1e-9);
+
+  // sjkr's wall area π (2Rδ − δ²): c = 2R, q = 1.
+  const double lens = ph::adhesive_rest_overlap(k, r, e_star_wall, 2.0 * r, 1.0);
+  EXPECT_NEAR(ph::hertz_elastic_force(e_star_wall, r, lens) / (k * ph::sjkr_wall_area(r, lens)),
+              1.0, 1e-12);
+}

@@ -228,6 +228,48 @@ TEST(Scene, ReportsTheBondAgainstWeightAndDragAndTheClock) {
   EXPECT_NEAR(make_scene(old, f, 1, 1).bond->pull_off_over_weight(), 0.951, 1e-3);
 }
 
+// With face adhesion the scene also reports what holds a grain on a fracture face (the paper's
+// base case, resting reading, F_vis,max 3e-4 N, reports/paper-calibration/). By hand: K =
+// 3.12949e6 Pa; the face (R* = R = 0.2 mm, E* = 262.7 MPa against the paper's fracture model)
+// rests where K π (Rδ − δ²/4) = 4/3 E* √R δ^{3/2}, δ = 1.57463e-7 m, at 3.09561e-4 N; pull-off
+// 4 (KπR)³ / (27 (4/3 E* √R)²) = 4.5888e-5 N; the caps μ_w F = 0.194 F = 6.00549e-5 N and
+// μ_r,w F R = 0.005 F · 2e-4 = 3.09561e-10 N m, the Stokes drag (3π · 0.02 · 4e-4 = 7.5398e-5
+// N s/m) of a 0.7965 m/s slip and its torque at 0.020528 m/s: such a grain rolls.
+TEST(Scene, ReportsWhatHoldsAGrainOnAFace) {
+  auto d =
+      design::load_design_file(std::string(FRACOPT_SOURCE_DIR) + "/designs/paper-base-case.json");
+  d.proppant.coating.reference_overlap_m = {design::ReferenceOverlapRule::kResting, 0.0};
+  d.proppant.coating.max_adhesion_force_N = 3e-4;
+  Fidelity f = make_fidelity(d, design::FidelityPreset::kReference);
+  f.stiffness_scale = 1.0;
+  EXPECT_FALSE(make_scene(d, f, 1, 1).bond->face);  // the file's wall_adhesion is false
+  d.proppant.coating.wall_adhesion = true;
+  const Scene s = make_scene(d, f, 1, 1);
+  ASSERT_TRUE(s.bond && s.bond->face);
+  const FaceCheck& face = *s.bond->face;
+  EXPECT_NEAR(face.rest_force_N / 3.09561e-4, 1.0, 1e-5);
+  EXPECT_NEAR(face.pull_off_N / 4.5888e-5, 1.0, 1e-3);  // the closed form is O(δ/R) off
+  EXPECT_NEAR(face.sliding_cap_N / 6.00549e-5, 1.0, 1e-5);
+  EXPECT_NEAR(face.rolling_cap_Nm / 3.09561e-10, 1.0, 1e-5);
+  ASSERT_TRUE(face.sliding_slip_m_s && face.rolling_slip_m_s);
+  EXPECT_NEAR(*face.sliding_slip_m_s, 0.7965, 1e-4);
+  EXPECT_NEAR(*face.rolling_slip_m_s, 0.020528, 1e-6);
+  EXPECT_TRUE(std::any_of(s.notes.begin(), s.notes.end(), [](const std::string& n) {
+    return n.find("face contact of a mean grain at full softening: rests at 0.00031 N") !=
+               std::string::npos &&
+           n.find(
+               "rolls beyond 3.1e-10 N m (the Stokes drag's torque about the contact at a "
+               "0.0205 m/s slip)") != std::string::npos;
+  })) << ::testing::PrintToString(s.notes);
+  // Without a rolling model nothing resists the roll.
+  d.contact.rolling_model = design::RollingModel::kNone;
+  const Scene free = make_scene(d, f, 1, 1);
+  EXPECT_EQ(free.bond->face->rolling_cap_Nm, 0.0);
+  EXPECT_TRUE(std::any_of(free.notes.begin(), free.notes.end(), [](const std::string& n) {
+    return n.find("rolls freely") != std::string::npos;
+  }));
+}
+
 // With the resting reading the fidelity's soft contacts keep what the reading defines: the
 // adhesion at the pair's resting overlap (F_vis,max) and the bond's pull-off.
 TEST(Fidelity, StiffnessReductionKeepsTheRestingReadingsForceAndPullOff) {

@@ -56,6 +56,26 @@ inline double resting_reference_overlap(double f_vis_max, double e_star, double 
   return std::cbrt(std::pow(0.75 * f_vis_max / (e_star * std::sqrt(r_star_max)), 2.0));
 }
 
+/// @brief The overlap [m] where an adhesive contact rests at full softening: the Hertz repulsion
+/// 4/3 E* √R* δ^{3/2} balances the adhesion K π (c δ − q δ²), the area of the law written with
+/// its linear coefficient c [m] and quadratic one q: the paper's area π (R* δ − δ²/4) is c = R*,
+/// q = 1/4, for a pair (R* = R/2 for equal spheres) and for a wall (R* = R); sjkr's wall area
+/// π (2Rδ − δ²) is c = 2R, q = 1. Dividing by δ leaves √δ = 3 K π (c − q δ) / (4 E* √R*), whose
+/// fixed point is reached from the q = 0 root in a few iterations (δ/c is 1e-3 at these forces).
+/// With K from the resting reading and the pair's own c, q, R*, E* it is δ_n,max.
+/// @param k K [Pa]; @param r_star R* [m]; @param e_star E* [Pa]
+inline double adhesive_rest_overlap(double k, double r_star, double e_star, double c, double q) {
+  const double a = 3.0 * k * std::numbers::pi / (4.0 * e_star * std::sqrt(r_star));
+  double delta = a * a * c * c;
+  for (int i = 0; i < 50; ++i) {
+    const double root = a * (c - q * delta);
+    const double next = root > 0.0 ? root * root : 0.0;
+    if (next == delta) break;
+    delta = next;
+  }
+  return delta;
+}
+
 /// @brief Pull-off force [N] of an adhesive pair at full softening: the largest tension the
 /// contact holds, max_δ (K c δ − 4/3 E* √R* δ^{3/2}) = 4 (K c)³ / (27 (4/3 E* √R*)²) with
 /// c = π R* (the paper's area to O(δ/R*), which it is at these sub-µm overlaps).

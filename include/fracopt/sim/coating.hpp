@@ -27,6 +27,24 @@ struct CoatingAdhesion {
 /// K by s^{2/3}, which keeps that force and the pull-off.
 CoatingAdhesion coating_adhesion(const design::Design& design);
 
+/// @brief A mean grain held on a fracture face by the coating at full softening (particle-wall
+/// adhesion on): what holds it in place against the fluid. The sliding and rolling caps are the
+/// contact law's at rest, μ_w and μ_r,w times the Hertz force F_rest; a face-held grain rolls
+/// once the drag's torque about its contact passes the rolling cap, long before the drag passes
+/// the sliding cap (reports/paper-calibration/README.md measures it).
+struct FaceCheck {
+  double rest_force_N = 0.0;    ///< Hertz force (= the adhesion) at the resting overlap [N]
+  double pull_off_N = 0.0;      ///< the largest normal tension the face contact holds [N]
+  double sliding_cap_N = 0.0;   ///< μ_w F_rest [N]
+  double rolling_cap_Nm = 0.0;  ///< μ_r,w F_rest R [N m]; 0 without a rolling model
+  /// The slip speed [m/s] whose Stokes drag 3 π μ d v reaches the sliding cap; none when dry.
+  std::optional<double> sliding_slip_m_s;
+  /// The slip speed [m/s] whose Stokes drag's torque 3 π μ d v R reaches the rolling cap.
+  std::optional<double> rolling_slip_m_s;
+  /// @brief "face contact at full softening: rests at ... N ..."
+  std::string describe() const;
+};
+
 /// @brief A bond of two mean grains at full softening against a grain's weight and the drag of
 /// the slurry on it.
 struct BondCheck {
@@ -35,6 +53,7 @@ struct BondCheck {
   std::optional<double> drag_N;         ///< the design's drag law on a mean grain at rest in the
                                         ///< slurry velocity, ε_l = 1; none without a flow
   std::optional<double> stokes_drag_N;  ///< 3 π μ d U, the same grain at Re → 0
+  std::optional<FaceCheck> face;        ///< with particle-wall adhesion on
 
   double pull_off_over_weight() const { return pull_off_N / weight_N; }
   std::optional<double> pull_off_over_drag() const {
