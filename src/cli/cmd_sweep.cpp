@@ -120,6 +120,8 @@ int cmd_sweep(int argc, char** argv) {
     std::printf("  %s  C = %.4f ± %.4f  (n = %d/%d)\n", describe_point(names, p.x).c_str(), p.mean,
                 std::isfinite(p.std_dev) ? p.std_dev : 0.0, p.n_ok, p.n);
   }
+  for (const auto& t : optimize::trend_shapes(plan, outcome.points))
+    std::cout << "  shape: " << t.describe() << '\n';
   std::cout << "results: " << out << '\n';
   if (!report_dir.empty()) {
     const auto rep = report::write_sweep_report(out, report_dir);

@@ -23,6 +23,7 @@ fracopt_module(optimize
     sweep_plan.cpp
     sweep_run.cpp
     test_functions.cpp
+    trend_shape.cpp
     variable.cpp
     simulation_objective.cpp
     slot_pool.cpp

@@ -83,6 +83,50 @@ nlohmann::json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
 
+struct Moments {
+  double mean = kNaN, std_dev = kNaN, min = kNaN, max = kNaN;
+};
+
+// Mean, sample standard deviation (n − 1; NaN below two values), min and max; NaN when empty.
+Moments moments(const std::vector<double>& v) {
+  Moments m;
+  if (v.empty()) return m;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  m.mean = sum / static_cast<double>(v.size());
+  m.min = *std::min_element(v.begin(), v.end());
+  m.max = *std::max_element(v.begin(), v.end());
+  if (v.size() > 1) {
+    double ss = 0.0;
+    for (double x : v) ss += (x - m.mean) * (x - m.mean);
+    m.std_dev = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return m;
+}
+
+nlohmann::json difference_json(const MeanDifference& d) {
+  return {{"difference", d.difference}, {"two_se", d.two_se}};
+}
+
+nlohmann::json shape_json(const TrendShape& t) {
+  nlohmann::json j = {{"quantity", t.quantity}, {"variable", t.variable}, {"verdict", t.verdict()}};
+  if (!t.not_tested.empty()) return j;
+  j["pooled_std_dev"] = t.pooled_std_dev;
+  j["dof"] = t.dof;
+  j["first_x"] = t.first_x;
+  j["last_x"] = t.last_x;
+  j["rises"] = t.rises();
+  j["falls"] = t.falls();
+  j["interior_maximum"] = t.interior_maximum();
+  j["last_minus_first"] = difference_json(t.end_change);
+  if (t.peak_x) {
+    j["peak_x"] = *t.peak_x;
+    j["peak_above_first"] = difference_json(t.peak_above_first);
+    j["peak_above_last"] = difference_json(t.peak_above_last);
+  }
+  return j;
+}
+
 }  // namespace
 
 std::vector<PointStats> aggregate(const SweepPlan& plan,
@@ -97,35 +141,43 @@ std::vector<PointStats> aggregate(const SweepPlan& plan,
     PointStats s;
     s.x = points[p];
     s.n = static_cast<int>(per);
-    double sum = 0, placed = 0, wall = 0;
-    s.min = std::numeric_limits<double>::infinity();
-    s.max = -s.min;
+    std::vector<double> c, placed, score;
+    double wall = 0;
     for (std::size_t k = 0; k < per; ++k) {
       const auto& r = records[p * per + k];
       wall += r.wall_time_s;
       if (!r.ok) continue;
-      ++s.n_ok;
-      sum += r.pore_volume_ratio;
-      placed += r.placed_fraction;
-      s.min = std::min(s.min, r.pore_volume_ratio);
-      s.max = std::max(s.max, r.pore_volume_ratio);
+      c.push_back(r.pore_volume_ratio);
+      placed.push_back(r.placed_fraction);
+      if (std::isfinite(r.pore_score)) score.push_back(r.pore_score);
     }
     s.wall_time_mean_s = wall / static_cast<double>(per);
-    if (s.n_ok == 0) {
-      s.mean = s.std_dev = s.min = s.max = s.placed_fraction_mean = kNaN;
-    } else {
-      s.mean = sum / s.n_ok;
-      s.placed_fraction_mean = placed / s.n_ok;
-      double ss = 0;
-      for (std::size_t k = 0; k < per; ++k) {
-        const auto& r = records[p * per + k];
-        if (r.ok) ss += (r.pore_volume_ratio - s.mean) * (r.pore_volume_ratio - s.mean);
-      }
-      s.std_dev = s.n_ok > 1 ? std::sqrt(ss / (s.n_ok - 1)) : kNaN;
-    }
+    s.n_ok = static_cast<int>(c.size());
+    const Moments mc = moments(c), ms = moments(score);
+    s.mean = mc.mean;
+    s.std_dev = mc.std_dev;
+    s.min = mc.min;
+    s.max = mc.max;
+    s.placed_fraction_mean = moments(placed).mean;
+    s.score_n = static_cast<int>(score.size());
+    s.score_mean = ms.mean;
+    s.score_std_dev = ms.std_dev;
+    s.score_min = ms.min;
+    s.score_max = ms.max;
     out.push_back(std::move(s));
   }
   return out;
+}
+
+std::vector<TrendShape> trend_shapes(const SweepPlan& plan, const std::vector<PointStats>& points) {
+  if (plan.axes.size() != 1) return {};
+  std::vector<TrendPoint> c, score;
+  for (const auto& p : points) {
+    c.push_back({p.x[0], p.n_ok, p.mean, p.std_dev});
+    score.push_back({p.x[0], p.score_n, p.score_mean, p.score_std_dev});
+  }
+  const std::string& name = plan.axes[0].name;
+  return {trend_shape("pore_volume_ratio", name, c), trend_shape("pore_score", name, score)};
 }
 
 nlohmann::json sweep_json(const SweepPlan& plan, const std::vector<PointStats>& points) {
@@ -144,14 +196,26 @@ nlohmann::json sweep_json(const SweepPlan& plan, const std::vector<PointStats>& 
                    {"min_pore_volume_ratio", number_or_null(p.min)},
                    {"max_pore_volume_ratio", number_or_null(p.max)},
                    {"mean_placed_fraction", number_or_null(p.placed_fraction_mean)},
-                   {"mean_wall_time_s", number_or_null(p.wall_time_mean_s)}});
+                   {"mean_wall_time_s", number_or_null(p.wall_time_mean_s)},
+                   {"n_pore_score", p.score_n},
+                   {"mean_pore_score", number_or_null(p.score_mean)},
+                   {"std_pore_score", number_or_null(p.score_std_dev)},
+                   {"min_pore_score", number_or_null(p.score_min)},
+                   {"max_pore_score", number_or_null(p.score_max)}});
   }
-  return {{"schema", "fracopt.sweep/1"},
-          {"fidelity", plan.fidelity},
-          {"seeds", plan.seeds},
-          {"axes", axes},
-          {"std_definition", "sample standard deviation (n_ok - 1) over successful replicas"},
-          {"points", pts}};
+  nlohmann::json out = {
+      {"schema", "fracopt.sweep/1"},
+      {"fidelity", plan.fidelity},
+      {"seeds", plan.seeds},
+      {"axes", axes},
+      {"std_definition", "sample standard deviation (n_ok - 1) over successful replicas"},
+      {"points", pts}};
+  if (plan.axes.size() == 1) {
+    nlohmann::json shapes = nlohmann::json::array();
+    for (const auto& t : trend_shapes(plan, points)) shapes.push_back(shape_json(t));
+    out["shape"] = shapes;
+  }
+  return out;
 }
 
 SweepOutcome run_sweep(const SweepPlan& plan, EvaluationPool& pool, const RunFiles& files,

@@ -24,7 +24,11 @@ std::string short_label(const std::string& name) {
 
 }  // namespace
 
-std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::string& variable) {
+std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::string& variable,
+                                     SweepQuantity quantity) {
+  const bool score = quantity == SweepQuantity::kPoreScore;
+  const std::string stat = score ? "pore_score" : "pore_volume_ratio";
+  const char* n_key = score ? "n_pore_score" : "n_ok";
   const auto label = variable_label(variable);
   if (!label) return std::nullopt;
   std::vector<std::string> others;
@@ -40,7 +44,7 @@ std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::str
   std::vector<std::ostringstream> data;
   bool any = false;
   for (const auto& p : sweep.at("points")) {
-    const auto& mean = p.at("mean_pore_volume_ratio");
+    const auto& mean = p.value("mean_" + stat, nlohmann::json());
     if (!mean.is_number()) continue;
     std::vector<double> key;
     std::string title;
@@ -51,24 +55,28 @@ std::optional<ChartSpec> sweep_chart(const nlohmann::json& sweep, const std::str
     auto [it, fresh] = series_of.emplace(key, data.size());
     if (fresh) {
       data.emplace_back();
-      titles.push_back(title.empty() ? "C, mean of the seeds" : title);
+      titles.push_back(title.empty()
+                           ? (score ? "pore score, mean of the seeds" : "C, mean of the seeds")
+                           : title);
     }
-    const auto& sd = p.at("std_pore_volume_ratio");
+    const auto& sd = p.at("std_" + stat);
     const auto& placed = p.value("mean_placed_fraction", nlohmann::json());
     data[it->second] << gnuplot_number(p.at("variables").at(variable).get<double>()) << ' '
                      << gnuplot_number(mean.get<double>()) << ' '
                      << gnuplot_number(sd.is_number() ? sd.get<double>() : 0.0) << ' '
-                     << p.at("n_ok").get<int>() << ' ' << p.at("n").get<int>() << ' '
+                     << p.at(n_key).get<int>() << ' ' << p.at("n").get<int>() << ' '
                      << (placed.is_number() ? gnuplot_number(placed.get<double>()) : "NaN") << '\n';
     any = true;
   }
   if (!any) return std::nullopt;
   ChartSpec c;
-  c.name = "sweep_" + short_label(variable);
+  c.name = "sweep_" + short_label(variable) + (score ? "_score" : "");
   c.height_px = 480;
   std::ostringstream g;
-  g << kChartStyle << "set key above nobox\nset xlabel '" << *label
-    << "'\nset ylabel 'pore volume ratio C (mean, error bar: ± sample std)'\n"
+  g << kChartStyle << "set key above nobox\nset xlabel '" << *label << "'\nset ylabel '"
+    << (score ? "pore score (time-averaged; mean, error bar: ± sample std)"
+              : "pore volume ratio C (mean, error bar: ± sample std)")
+    << "'\n"
     << "set y2label 'placed fraction (mean, dashed)'\nset y2tics\nset ytics nomirror\n"
     << "set y2range [0:*]\n"
     << "set offsets graph 0.05, graph 0.05, graph 0.1, graph 0.05\nset yrange [0:*]\nplot ";

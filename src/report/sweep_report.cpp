@@ -64,21 +64,24 @@ std::string sweep_csv(const io::EvaluationTable& t) {
   std::ostringstream s;
   s << "index";
   for (const auto& n : t.variable_names) s << ',' << n;
-  s << ",fidelity,seed,status,pore_volume_ratio,placed_fraction,wall_time_s,diagnostic\n";
+  s << ",fidelity,seed,status,pore_volume_ratio,placed_fraction,pore_score,wall_time_s,"
+       "diagnostic\n";
   for (const auto& r : t.records) {
     s << r.index;
     for (double v : r.x) s << ',' << num(v);
     s << ',' << quoted(r.fidelity) << ',' << r.seed << ',' << (r.ok ? "ok" : "failed") << ','
-      << num(r.pore_volume_ratio) << ',' << num(r.placed_fraction) << ',' << num(r.wall_time_s)
-      << ',' << quoted(r.diagnostic) << '\n';
+      << num(r.pore_volume_ratio) << ',' << num(r.placed_fraction) << ',' << num(r.pore_score)
+      << ',' << num(r.wall_time_s) << ',' << quoted(r.diagnostic) << '\n';
   }
   return s.str();
 }
 
 std::string points_csv(const nlohmann::json& sweep) {
-  static constexpr const char* kStats[] = {"mean_pore_volume_ratio", "std_pore_volume_ratio",
-                                           "min_pore_volume_ratio",  "max_pore_volume_ratio",
-                                           "mean_placed_fraction",   "mean_wall_time_s"};
+  static constexpr const char* kStats[] = {
+      "mean_pore_volume_ratio", "std_pore_volume_ratio", "min_pore_volume_ratio",
+      "max_pore_volume_ratio",  "mean_placed_fraction",  "mean_wall_time_s",
+      "n_pore_score",           "mean_pore_score",       "std_pore_score",
+      "min_pore_score",         "max_pore_score"};
   std::vector<std::string> names;
   for (const auto& a : sweep.at("axes")) names.push_back(a.at("name").get<std::string>());
   std::ostringstream s;
@@ -89,8 +92,30 @@ std::string points_csv(const nlohmann::json& sweep) {
   for (const auto& p : sweep.at("points")) {
     for (const auto& n : names) s << num(p.at("variables").at(n)) << ',';
     s << p.at("n").get<int>() << ',' << p.at("n_ok").get<int>();
-    for (const char* k : kStats) s << ',' << num(p.at(k));
+    // Files written before the pore score existed have no score columns: empty fields.
+    for (const char* k : kStats) s << ',' << num(p.value(k, nlohmann::json()));
     s << '\n';
+  }
+  return s.str();
+}
+
+std::string shape_csv(const nlohmann::json& sweep) {
+  std::ostringstream s;
+  s << "quantity,variable,verdict,pooled_std_dev,dof,first_x,last_x,last_minus_first,"
+       "last_minus_first_two_se,peak_x,peak_above_first,peak_above_first_two_se,peak_above_last,"
+       "peak_above_last_two_se\n";
+  const auto diff = [](const nlohmann::json& t, const char* k) {
+    return t.contains(k) ? num(t.at(k).at("difference")) + ',' + num(t.at(k).at("two_se"))
+                         : std::string(",");
+  };
+  for (const auto& t : sweep.value("shape", nlohmann::json::array())) {
+    s << t.at("quantity").get<std::string>() << ',' << t.at("variable").get<std::string>() << ','
+      << quoted(t.at("verdict").get<std::string>()) << ','
+      << num(t.value("pooled_std_dev", nlohmann::json())) << ','
+      << num(t.value("dof", nlohmann::json())) << ',' << num(t.value("first_x", nlohmann::json()))
+      << ',' << num(t.value("last_x", nlohmann::json())) << ',' << diff(t, "last_minus_first")
+      << ',' << num(t.value("peak_x", nlohmann::json())) << ',' << diff(t, "peak_above_first")
+      << ',' << diff(t, "peak_above_last") << '\n';
   }
   return s.str();
 }
@@ -104,25 +129,36 @@ SweepReportFiles write_sweep_report(const std::filesystem::path& results_path,
   out.written.push_back(dir / "sweep.csv");
   io::write_text_atomically(dir / "points.csv", points_csv(f.sweep));
   out.written.push_back(dir / "points.csv");
+  if (f.sweep.contains("shape")) {
+    io::write_text_atomically(dir / "shape.csv", shape_csv(f.sweep));
+    out.written.push_back(dir / "shape.csv");
+  }
   const Gnuplot gnuplot;
   for (const auto& axis : f.sweep.at("axes")) {
     const std::string name = axis.at("name").get<std::string>();
-    const auto spec = charts::sweep_chart(f.sweep, name);
-    if (!spec) {
-      out.warnings.push_back("no chart for " + name + ": no successful evaluation to plot");
-      continue;
-    }
-    for (bool png : {false, true}) {
-      ChartSpec c = *spec;
-      c.png = png;
-      const ChartImage img = gnuplot.draw(c);
-      if (img.error) {
-        out.warnings.push_back("chart " + name + (png ? ".png" : ".svg") + ": " + *img.error);
+    for (const auto q :
+         {charts::SweepQuantity::kPoreVolumeRatio, charts::SweepQuantity::kPoreScore}) {
+      const bool score = q == charts::SweepQuantity::kPoreScore;
+      const std::string stem = name + (score ? "-pore-score" : "");
+      const auto spec = charts::sweep_chart(f.sweep, name, q);
+      if (!spec) {
+        // A file from before the pore score has none to draw: no warning for what it never had.
+        if (!score)
+          out.warnings.push_back("no chart for " + name + ": no successful evaluation to plot");
         continue;
       }
-      const auto file = dir / (name + (png ? ".png" : ".svg"));
-      io::write_text_atomically(file, img.content);
-      out.written.push_back(file);
+      for (bool png : {false, true}) {
+        ChartSpec c = *spec;
+        c.png = png;
+        const ChartImage img = gnuplot.draw(c);
+        if (img.error) {
+          out.warnings.push_back("chart " + stem + (png ? ".png" : ".svg") + ": " + *img.error);
+          continue;
+        }
+        const auto file = dir / (stem + (png ? ".png" : ".svg"));
+        io::write_text_atomically(file, img.content);
+        out.written.push_back(file);
+      }
     }
   }
   return out;

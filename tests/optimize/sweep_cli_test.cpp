@@ -144,6 +144,18 @@ TEST_F(SweepCli, RunsWritesTheReportAndResumesWithoutRepeating) {
     EXPECT_NE(content.str().find("placed fraction"), std::string::npos);
   }
   EXPECT_TRUE(fs::exists(rep / "velocity_m_s.png")) << text;
+  // The pore score beside C: its column, its point statistics, its chart; and the shape tests.
+  EXPECT_EQ(rows[0][7], "pore_score");
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(std::stod(rows[i + 1][7]), recs[i].pore_score) << i;
+  EXPECT_EQ(points[0][10], "mean_pore_score");
+  EXPECT_NEAR(std::stod(points[1][10]), 0.5 * (recs[0].pore_score + recs[1].pore_score), 1e-15);
+  EXPECT_TRUE(fs::exists(rep / "velocity_m_s-pore-score.svg")) << text;
+  const auto shape = read_csv(rep / "shape.csv");
+  ASSERT_EQ(shape.size(), 3u);
+  EXPECT_EQ(shape[0][2], "verdict");
+  EXPECT_EQ(shape[1][0], "pore_volume_ratio");
+  EXPECT_EQ(shape[2][0], "pore_score");
+  EXPECT_NE(text.find("shape: pore_volume_ratio along velocity_m_s: "), std::string::npos) << text;
 
   // A killed sweep: the journal keeps its first two evaluations, the results file is gone.
   const std::string journal = results.string() + ".journal";

@@ -27,6 +27,7 @@ EvaluationResult fake(const EvaluationRequest& r) {
   }
   out.pore_volume_ratio = 0.1 * r.x[0] + 0.01 * static_cast<double>(r.seed);
   out.placed_fraction = 0.5 + 0.1 * static_cast<double>(r.seed);
+  out.pore_score = 0.2 * r.x[0] + 0.03 * static_cast<double>(r.seed);
   out.wall_time_s = static_cast<double>(r.seed);
   return out;
 }
@@ -70,6 +71,12 @@ TEST_F(SweepRun, StatisticsPerPoint) {
   EXPECT_DOUBLE_EQ(p.placed_fraction_mean, 0.7);
   EXPECT_DOUBLE_EQ(p.wall_time_mean_s, 2.0);
   EXPECT_DOUBLE_EQ(out.points[1].mean, 0.22);
+  // The pore score of the same replicas: 0.23, 0.29.
+  EXPECT_EQ(p.score_n, 2);
+  EXPECT_NEAR(p.score_mean, 0.26, 1e-15);
+  EXPECT_NEAR(p.score_std_dev, 0.06 / std::sqrt(2.0), 1e-15);
+  EXPECT_DOUBLE_EQ(p.score_min, 0.23);
+  EXPECT_DOUBLE_EQ(p.score_max, 0.29);
   const auto& f = out.points[2];
   EXPECT_EQ(f.n_ok, 0);
   EXPECT_TRUE(std::isnan(f.mean));
@@ -84,6 +91,17 @@ TEST_F(SweepRun, StatisticsPerPoint) {
   EXPECT_TRUE(j["points"][2]["mean_pore_volume_ratio"].is_null());
   EXPECT_DOUBLE_EQ(j["points"][1]["mean_pore_volume_ratio"].get<double>(), 0.22);
   EXPECT_EQ(j["points"][0]["variables"]["velocity_m_s"].get<double>(), 1.0);
+  EXPECT_TRUE(j["points"][2]["mean_pore_score"].is_null());
+  EXPECT_NEAR(j["points"][1]["mean_pore_score"].get<double>(), 0.46, 1e-15);
+  // One variable: the shape tests of both quantities. The failed point drops out; C rises from
+  // 0.12 to 0.22 with s_p = 0.02/√2 on 2 dof, 2 SE = 2 s_p = 0.02828.
+  ASSERT_EQ(j["shape"].size(), 2u);
+  EXPECT_EQ(j["shape"][0]["quantity"], "pore_volume_ratio");
+  EXPECT_EQ(j["shape"][0]["verdict"], "rise");
+  EXPECT_NEAR(j["shape"][0]["last_minus_first"]["difference"].get<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(j["shape"][0]["last_minus_first"]["two_se"].get<double>(), 0.0282843, 1e-7);
+  EXPECT_EQ(j["shape"][1]["quantity"], "pore_score");
+  EXPECT_EQ(j["shape"][1]["verdict"], "rise");
 }
 
 TEST_F(SweepRun, OneReplicaHasNoStandardDeviation) {

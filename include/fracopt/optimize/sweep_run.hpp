@@ -14,6 +14,7 @@
 #include "fracopt/optimize/evaluation_pool.hpp"
 #include "fracopt/optimize/optimizer.hpp"
 #include "fracopt/optimize/sweep_plan.hpp"
+#include "fracopt/optimize/trend_shape.hpp"
 
 namespace fracopt::optimize {
 
@@ -27,6 +28,10 @@ struct PointStats {
   double min = 0.0, max = 0.0;        ///< NaN when n_ok = 0
   double placed_fraction_mean = 0.0;  ///< over n_ok (NaN when n_ok = 0)
   double wall_time_mean_s = 0.0;      ///< over all n, s
+  /// The time-averaged pore score over the replicas that have one (journals written before it
+  /// existed hold NaN): count, mean, sample standard deviation, min, max (NaN as for C).
+  int score_n = 0;
+  double score_mean = 0.0, score_std_dev = 0.0, score_min = 0.0, score_max = 0.0;
 };
 
 /// @brief Per-point statistics of `records`, which are in plan order (requests()).
@@ -34,7 +39,12 @@ struct PointStats {
 std::vector<PointStats> aggregate(const SweepPlan& plan,
                                   const std::vector<io::EvaluationRecord>& records);
 
-/// @brief The `/sweep` attribute "json": plan and per-point statistics (NaN written as null).
+/// @brief The shape tests (trend_shape.hpp) of C and of the pore score along the plan's one
+/// variable; none when the plan varies several.
+std::vector<TrendShape> trend_shapes(const SweepPlan& plan, const std::vector<PointStats>& points);
+
+/// @brief The `/sweep` attribute "json": plan, per-point statistics (NaN written as null) and,
+/// for a one-variable plan, "shape": the trend_shapes.
 nlohmann::json sweep_json(const SweepPlan& plan, const std::vector<PointStats>& points);
 
 /// @brief Progress after each evaluation of a sweep (new or from the journal).
