@@ -10,6 +10,7 @@
 #include "fracopt/io/atomic_file.hpp"
 #include "fracopt/io/hdf5_file.hpp"
 #include "fracopt/io/hdf5_util.hpp"
+#include "fracopt/optimize/trend_shape.hpp"
 
 #include "sweep_charts.hpp"
 
@@ -104,20 +105,38 @@ std::string shape_csv(const nlohmann::json& sweep) {
   s << "quantity,variable,verdict,pooled_std_dev,dof,first_x,last_x,last_minus_first,"
        "last_minus_first_two_se,peak_x,peak_above_first,peak_above_first_two_se,peak_above_last,"
        "peak_above_last_two_se\n";
-  const auto diff = [](const nlohmann::json& t, const char* k) {
-    return t.contains(k) ? num(t.at(k).at("difference")) + ',' + num(t.at(k).at("two_se"))
-                         : std::string(",");
+  if (sweep.at("axes").size() != 1) return s.str();
+  // From the points themselves, so that files written before "shape" existed get one too.
+  const std::string variable = sweep.at("axes")[0].at("name").get<std::string>();
+  const auto number = [](const nlohmann::json& p, const std::string& k) {
+    const auto& v = p.value(k, nlohmann::json());
+    return v.is_number() ? v.get<double>() : std::nan("");
   };
-  for (const auto& t : sweep.value("shape", nlohmann::json::array())) {
-    s << t.at("quantity").get<std::string>() << ',' << t.at("variable").get<std::string>() << ','
-      << quoted(t.at("verdict").get<std::string>()) << ','
-      << num(t.value("pooled_std_dev", nlohmann::json())) << ','
-      << num(t.value("dof", nlohmann::json())) << ',' << num(t.value("first_x", nlohmann::json()))
-      << ',' << num(t.value("last_x", nlohmann::json())) << ',' << diff(t, "last_minus_first")
-      << ',' << num(t.value("peak_x", nlohmann::json())) << ',' << diff(t, "peak_above_first")
-      << ',' << diff(t, "peak_above_last") << '\n';
+  for (const std::string q : {"pore_volume_ratio", "pore_score"}) {
+    std::vector<optimize::TrendPoint> pts;
+    for (const auto& p : sweep.at("points")) {
+      const int n = p.value(q == "pore_score" ? "n_pore_score" : "n_ok", 0);
+      pts.push_back({p.at("variables").at(variable).get<double>(), n, number(p, "mean_" + q),
+                     number(p, "std_" + q)});
+    }
+    const optimize::TrendShape t = optimize::trend_shape(q, variable, pts);
+    const auto diff = [&](const optimize::MeanDifference& d, bool has) {
+      return has ? num(d.difference) + ',' + num(d.two_se) : std::string(",");
+    };
+    const bool tested = t.not_tested.empty();
+    s << q << ',' << variable << ',' << quoted(t.verdict()) << ','
+      << (tested ? num(t.pooled_std_dev) + ',' + std::to_string(t.dof) : std::string(",")) << ','
+      << (tested ? num(t.first_x) + ',' + num(t.last_x) : std::string(",")) << ','
+      << diff(t.end_change, tested) << ',' << (tested && t.peak_x ? num(*t.peak_x) : "") << ','
+      << diff(t.peak_above_first, tested && t.peak_x) << ','
+      << diff(t.peak_above_last, tested && t.peak_x) << '\n';
   }
   return s.str();
+}
+
+bool is_sweep_results(const std::filesystem::path& results_path) {
+  const H5::H5File file = io::open_results_file(results_path);
+  return file.nameExists("/sweep");
 }
 
 SweepReportFiles write_sweep_report(const std::filesystem::path& results_path,
@@ -129,7 +148,7 @@ SweepReportFiles write_sweep_report(const std::filesystem::path& results_path,
   out.written.push_back(dir / "sweep.csv");
   io::write_text_atomically(dir / "points.csv", points_csv(f.sweep));
   out.written.push_back(dir / "points.csv");
-  if (f.sweep.contains("shape")) {
+  if (f.sweep.at("axes").size() == 1) {
     io::write_text_atomically(dir / "shape.csv", shape_csv(f.sweep));
     out.written.push_back(dir / "shape.csv");
   }

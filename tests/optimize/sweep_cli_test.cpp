@@ -156,6 +156,15 @@ TEST_F(SweepCli, RunsWritesTheReportAndResumesWithoutRepeating) {
   EXPECT_EQ(shape[1][0], "pore_volume_ratio");
   EXPECT_EQ(shape[2][0], "pore_score");
   EXPECT_NE(text.find("shape: pore_volume_ratio along velocity_m_s: "), std::string::npos) << text;
+  {
+    // `fracopt report` on a sweep's results file rebuilds the same report from the file alone.
+    const fs::path again = dir_ / "again";
+    std::string out;
+    ASSERT_EQ(run(exe_ + " report " + results.string() + " --out " + again.string(), &out), 0)
+        << out;
+    EXPECT_EQ(read_csv(again / "shape.csv"), shape);
+    EXPECT_EQ(read_csv(again / "points.csv"), points);
+  }
 
   // A killed sweep: the journal keeps its first two evaluations, the results file is gone.
   const std::string journal = results.string() + ".journal";

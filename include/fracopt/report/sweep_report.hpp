@@ -34,11 +34,16 @@ std::string sweep_csv(const io::EvaluationTable& table);
 /// from the `/sweep` JSON; empty fields for null (and for the score in files written before it).
 std::string points_csv(const nlohmann::json& sweep);
 
-/// @brief `shape.csv`: the `/sweep` JSON's "shape" (optimize::trend_shapes), one row per
-/// quantity: header `quantity,variable,verdict,pooled_std_dev,dof,first_x,last_x,
+/// @brief `shape.csv` of a one-variable sweep: optimize::trend_shape of C and of the pore score
+/// from the `/sweep` JSON's points (so files written before "shape" get one), one row each: header
+/// `quantity,variable,verdict,pooled_std_dev,dof,first_x,last_x,
 /// last_minus_first,last_minus_first_two_se,peak_x,peak_above_first,peak_above_first_two_se,
 /// peak_above_last,peak_above_last_two_se`; empty fields for what was not tested.
 std::string shape_csv(const nlohmann::json& sweep);
+
+/// @brief Whether `results_path` is a `fracopt sweep` results file (it has `/sweep`).
+/// @throws fracopt::InputError when the file is missing or not a results file.
+bool is_sweep_results(const std::filesystem::path& results_path);
 
 /// @brief Read `results_path` (a `fracopt sweep` file) and write the CSVs and charts into
 /// `dir` (created). Each file is written to a temporary name and renamed.
