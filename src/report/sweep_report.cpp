@@ -2,7 +2,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <H5Cpp.h>
 
@@ -58,6 +61,8 @@ SweepFile read_sweep_file(const std::filesystem::path& path) {
   }
   return f;
 }
+
+SweepReportFiles write_sweep_report(const SweepFile& f, const std::filesystem::path& dir);
 
 }  // namespace
 
@@ -142,45 +147,69 @@ bool is_sweep_results(const std::filesystem::path& results_path) {
 SweepReportFiles write_sweep_report(const std::filesystem::path& results_path,
                                     const std::filesystem::path& dir) {
   const SweepFile f = read_sweep_file(results_path);
-  SweepReportFiles out;
-  std::filesystem::create_directories(dir);
-  io::write_text_atomically(dir / "sweep.csv", sweep_csv(f.table));
-  out.written.push_back(dir / "sweep.csv");
-  io::write_text_atomically(dir / "points.csv", points_csv(f.sweep));
-  out.written.push_back(dir / "points.csv");
-  if (f.sweep.at("axes").size() == 1) {
-    io::write_text_atomically(dir / "shape.csv", shape_csv(f.sweep));
-    out.written.push_back(dir / "shape.csv");
+  // A /sweep JSON without the keys a sweep writes is bad input, said with the file and the key.
+  try {
+    return write_sweep_report(f, dir);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(results_path.string() + ": /sweep attribute \"json\": not a sweep's (" +
+                     e.what() + ")");
   }
-  const Gnuplot gnuplot;
+}
+
+namespace {
+
+SweepReportFiles write_sweep_report(const SweepFile& f, const std::filesystem::path& dir) {
+  // Everything the JSON decides is built before the first file is written: a damaged /sweep
+  // leaves the folder as it was.
+  const bool one_axis = f.sweep.at("axes").size() == 1;
+  std::vector<std::pair<std::string, std::string>> texts = {{"sweep.csv", sweep_csv(f.table)},
+                                                            {"points.csv", points_csv(f.sweep)}};
+  if (one_axis) texts.emplace_back("shape.csv", shape_csv(f.sweep));
+  struct Chart {
+    std::string stem;
+    std::optional<ChartSpec> spec;
+    bool score;
+  };
+  std::vector<Chart> chart_specs;
   for (const auto& axis : f.sweep.at("axes")) {
     const std::string name = axis.at("name").get<std::string>();
     for (const auto q :
          {charts::SweepQuantity::kPoreVolumeRatio, charts::SweepQuantity::kPoreScore}) {
       const bool score = q == charts::SweepQuantity::kPoreScore;
-      const std::string stem = name + (score ? "-pore-score" : "");
-      const auto spec = charts::sweep_chart(f.sweep, name, q);
-      if (!spec) {
-        // A file from before the pore score has none to draw: no warning for what it never had.
-        if (!score)
-          out.warnings.push_back("no chart for " + name + ": no successful evaluation to plot");
+      chart_specs.push_back(
+          {name + (score ? "-pore-score" : ""), charts::sweep_chart(f.sweep, name, q), score});
+    }
+  }
+  SweepReportFiles out;
+  std::filesystem::create_directories(dir);
+  for (const auto& [file, text] : texts) {
+    io::write_text_atomically(dir / file, text);
+    out.written.push_back(dir / file);
+  }
+  const Gnuplot gnuplot;
+  for (const auto& chart : chart_specs) {
+    if (!chart.spec) {
+      // A file from before the pore score has none to draw: no warning for what it never had.
+      if (!chart.score)
+        out.warnings.push_back("no chart for " + chart.stem + ": no successful evaluation to plot");
+      continue;
+    }
+    for (bool png : {false, true}) {
+      ChartSpec c = *chart.spec;
+      c.png = png;
+      const ChartImage img = gnuplot.draw(c);
+      if (img.error) {
+        out.warnings.push_back("chart " + chart.stem + (png ? ".png" : ".svg") + ": " + *img.error);
         continue;
       }
-      for (bool png : {false, true}) {
-        ChartSpec c = *spec;
-        c.png = png;
-        const ChartImage img = gnuplot.draw(c);
-        if (img.error) {
-          out.warnings.push_back("chart " + stem + (png ? ".png" : ".svg") + ": " + *img.error);
-          continue;
-        }
-        const auto file = dir / (stem + (png ? ".png" : ".svg"));
-        io::write_text_atomically(file, img.content);
-        out.written.push_back(file);
-      }
+      const auto file = dir / (chart.stem + (png ? ".png" : ".svg"));
+      io::write_text_atomically(file, img.content);
+      out.written.push_back(file);
     }
   }
   return out;
 }
+
+}  // namespace
 
 }  // namespace fracopt::report

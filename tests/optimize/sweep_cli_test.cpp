@@ -164,6 +164,22 @@ TEST_F(SweepCli, RunsWritesTheReportAndResumesWithoutRepeating) {
         << out;
     EXPECT_EQ(read_csv(again / "shape.csv"), shape);
     EXPECT_EQ(read_csv(again / "points.csv"), points);
+    // A damaged /sweep JSON is bad input: exit 2, the file and the attribute named, nothing
+    // written.
+    const fs::path damaged = dir_ / "damaged.h5";
+    fs::copy_file(results, damaged);
+    {
+      H5::H5File file(damaged.string(), H5F_ACC_RDWR);
+      H5::Group g = file.openGroup("/sweep");
+      g.removeAttr("json");
+      fracopt::io::h5::write_string_attribute(g, "json", R"({"axes": [{"name": "velocity_m_s"}]})");
+    }
+    const fs::path none = dir_ / "none";
+    ASSERT_EQ(run(exe_ + " report " + damaged.string() + " --out " + none.string(), &out), 2)
+        << out;
+    EXPECT_NE(out.find("damaged.h5: /sweep attribute \"json\": not a sweep's"), std::string::npos)
+        << out;
+    EXPECT_FALSE(fs::exists(none / "sweep.csv"));
   }
 
   // A killed sweep: the journal keeps its first two evaluations, the results file is gone.
