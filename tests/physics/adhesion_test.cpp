@@ -20,6 +20,19 @@ constexpr double kEStar = 250e6 / 1.875;
 constexpr double kRStar = 1e-4;
 constexpr double kFMax = 1e-5;
 
+// The overlap where Hertz (E*, R*) balances the paper's adhesion K π (R*δ − δ²/4), by bisection
+// on a log scale: an independent check of the closed forms.
+double rest_overlap_by_bisection(double e_star, double r_star, double k) {
+  double lo = 1e-12, hi = 1e-5;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = std::sqrt(lo * hi);
+    const bool attract = ph::hertz_elastic_force(e_star, r_star, mid) <
+                         ph::paper_adhesion_force(k, r_star, mid, 1.0);
+    (attract ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 }  // namespace
 
 // δ_n,max = (3F / (4 E* √R*))^{2/3} = (3e-5 / (4 · 1.33333e8 · 0.01))^{2/3} = (5.625e-12)^{2/3}
@@ -74,13 +87,7 @@ TEST(AdhesionResting, ForceAtRestAndPullOffSurviveStiffnessScaling) {
     const double e = kEStar * s;
     const double ks = k * std::pow(s, 2.0 / 3.0);
     // The equilibrium of the scaled pair, by bisection.
-    double lo = 1e-12, hi = 1e-5;
-    for (int it = 0; it < 200; ++it) {
-      const double mid = std::sqrt(lo * hi);
-      const bool attract =
-          ph::hertz_elastic_force(e, kRStar, mid) < ph::paper_adhesion_force(ks, kRStar, mid, 1);
-      (attract ? lo : hi) = mid;
-    }
+    const double lo = rest_overlap_by_bisection(e, kRStar, ks);
     EXPECT_NEAR(lo / (d * std::pow(s, -2.0 / 3.0)), 1.0, 1e-3) << s;
     EXPECT_NEAR(ph::paper_adhesion_force(ks, kRStar, lo, 1.0) / kFMax, 1.0, 1e-3) << s;
     EXPECT_NEAR(ph::adhesive_pull_off_force(ks, kRStar, e) / (4.0 / 27.0 * kFMax), 1.0, 1e-3) << s;
@@ -108,14 +115,7 @@ TEST(AdhesionResting, RestOverlapOfAPairIsTheReferenceAndAFaceBalances) {
   const double hertz = ph::hertz_elastic_force(e_star_wall, r, face);
   EXPECT_NEAR(hertz / ph::paper_adhesion_force(k, r, face, 1.0), 1.0, 1e-12);
   EXPECT_NEAR(hertz / kFMax, 4.0 * std::pow(kEStar / e_star_wall, 2.0), 1e-3);
-  double lo = 1e-12, hi = 1e-5;
-  for (int it = 0; it < 200; ++it) {
-    const double mid = std::sqrt(lo * hi);
-    const bool attract =
-        ph::hertz_elastic_force(e_star_wall, r, mid) < ph::paper_adhesion_force(k, r, mid, 1.0);
-    (attract ? lo : hi) = mid;
-  }
-  EXPECT_NEAR(face / lo, 1.0, 1e-9);
+  EXPECT_NEAR(face / rest_overlap_by_bisection(e_star_wall, r, k), 1.0, 1e-9);
 
   // sjkr's wall area π (2Rδ − δ²): c = 2R, q = 1.
   const double lens = ph::adhesive_rest_overlap(k, r, e_star_wall, 2.0 * r, 1.0);
