@@ -122,3 +122,19 @@ TEST(AdhesionResting, RestOverlapOfAPairIsTheReferenceAndAFaceBalances) {
   EXPECT_NEAR(ph::hertz_elastic_force(e_star_wall, r, lens) / (k * ph::sjkr_wall_area(r, lens)),
               1.0, 1e-12);
 }
+
+// eq (9)'s law depends on K alone, so a coating given by F_vis,max at a fixed δ_n,max is the
+// resting reading at the force its pair rests under. The quarter calibration (1e-4 N at 0.05 µm,
+// docs/calibration.md): K = 1e-4 / (π (1e-4 · 5e-8 − (5e-8)²/4)) = 6.36699e6 Pa, resting at
+// 1.25799 µm under 2.50838e-3 N; the resting reading at that force gives the same K.
+TEST(AdhesionResting, AFixedReferenceOverlapIsTheRestingReadingAtItsRestingForce) {
+  const double k = ph::adhesion_k_from_max(1e-4, kRStar, 0.05e-6);
+  EXPECT_NEAR(k, 6.36699e6, 10.0);
+  const double rest = ph::adhesive_rest_overlap(k, kRStar, kEStar, kRStar, 0.25);
+  EXPECT_NEAR(rest, 1.25799e-6, 1e-11);
+  const double f = ph::hertz_elastic_force(kEStar, kRStar, rest);
+  EXPECT_NEAR(f, 2.50838e-3, 1e-8);
+  const double d = ph::resting_reference_overlap(f, kEStar, kRStar);
+  EXPECT_NEAR(d / rest, 1.0, 1e-12);
+  EXPECT_NEAR(ph::adhesion_k_from_max(f, kRStar, d) / k, 1.0, 1e-12);
+}
