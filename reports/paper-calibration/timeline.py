@@ -12,6 +12,13 @@ Reads /series (every series interval) and /snapshots (particles) and prints, as 
   diameters, separated by at least one column lower than one diameter), its highest and median
   pillar top, the floor layer (grains whose bottom is within two diameters of the floor, whatever
   their speed) with its median speed, and the clusters (the snapshot's labels).
+- the paper's three §3.1 markers, each met or not by a rule fixed (2026-12-24 00:30 UTC) before
+  any run that formed a bank under these rules had ended: (1) the bank's onset, the first series
+  time from which the bank height stays above zero for 0.2 s, within 0.9–1.5 s; (2) the rise,
+  the first time the bank height reaches 90 % of its largest value, within 2.0–3.0 s, with at
+  least two pillars in a snapshot between the onset and 3.0 s; (3) the balance, over the run's
+  last second the bank height's range at most 10 % of its mean, the mean above zero, and the run
+  at least 4.5 s long.
 The deposit is told from the snapshot's own positions and speeds, so it separates "the pulse moved
 the bank's grains away" (erosion: the deposit shrinks) from "the grains are still there but creep
 faster than the settle rule's 0.2 mm in 0.2 s" (the deposit stays, the settled count falls).
@@ -60,6 +67,38 @@ def pillars(tops, d):
     if inside:
         runs.append((start, len(tops) - 1))
     return runs
+
+
+def markers(ts, H, rows):
+    """The three markers of the docstring, as a Markdown table; returns how many are met."""
+    dt = ts[1] - ts[0] if len(ts) > 1 else 0.05
+    hold = int(round(0.2 / dt))
+    onset = None
+    for i in range(len(ts)):
+        if H[i] > 0 and (H[i:i + hold + 1] > 0).all() and i + hold < len(ts):
+            onset = ts[i]
+            break
+    top = H.max() if len(H) else 0.0
+    t90 = ts[np.argmax(H >= 0.9 * top)] if top > 0 else None
+    pillared = onset is not None and any(
+        r["pillars"] >= 2 and onset <= r["t"] <= 3.0 for r in rows)
+    last = ts >= ts[-1] - 1.0
+    mean_last = H[last].mean() if last.any() else 0.0
+    spread = (H[last].max() - H[last].min()) / mean_last if mean_last > 0 else None
+    met = [onset is not None and 0.9 <= onset <= 1.5,
+           t90 is not None and 2.0 <= t90 <= 3.0 and pillared,
+           ts[-1] >= 4.5 and spread is not None and spread <= 0.10]
+    fmt = lambda v, unit: "none" if v is None else f"{v:.2f}{unit}"
+    print("\n| marker | paper | here | met |")
+    print("|---|---|---|---|")
+    print(f"| onset: bank height > 0 for 0.2 s | about 1.2 s (0.9–1.5) | {fmt(onset, ' s')} | "
+          f"{'yes' if met[0] else 'no'} |")
+    print(f"| rise: 90 % of the largest bank height, with pillars | until about 2.5 s (2.0–3.0) | "
+          f"{fmt(t90, ' s')}{', pillars' if pillared else ', no pillars'} | {'yes' if met[1] else 'no'} |")
+    print(f"| balance: range / mean of the height over the last 1 s | within 5 s (at most 0.10) | "
+          f"{fmt(spread, '')} over {ts[-1] - 1.0:.2f}–{ts[-1]:.2f} s | {'yes' if met[2] else 'no'} |")
+    print(f"\nmarkers met: {sum(met)} of 3")
+    return sum(met)
 
 
 def main():
@@ -114,6 +153,7 @@ def main():
                 reached = te <= ts[-1] + 0.5 * (ts[1] - ts[0])  # an interrupted run ends early
                 cells.append(f"{1000 * H[j]:.1f}, {C[j]:.3f}, {sett[j]}" if reached else "not reached")
             print(f"| {i + 1} | {cells[0]} | {cells[1]} |")
+    markers(ts, H, rows)
     j = len(ts) - 1
     print(f"\nat {ts[j]:.2f} s: injected {inj[j]}, settled {sett[j]} ({sett[j] / max(inj[j], 1):.3f}), "
           f"exited {ex[j]} ({ex[j] / max(inj[j], 1):.3f}), bank {1000 * H[j]:.1f} mm, C {C[j]:.3f}\n")
