@@ -2,15 +2,14 @@
 // "Checkpoints"), where it is saved between two steps of its own choosing.
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "fracopt/dem/system.hpp"
-#include "fracopt/design/state_archive.hpp"
 
+#include "checkpoint_round_trip.hpp"
 #include "sleep_scenes.hpp"
 #include "test_scenes.hpp"
 
@@ -25,20 +24,6 @@ std::map<std::uint64_t, std::array<double, 6>> by_id(const fd::System& s) {
   for (std::size_t i = 0; i < pa.size(); ++i)
     out[pa.id[i]] = {pa.x[i], pa.y[i], pa.z[i], pa.vx[i], pa.vy[i], pa.vz[i]};
   return out;
-}
-
-// Writes `from`'s state and reads it into `to`, as a checkpoint file would.
-void round_trip(fd::System& from, fd::System& to) {
-  std::FILE* f = std::tmpfile();
-  ASSERT_NE(f, nullptr);
-  fracopt::state::StateWriter w(f, "dem-checkpoint");
-  from.checkpoint_fields(w);
-  const long end = std::ftell(f);
-  std::rewind(f);
-  fracopt::state::StateReader r(f, "dem-checkpoint", 0, static_cast<std::uint64_t>(end));
-  to.checkpoint_fields(r);
-  r.finish();
-  std::fclose(f);
 }
 
 // Runs both engines on and expects the same finite grains, bit for bit.
@@ -64,7 +49,7 @@ TEST(DemCheckpoint, StateSavedBetweenAnInjectionAndTheNextBuildResumesBitForBit)
   a.add_particle(at(0.002, 0.0055, 0.001, 0.0, -0.3, 0.0));
   a.add_particle(at(0.006, 0.0055, 0.001));
   fd::System b(bed_params(false));
-  round_trip(a, b);
+  checkpoint_round_trip(a, b);
   ASSERT_EQ(b.particles().size(), a.particles().size());
   continue_both(a, b, 3000);
 }
@@ -83,7 +68,7 @@ TEST(DemCheckpoint, StateWithMoreBlockBuffersThanBlocksResumesBitForBit) {
   a.remove_particles(leave);
   a.run(200);
   fd::System b(p);
-  round_trip(a, b);
+  checkpoint_round_trip(a, b);
   ASSERT_EQ(b.particles().size(), 40u);
   continue_both(a, b, 2000);
 }

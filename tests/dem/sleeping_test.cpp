@@ -15,8 +15,8 @@
 
 #include "fracopt/dem/system.hpp"
 #include "fracopt/design/errors.hpp"
-#include "fracopt/design/state_archive.hpp"
 
+#include "checkpoint_round_trip.hpp"
 #include "sleep_scenes.hpp"
 #include "test_scenes.hpp"
 
@@ -169,17 +169,8 @@ TEST(Sleeping, CheckpointOfASleepingBedContinuesBitForBit) {
   a.run(200);
   ASSERT_GT(a.asleep_count(), 0u);
   ASSERT_GT(a.wakes(), 0u);
-  std::FILE* f = std::tmpfile();
-  ASSERT_NE(f, nullptr);
-  fracopt::state::StateWriter w(f, "sleeping-bed");
-  a.checkpoint_fields(w);
-  const long end = std::ftell(f);
-  std::rewind(f);
   fd::System b(bed_params(true));
-  fracopt::state::StateReader r(f, "sleeping-bed", 0, static_cast<std::uint64_t>(end));
-  b.checkpoint_fields(r);
-  r.finish();
-  std::fclose(f);
+  checkpoint_round_trip(a, b, "sleeping-bed");
   EXPECT_EQ(b.asleep_count(), a.asleep_count());
   a.run(1000);
   b.run(1000);
@@ -194,22 +185,14 @@ TEST(Sleeping, CheckpointOfASleepingBedContinuesBitForBit) {
   pw.sleep = pw.sleep.weight_rule();
   fd::System c(pw);
   c.add_particle(at(0.004, kR, 0.001));
-  std::FILE* g = std::tmpfile();
-  ASSERT_NE(g, nullptr);
-  fracopt::state::StateWriter wc(g, "weight-rule");
-  c.checkpoint_fields(wc);
-  const long end_c = std::ftell(g);
-  std::rewind(g);
   fd::System d(bed_params(true));
-  fracopt::state::StateReader rd(g, "weight-rule", 0, static_cast<std::uint64_t>(end_c));
   try {
-    d.checkpoint_fields(rd);
+    checkpoint_round_trip(c, d, "weight-rule");
     ADD_FAILURE() << "a weight-rule checkpoint was read by a speed-rule System";
   } catch (const fracopt::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("under the speed-scaled rule (2): 2"), std::string::npos)
         << e.what();
   }
-  std::fclose(g);
 }
 
 // Switching sleeping off wakes the engine's sleepers and leaves the caller's held grains held.
