@@ -83,17 +83,17 @@ BondCheck bond_check(const dem::Params& p, const design::Design& d, double fluid
     b.stokes_drag_N = 3.0 * std::numbers::pi * viscosity * d.proppant.diameter_m * slurry_velocity;
   }
   if (p.adhesion.wall) {
-    // The engine's wall law: R* = R, the particle–wall E*, the paper's area π(Rδ − δ²/4) or
-    // sjkr's π(2Rδ − δ²).
+    // The engine's wall law: R* = R, the particle–wall E*, the area π (c δ − q δ²) with c, q =
+    // R, 1/4 (the paper's) or 2R, 1 (sjkr's).
     const double e_wall = physics::effective_youngs(p.particle.youngs, p.particle.poisson,
                                                     p.wall.youngs, p.wall.poisson);
     const bool lens = p.adhesion.area == physics::AdhesionArea::kSjkrLens;
-    const double rest = physics::adhesive_rest_overlap(
-        p.adhesion.k, radius, e_wall, lens ? 2.0 * radius : radius, lens ? 1.0 : 0.25);
+    const double c = lens ? 2.0 * radius : radius, q = lens ? 1.0 : 0.25;
+    const double rest = physics::adhesive_rest_overlap(p.adhesion.k, radius, e_wall, c, q);
     FaceCheck f;
     f.rest_force_N = physics::hertz_elastic_force(e_wall, radius, rest);
-    f.pull_off_N =
-        physics::adhesive_pull_off_force(p.adhesion.k * (lens ? 2.0 : 1.0), radius, e_wall);
+    // The closed form takes the paper's c = R*; a larger c acts as a proportionally larger K.
+    f.pull_off_N = physics::adhesive_pull_off_force(p.adhesion.k * c / radius, radius, e_wall);
     f.sliding_cap_N = p.pw.static_friction * f.rest_force_N;
     f.rolling_cap_Nm = p.rolling == physics::RollingModel::kNone
                            ? 0.0
