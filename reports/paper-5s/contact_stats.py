@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # Contact statistics of a fracopt checkpoint (format 1, docs/robustness.md): touching pairs,
 # wall contacts, clusters of touching grains, speeds. Standard library only.
-# Usage: contact_stats.py CHECKPOINT (a copy: the run replaces its checkpoint every 10 minutes).
+# Usage: contact_stats.py CHECKPOINT [DEM_STEP_S] (a copy: the run replaces its checkpoint every 10 minutes).
 # The reader and the column names: reports/lib/fracopt_checkpoint.py.
 import collections
 import math
@@ -48,3 +48,31 @@ print('grains in clusters that touch a wall: %.3f' % (sum(1 for i in range(N) if
 print('free grains (no contact, no wall): %.3f' % (sum(1 for i in range(N) if deg[i] == 0 and walls[i] == 0) / N))
 sp = sorted(speed); print('speed median %.4f m/s, 10%% %.4f, 90%% %.4f' % (sp[N//2], sp[N//10], sp[9*N//10]))
 print('grains slower than 1 mm/s: %.3f' % (sum(1 for s in speed if s < 1e-3) / N))
+
+# Issue 15 lever 4c's ceiling: every cluster of touching grains moved as one rigid body with its
+# own step. Clusters are connected components of touching pairs, so a body's only contacts are
+# its members' wall contacts (c of them, each as stiff as a lone grain's): its contact period
+# grows as sqrt(n / c) over a lone grain's, and a body touching nothing is bounded by the fluid
+# step. Each body costs its n members per step of its own. Optimistic on purpose (no cost for
+# the body's internal contacts, its rotation's shorter period, forming or releasing bodies):
+# a target above this ceiling is out of the lever's reach.
+dt0 = float(sys.argv[2]) if len(sys.argv) > 2 else None
+if dt0:
+    fluid_cap = 1e-4 / dt0
+    members = collections.Counter()
+    wall_contacts = collections.Counter()
+    for i in range(N):
+        members[find(i)] += 1
+        wall_contacts[find(i)] += walls[i]
+    cost = 0.0
+    for b, n in members.items():
+        c = wall_contacts[b]
+        gain = fluid_cap if c == 0 else min(fluid_cap, math.sqrt(n / c))
+        cost += n / gain
+    print('rigid-body ceiling at DEM step %.3g s (fluid step 1e-4 s): %.2fx fewer member-steps'
+          % (dt0, N / cost))
+    for cap in (10.0, 3.0):
+        cost = sum(n / (min(cap, fluid_cap) if wall_contacts[b] == 0 else
+                        min(cap, fluid_cap, math.sqrt(n / wall_contacts[b])))
+                   for b, n in members.items())
+        print('  with every step gain capped at %gx: %.2fx' % (cap, N / cost))

@@ -114,6 +114,11 @@ class Loop {
       fluid_ = std::make_unique<cfd::Fluid>(scene.fluid);
       coupling_ = std::make_unique<cfd::Coupling>(*fluid_, scene.coupling);
       system_.set_coupling(true);
+      // The fluid starts in the fill's void fraction. Left at the clear fluid's 1, the first
+      // step reads the fill's appearance as a sink of (1 − ε)/dt in every filled cell, and the
+      // pressure that answers it kicks the grains at tens of m/s (docs/cfd.md).
+      coupling_->void_fraction(particle_arrays(system_.particles()), eps_);
+      fluid_->reset_void_fraction(eps_);
     }
     result_.dem_dt_s = system_.dt();
     result_.cfd_dt_s = scene.cfd_dt_s;

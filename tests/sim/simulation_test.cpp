@@ -52,6 +52,32 @@ design::Design flowing_design(bool coated) {
     "initial": {"fill": {"count": 300, "x_mm": [0, 30], "y_mm": [0, 3]}, "age_s": 1})");
 }
 
+// A packed fill under a flow from its first step. The fluid must start in the fill's void
+// fraction: when it started clear, the first step read the fill as a sink of (1 − ε)/dt and its
+// pressure kicked the grains at 42 m/s (bench/engine/settled-bed.json failed its blow-up check).
+// Starting at rest, a grain can gain no more than the fastest fluid's speed from drag, the gap's
+// centreline 1.5 ū over the open 17 of the slot's 20 mm, plus g t = 4 mm/s from gravity.
+TEST(Simulation, APackedFillStartsInTheFluidWithoutAKick) {
+  const auto d = small_design(R"(
+    "fluid": {"viscosity_mPa_s": 20},
+    "proppant": {"coating": {"enabled": false}},
+    "injection": {"velocity_m_s": 0.27, "concentration": 0, "inlet": {"y_min_mm": 0, "y_max_mm": 20},
+                  "schedule": {"mode": "continuous", "duration_s": 3e-4, "stop": "duration"}},
+    "initial": {"fill": {"count": 2000, "x_mm": [0, 30], "y_mm": [0, 3]}})");
+  for (auto preset : {design::FidelityPreset::kScreening, design::FidelityPreset::kReference}) {
+    const Scene scene = make_scene(d, make_fidelity(d, preset), 1, 1);
+    ASSERT_EQ(scene.fluid_role, FluidRole::kSolved);
+    LastSnapshot last;
+    const RunResult r = run_simulation(scene, &last);
+    ASSERT_TRUE(r.ok) << r.failure;
+    ASSERT_GT(last.vx.size(), 1500u) << "the fill packs the lower 3 mm";
+    double vmax = 0.0;
+    for (std::size_t i = 0; i < last.vx.size(); ++i)
+      vmax = std::max(vmax, std::hypot(last.vx[i], last.vy[i], last.vz[i]));
+    EXPECT_LT(vmax, 1.5 * 0.27 * 20.0 / 17.0 + 9.81 * last.time_s) << "at t = " << last.time_s;
+  }
+}
+
 TEST(Simulation, SameSeedAndThreadsGiveTheSameRun) {
   const auto d = flowing_design(true);
   const Scene scene = make_scene(d, make_fidelity(d, design::FidelityPreset::kScreening), 7, 1);

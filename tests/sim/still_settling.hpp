@@ -20,11 +20,13 @@ class LastSnapshot : public Observer {
   void on_series(const SeriesPoint&) override {}
   void on_snapshot(const SnapshotView& s) override {
     time_s = s.time_s;
+    vx.assign(s.vx.begin(), s.vx.end());
     vy.assign(s.vy.begin(), s.vy.end());
+    vz.assign(s.vz.begin(), s.vz.end());
     cluster.assign(s.cluster.begin(), s.cluster.end());
   }
   double time_s = 0.0;
-  std::vector<double> vy;
+  std::vector<double> vx, vy, vz;
   std::vector<std::int32_t> cluster;
 };
 
