@@ -30,6 +30,10 @@ Fidelity preset_knobs(design::FidelityPreset preset) {
       f.stiffness_scale = 0.25;
       f.rayleigh_fraction = 0.93;
       f.steps_per_contact = 4.0;
+      // A resting adhesive packing's floor is 4.45 steps (the explicit dashpot, docs/dem.md):
+      // at 4 a settled bed under flow jittered at 0.4–1 mm/s median instead of µm/s and lost
+      // twice to four times as many grains (reports/fidelity-levers/resting-bed).
+      f.adhesive_steps_per_contact = 5.0;
       f.cfd_dt_s = 1e-4;
       break;
   }

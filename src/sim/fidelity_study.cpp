@@ -55,13 +55,17 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
   // The levers of issue 15 that change the physics (4a, 4b), each on screening: a reference-based
   // variant would cost a reference run apiece, and screening is where a longer step is wanted.
   // Their |Δ| is still against reference; screening's own row shows how much of it is screening's.
+  // Screening's own count was 4 until 2026-12-24, below a resting packing's damped floor.
   f = screening;
-  f.adhesive_steps_per_contact = 3.0;
-  v.push_back({"screening+adhesive_steps_3",
-               "screening with 3 steps per resting adhesive contact instead of 4", f});
-  f.adhesive_steps_per_contact = 2.0;
-  v.push_back({"screening+adhesive_steps_2",
-               "screening with 2 steps per resting adhesive contact instead of 4", f});
+  for (const double n : {4.0, 3.0, 2.0}) {
+    if (n == screening.adhesive_steps_per_contact) continue;
+    f.adhesive_steps_per_contact = n;
+    const std::string k = std::to_string(static_cast<int>(n));
+    v.push_back({"screening+adhesive_steps_" + k,
+                 "screening with " + k + " steps per resting adhesive contact instead of " +
+                     std::to_string(static_cast<int>(screening.adhesive_steps_per_contact)),
+                 f});
+  }
   f = screening;
   f.stiffness_scale = 0.05;
   v.push_back({"screening+soft_0_05",

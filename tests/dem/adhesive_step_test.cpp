@@ -236,23 +236,24 @@ ClusterRun resting_cluster(double n, double periods, double restitution = 0.3,
 
 }  // namespace
 
-// The block at the resolution of reference (20), standard (6), screening (4) and the lever (3,
-// 2, 1.5), with the presets' damping (e = 0.3), and undamped. The printed table is the jitter
-// measurement of docs/dem.md "The adhesive step rule". Undamped, the block is stable down to 2
-// steps (between the pair's floor 1.11 and the Gershgorin bound 2.72 of the test above). Damped,
-// it is stable down to 4.45 steps and blows up from 4.40 (measured in steps of 0.05): the contact
-// damping, explicit in the step, lowers the limit from ω dt < 2 to ω dt < 2(√(1 + ζ²) − ζ), and
-// the faster modes of a packing are the more damped ones (each contact's dashpot grows as the
-// square root of its stiffness). So the floor is a property of the packing and its damping: for
-// this one it is above screening's 4. Where it is stable the block keeps all 348 contacts, holds
-// the equilibrium overlap within 0.1 % and its kinetic energy never exceeds the jolt's.
+// The block at the resolution of reference (20), standard (6), screening (5; 4 until
+// 2026-12-24) and the lever (3, 2, 1.5), with the presets' damping (e = 0.3), and undamped. The
+// printed table is the jitter measurement of docs/dem.md "The adhesive step rule". Undamped, the
+// block is stable down to 2 steps (between the pair's floor 1.11 and the Gershgorin bound 2.72 of
+// the test above). Damped, it is stable down to 4.45 steps and blows up from 4.40 (measured in
+// steps of 0.05): the contact damping, explicit in the step, lowers the limit from ω dt < 2 to ω dt
+// < 2(√(1 + ζ²) − ζ), and the faster modes of a packing are the more damped ones (each contact's
+// dashpot grows as the square root of its stiffness). So the floor is a property of the packing and
+// its damping: for this one it is above screening's former 4, which is why screening now takes 5.
+// Where it is stable the block keeps all 348 contacts, holds the equilibrium overlap within 0.1 %
+// and its kinetic energy never exceeds the jolt's.
 TEST(AdhesiveStep, RestingClusterIsStableDownToItsDampedFloorAndJittersBelowIt) {
   const std::size_t bonds = 5 * 6 * 4 * 2 + 6 * 6 * 3;  // x and y bonds, then z bonds
   std::printf(
       "e    steps/adh  dt [s]     KE_end/KE0  KE_peak/KE0  median |v| [m/s]  p90 [m/s]  "
       "overlap/d_eq  contacts\n");
   for (const double e : {0.3, 1.0})
-    for (const double n : {20.0, 6.0, 4.5, 4.0, 3.0, 2.0, 1.5}) {
+    for (const double n : {20.0, 6.0, 5.0, 4.5, 4.0, 3.0, 2.0, 1.5}) {
       const ClusterRun r = resting_cluster(n, 40.0, e);
       std::printf("%.1f  %9.1f  %.3e  %10.3g  %11.3g  %16.3g  %9.3g  %12.5f  %8zu%s\n", e, n,
                   step_at(n), r.ke_end / r.ke0, r.ke_peak / r.ke0, r.speed_median, r.speed_p90,

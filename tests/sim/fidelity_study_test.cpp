@@ -284,8 +284,9 @@ TEST(FidelityStudy, AppendToAFileWithoutSceneColumnIsBadInput) {
   fs::remove_all(dir);
 }
 
-// The levers of issue 15 (4a, 4b) are screening with one or two knobs changed; no preset uses
-// them, and reference resolves the adhesive contact as it always did.
+// The levers of issue 15 (4a, 4b) are screening with one or two knobs changed; screening's own
+// adhesive count is 5 (above a resting packing's damped floor), reference and standard resolve
+// the adhesive contact as they always did, and screening's former 4 stays a variant.
 TEST(FidelityStudy, LeverVariantsAreScreeningWithTheirKnobs) {
   const auto v = fidelity_variants(tiny());
   const auto find = [&](const std::string& name) -> const Fidelity& {
@@ -295,18 +296,21 @@ TEST(FidelityStudy, LeverVariantsAreScreeningWithTheirKnobs) {
     return v[0].fidelity;
   };
   const Fidelity& scr = find("screening");
-  EXPECT_EQ(scr.adhesive_steps_per_contact, 0.0);
+  EXPECT_EQ(scr.adhesive_steps_per_contact, 5.0);
   EXPECT_EQ(find("reference").adhesive_steps_per_contact, 0.0);
   EXPECT_EQ(find("standard").adhesive_steps_per_contact, 0.0);
   const auto lever = [&](const std::string& name, double s, double n) {
     const Fidelity& f = find(name);
-    EXPECT_EQ(differing_knobs(f, scr), (s != scr.stiffness_scale) + (n != 0.0)) << name;
+    EXPECT_EQ(differing_knobs(f, scr),
+              (s != scr.stiffness_scale) + (n != scr.adhesive_steps_per_contact))
+        << name;
     EXPECT_EQ(f.stiffness_scale, s) << name;
     EXPECT_EQ(f.adhesive_steps_per_contact, n) << name;
   };
+  lever("screening+adhesive_steps_4", 0.25, 4.0);
   lever("screening+adhesive_steps_3", 0.25, 3.0);
   lever("screening+adhesive_steps_2", 0.25, 2.0);
-  lever("screening+soft_0_05", 0.05, 0.0);
+  lever("screening+soft_0_05", 0.05, 5.0);
   lever("screening+soft_0_05+adhesive_steps_2", 0.05, 2.0);
   const Fidelity& slept = find("screening+sleeping");
   EXPECT_TRUE(slept.sleeping);
@@ -399,7 +403,7 @@ TEST(FidelityStudy, AppendKeepsTheRowsOfAFileFromBeforeTheAdhesiveStepKnob) {
   EXPECT_EQ(scr.back(), "1");           // coarse_grain: grains
   EXPECT_EQ(scr[scr.size() - 2], "0");  // sleeping
   EXPECT_EQ(scr[scr.size() - 3], "reference");
-  EXPECT_EQ(scr[scr.size() - 6], "0");
+  EXPECT_EQ(scr[scr.size() - 6], "5");             // screening's steps per resting adhesive contact
   EXPECT_GT(std::stod(scr[scr.size() - 5]), 0.0);  // CPU seconds of the run
   fs::remove_all(dir);
 }

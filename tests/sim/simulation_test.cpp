@@ -192,23 +192,29 @@ TEST(Fidelity, StiffnessReductionKeepsTheAdhesiveEquilibriumForce) {
   EXPECT_GT(soft.dem.dt, full.dem.dt) << "a softer contact allows a longer step";
 }
 
-// Lever 4b: no preset resolves the adhesive contact apart from the impact (0 = steps_per_contact),
-// the summary's fidelity record lists the knob, and set, it lengthens the step exactly by the ratio
-// of the counts while the coating sets it (the calibration coating on the calibration scene).
-TEST(Fidelity, AdhesiveStepKnobIsOffInEveryPresetRecordedAndActsOnTheCoatingsLimit) {
+// Lever 4b: every preset resolves the resting adhesive contact with at least 4.5 steps, where
+// AdhesiveStep.RestingClusterIsStableDownToItsDampedFloorAndJittersBelowIt holds a resting
+// packing (its floor is 4.45): reference and standard with their steps_per_contact (the knob at
+// 0), screening with the knob at 5 above its impact count of 4. The summary's fidelity record
+// lists the knob, and it sets the step exactly by the ratio of the counts while the coating sets
+// it (the calibration coating on the calibration scene).
+TEST(Fidelity, EveryPresetHoldsARestingPackingAndTheAdhesiveStepKnobActsOnTheCoatingsLimit) {
   const auto d = design::load_design_file(std::string(FRACOPT_SOURCE_DIR) +
                                           "/designs/calibration-quarter.json");
   for (const auto preset : {design::FidelityPreset::kReference, design::FidelityPreset::kStandard,
                             design::FidelityPreset::kScreening}) {
     const Fidelity f = make_fidelity(d, preset);
-    EXPECT_EQ(f.adhesive_steps_per_contact, 0.0);
-    EXPECT_EQ(to_json(f).at("adhesive_steps_per_contact"), 0.0);
+    const double n =
+        f.adhesive_steps_per_contact > 0.0 ? f.adhesive_steps_per_contact : f.steps_per_contact;
+    EXPECT_GE(n, 4.5) << design::to_string(preset);
+    EXPECT_EQ(to_json(f).at("adhesive_steps_per_contact"), f.adhesive_steps_per_contact);
   }
+  EXPECT_EQ(make_fidelity(d, design::FidelityPreset::kScreening).adhesive_steps_per_contact, 5.0);
   Fidelity f = make_fidelity(d, design::FidelityPreset::kScreening);
   const Scene base = make_scene(d, f, 1, 1);
   f.adhesive_steps_per_contact = 2.0;
   const Scene lever = make_scene(d, f, 1, 1);
-  EXPECT_NEAR(lever.dem.dt / base.dem.dt, f.steps_per_contact / 2.0, 1e-12);
+  EXPECT_NEAR(lever.dem.dt / base.dem.dt, 5.0 / 2.0, 1e-12);
   EXPECT_TRUE(std::any_of(lever.notes.begin(), lever.notes.end(), [](const std::string& n) {
     return n.find("adhesive contact resolved with 2 steps") != std::string::npos;
   })) << ::testing::PrintToString(lever.notes);
