@@ -59,20 +59,14 @@ print('grains slower than 1 mm/s: %.3f' % (sum(1 for s in speed if s < 1e-3) / N
 dt0 = float(sys.argv[2]) if len(sys.argv) > 2 else None
 if dt0:
     fluid_cap = 1e-4 / dt0
-    members = collections.Counter()
     wall_contacts = collections.Counter()
     for i in range(N):
-        members[find(i)] += 1
         wall_contacts[find(i)] += walls[i]
-    cost = 0.0
-    for b, n in members.items():
-        c = wall_contacts[b]
-        gain = fluid_cap if c == 0 else min(fluid_cap, math.sqrt(n / c))
-        cost += n / gain
+    def ceiling(cap):
+        cost = sum(n / min(cap, fluid_cap, math.sqrt(n / wall_contacts[b]) if wall_contacts[b]
+                           else math.inf) for b, n in size.items())
+        return N / cost
     print('rigid-body ceiling at DEM step %.3g s (fluid step 1e-4 s): %.2fx fewer member-steps'
-          % (dt0, N / cost))
+          % (dt0, ceiling(fluid_cap)))
     for cap in (10.0, 3.0):
-        cost = sum(n / (min(cap, fluid_cap) if wall_contacts[b] == 0 else
-                        min(cap, fluid_cap, math.sqrt(n / wall_contacts[b])))
-                   for b, n in members.items())
-        print('  with every step gain capped at %gx: %.2fx' % (cap, N / cost))
+        print('  with every step gain capped at %gx: %.2fx' % (cap, ceiling(cap)))

@@ -125,8 +125,7 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
         dem::choose_time_step(p, r_min, p.dt_impact_speed, f.rayleigh_fraction, f.steps_per_contact,
                               f.adhesive_steps_per_contact);
     p.dt = lim.chosen_s;
-    const double n_adh =
-        f.adhesive_steps_per_contact > 0.0 ? f.adhesive_steps_per_contact : f.steps_per_contact;
+    const double n_adh = f.adhesive_steps();
     if (lim.adhesion_s / n_adh < lim.hertz_s / f.steps_per_contact &&
         lim.adhesion_s / n_adh < f.rayleigh_fraction * lim.rayleigh_s) {
       s.notes.push_back("dem step set by the coating: adhesive contact time " +

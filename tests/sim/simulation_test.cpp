@@ -204,9 +204,7 @@ TEST(Fidelity, EveryPresetHoldsARestingPackingAndTheAdhesiveStepKnobActsOnTheCoa
   for (const auto preset : {design::FidelityPreset::kReference, design::FidelityPreset::kStandard,
                             design::FidelityPreset::kScreening}) {
     const Fidelity f = make_fidelity(d, preset);
-    const double n =
-        f.adhesive_steps_per_contact > 0.0 ? f.adhesive_steps_per_contact : f.steps_per_contact;
-    EXPECT_GE(n, 4.5) << design::to_string(preset);
+    EXPECT_GE(f.adhesive_steps(), 4.5) << design::to_string(preset);
     EXPECT_EQ(to_json(f).at("adhesive_steps_per_contact"), f.adhesive_steps_per_contact);
   }
   EXPECT_EQ(make_fidelity(d, design::FidelityPreset::kScreening).adhesive_steps_per_contact, 5.0);

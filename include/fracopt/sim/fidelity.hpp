@@ -27,10 +27,14 @@ struct Fidelity {
   double rayleigh_fraction = 0.3;   ///< share of the Rayleigh time allowed for the automatic step
   double steps_per_contact = 10.0;  ///< steps resolving the Hertz contact at impact_speed
   /// Steps resolving the coating's resting adhesive contact (dem::TimeStepLimits::adhesion_s);
-  /// 0: steps_per_contact, as in every preset. A fidelity lever (issue 15, 4b), measured in
-  /// reports/fidelity-levers; its floor is the stability of the packing's fastest mode
-  /// (docs/dem.md "The adhesive step rule").
+  /// 0: steps_per_contact, as in reference and standard (screening: 5). A fidelity lever
+  /// (issue 15, 4b), measured in reports/fidelity-levers; its floor is the stability of the
+  /// packing's fastest mode (docs/dem.md "The adhesive step rule").
   double adhesive_steps_per_contact = 0.0;
+  /// The steps that resolve the adhesive contact, with 0 read as steps_per_contact.
+  double adhesive_steps() const {
+    return adhesive_steps_per_contact > 0.0 ? adhesive_steps_per_contact : steps_per_contact;
+  }
   /// Fastest expected impact, as a multiple of the slurry velocity, for the automatic step
   /// (dry scenes use the free-fall speed over the slot height instead).
   double impact_speed_factor = 1.5;
