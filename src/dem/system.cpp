@@ -35,6 +35,7 @@ System::System(Params params) : p_(params) {
     old_hroll_[c] = Column<double>(104 + c);
   }
   p_ratio_ = Column<double>(47);
+  for (int c = 0; c < kAugChannels; ++c) aug_[c] = Column<double>(107 + c);
   size_block_buffers();
 }
 
@@ -149,7 +150,43 @@ void System::step() {
                     (times_.rebuild_s - rebuild_before);
 }
 
+namespace {
+
+// Implicit damping's velocity update (Params::implicit_damping): the change dv the explicit
+// update would make, divided by the grain's augmented mass over its mass, 1 + a_t + Σ (a_n − a_t)
+// n nᵀ, a symmetric 3 × 3 solved by its adjugate; the drag impulse J likewise (the fluid gets
+// the impulse the grain felt). A grain touching nothing has the identity, and dv and J come out
+// unchanged to the last bit.
+struct Augmented {
+  double c00, c01, c02, c11, c12, c22, inv_det;
+  Augmented(double s, double xx, double yy, double zz, double xy, double xz, double yz) {
+    const double m00 = 1.0 + s + xx, m11 = 1.0 + s + yy, m22 = 1.0 + s + zz;
+    c00 = m11 * m22 - yz * yz;
+    c01 = xz * yz - xy * m22;
+    c02 = xy * yz - xz * m11;
+    c11 = m00 * m22 - xz * xz;
+    c12 = xy * xz - m00 * yz;
+    c22 = m00 * m11 - xy * xy;
+    inv_det = 1.0 / (m00 * c00 + xy * c01 + xz * c02);
+  }
+  void solve(double& v0, double& v1, double& v2) const {
+    const double a = (c00 * v0 + c01 * v1 + c02 * v2) * inv_det;
+    const double b = (c01 * v0 + c11 * v1 + c12 * v2) * inv_det;
+    const double c = (c02 * v0 + c12 * v1 + c22 * v2) * inv_det;
+    v0 = a;
+    v1 = b;
+    v2 = c;
+  }
+};
+
+}  // namespace
+
 bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {
+  return p_.implicit_damping ? integrate_block_as<true>(i0, i1) : integrate_block_as<false>(i0, i1);
+}
+
+template <bool kImplicit>
+bool System::integrate_block_as(std::uint32_t i0, std::uint32_t i1) {
   const double dt = dt_;
   const double gx = p_.gravity[0], gy = p_.gravity[1], gz = p_.gravity[2];
   const double half_skin2 = 0.25 * skin_ * skin_;
@@ -185,6 +222,9 @@ bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {
   double* jx = pa_.jx.data();  // NOLINT
   double* jy = pa_.jy.data();
   double* jz = pa_.jz.data();
+  const double* au[kAugChannels] = {};
+  if constexpr (kImplicit)
+    for (int c = 0; c < kAugChannels; ++c) au[c] = aug_[c].data();
   int moved = 0;
   if (coupling_) {
     // The relaxation factor only changes with drag_k (once per fluid step): one expm1 per
@@ -209,25 +249,39 @@ bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {
       const double Fz = fz[i] + mi * gz + ez[i];
       const bool free = ki * dt / mi < 1e-12;
       const double v0x = vx[i], v0y = vy[i], v0z = vz[i];
-      const double fx1 = free ? v0x + Fx * dt / mi : v0x + (ux[i] + Fx / ki - v0x) * ri;
-      const double fy1 = free ? v0y + Fy * dt / mi : v0y + (uy[i] + Fy / ki - v0y) * ri;
-      const double fz1 = free ? v0z + Fz * dt / mi : v0z + (uz[i] + Fz / ki - v0z) * ri;
+      double fx1 = free ? v0x + Fx * dt / mi : v0x + (ux[i] + Fx / ki - v0x) * ri;
+      double fy1 = free ? v0y + Fy * dt / mi : v0y + (uy[i] + Fy / ki - v0y) * ri;
+      double fz1 = free ? v0z + Fz * dt / mi : v0z + (uz[i] + Fz / ki - v0z) * ri;
+      double dj0 = mi * (fx1 - v0x) - Fx * dt;
+      double dj1 = mi * (fy1 - v0y) - Fy * dt;
+      double dj2 = mi * (fz1 - v0z) - Fz * dt;
+      double rot = 1.0;
+      if constexpr (kImplicit) {
+        const Augmented M(au[0][i], au[1][i], au[2][i], au[3][i], au[4][i], au[5][i], au[6][i]);
+        double d0 = fx1 - v0x, d1 = fy1 - v0y, d2 = fz1 - v0z;
+        M.solve(d0, d1, d2);
+        M.solve(dj0, dj1, dj2);
+        fx1 = v0x + d0;
+        fy1 = v0y + d1;
+        fz1 = v0z + d2;
+        rot = 1.0 / (1.0 + au[0][i]);
+      }
       const double v1x = awake ? fx1 : 0.0;
       const double v1y = awake ? fy1 : 0.0;
       const double v1z = awake ? fz1 : 0.0;
       // A sleeper (kAsleep) at rest feels the drag k u_f, which the bed under it carries: that
       // impulse goes to the fluid as an awake grain at rest would give it. Parked grains give none.
       const double slept = sleep[i] == kAsleep ? ki * dt : 0.0;
-      jx[i] += awake ? mi * (v1x - v0x) - Fx * dt : slept * ux[i];
-      jy[i] += awake ? mi * (v1y - v0y) - Fy * dt : slept * uy[i];
-      jz[i] += awake ? mi * (v1z - v0z) - Fz * dt : slept * uz[i];
+      jx[i] += awake ? dj0 : slept * ux[i];
+      jy[i] += awake ? dj1 : slept * uy[i];
+      jz[i] += awake ? dj2 : slept * uz[i];
       vx[i] = v1x;
       vy[i] = v1y;
       vz[i] = v1z;
       x[i] += awake ? v1x * dt : 0.0;
       y[i] += awake ? v1y * dt : 0.0;
       z[i] += awake ? v1z * dt : 0.0;
-      const double inv_i = dt / (0.4 * mi * rad[i] * rad[i]);
+      const double inv_i = rot * dt / (0.4 * mi * rad[i] * rad[i]);
       wx[i] = awake ? wx[i] + tx[i] * inv_i : 0.0;
       wy[i] = awake ? wy[i] + ty[i] * inv_i : 0.0;
       wz[i] = awake ? wz[i] + tz[i] * inv_i : 0.0;
@@ -244,16 +298,25 @@ bool System::integrate_block(std::uint32_t i0, std::uint32_t i1) {
       const double awake = sleep[i] ? 0.0 : 1.0;
       // implicit_drag_velocity's k = 0 branch written out: the call keeps its expm1 branch
       // (0·dt/m is not folded), which stopped this loop from vectorising.
-      const double v1x = awake * (vx[i] + (fx[i] + mi * gx) * dt / mi);
-      const double v1y = awake * (vy[i] + (fy[i] + mi * gy) * dt / mi);
-      const double v1z = awake * (vz[i] + (fz[i] + mi * gz) * dt / mi);
+      double d0 = (fx[i] + mi * gx) * dt / mi;
+      double d1 = (fy[i] + mi * gy) * dt / mi;
+      double d2 = (fz[i] + mi * gz) * dt / mi;
+      double rot = 1.0;
+      if constexpr (kImplicit) {
+        const Augmented M(au[0][i], au[1][i], au[2][i], au[3][i], au[4][i], au[5][i], au[6][i]);
+        M.solve(d0, d1, d2);
+        rot = 1.0 / (1.0 + au[0][i]);
+      }
+      const double v1x = awake * (vx[i] + d0);
+      const double v1y = awake * (vy[i] + d1);
+      const double v1z = awake * (vz[i] + d2);
       vx[i] = v1x;
       vy[i] = v1y;
       vz[i] = v1z;
       x[i] += v1x * dt;
       y[i] += v1y * dt;
       z[i] += v1z * dt;
-      const double inv_i = awake * dt / (0.4 * mi * rad[i] * rad[i]);
+      const double inv_i = awake * rot * dt / (0.4 * mi * rad[i] * rad[i]);
       wx[i] = awake * wx[i] + tx[i] * inv_i;
       wy[i] = awake * wy[i] + ty[i] * inv_i;
       wz[i] = awake * wz[i] + tz[i] * inv_i;

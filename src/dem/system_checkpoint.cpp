@@ -13,7 +13,7 @@
 namespace fracopt::dem {
 
 namespace {
-constexpr std::size_t kSystemSize = 7864;
+constexpr std::size_t kSystemSize = 8176;
 }  // namespace
 
 template <class Ar>
@@ -73,11 +73,11 @@ void System::checkpoint_fields(Ar& ar) {
 
   // Not stored: p_ and the constants derived from it (dt_, skin_, cell_, ncell_, law_pp_,
   // law_pw_: the same design builds them), and the scratch of rebuild() and of a step
-  // (dwell_steps_ from p_.sleep; wake_ and wake_foreign_, zeroed
-  // at the start of every force pass; cell_start_, cell_pos_, old_*, cell_of_, order_, member_,
-  // range_total_, parts_, work_, scratch_): each writes it before it reads it. Nor the threads'
-  // split of the blocks (split_*): it moves which thread computes a block, not what it computes,
-  // and starts even again on a resume.
+  // (dwell_steps_ from p_.sleep; wake_ and wake_foreign_, and implicit damping's aug_ and
+  // foreign_aug_, zeroed at the start of every force pass; cell_start_, cell_pos_, old_*, cell_of_,
+  // order_, member_, range_total_, parts_, work_, scratch_): each writes it before it reads it. Nor
+  // the threads' split of the blocks (split_*): it moves which thread computes a block, not what it
+  // computes, and starts even again on a resume.
   static_assert(state::SizeIs<sizeof(System), kSystemSize>::value,
                 "a member was added to System: list it above (or say why not) and update "
                 "kSystemSize");

@@ -28,6 +28,17 @@ void System::forces_and_integrate() {
     wake_.resize(n);
     for (int b = 0; b < blocks; ++b) wake_foreign_[b].resize(block_reach_[b] - block_[b + 1]);
   }
+  const bool implicit = p_.implicit_damping;
+  if (implicit) {
+    for (auto& c : aug_) c.resize_for_overwrite(n);  // zeroed per block below
+    for (std::size_t b = foreign_aug_.size(); b < static_cast<std::size_t>(blocks); ++b) {
+      foreign_aug_.emplace_back();
+      for (int c = 0; c < kAugChannels; ++c)
+        foreign_aug_[b][c] = Column<double>(200 + kAugChannels * b + c);
+    }
+    for (int b = 0; b < blocks; ++b)
+      for (auto& c : foreign_aug_[b]) c.resize_for_overwrite(block_reach_[b] - block_[b + 1]);
+  }
   // In each pass thread v takes the contiguous blocks [first[v], first[v + 1]) and keeps
   // them from step to step, so its particles stay in its cache (handing blocks to whichever
   // thread is free cost 1.6x on two threads here). Where the ranges split follows the
@@ -68,13 +79,20 @@ void System::forces_and_integrate() {
           G[c] = foreign_[b][c].data();
           foreign_[b][c].fill(0.0);
         }
+        double* GA[kAugChannels] = {};
+        if (implicit)
+          for (int c = 0; c < kAugChannels; ++c) {
+            std::fill(aug_[c].data() + i0, aug_[c].data() + i1, 0.0);
+            GA[c] = foreign_aug_[b][c].data();
+            foreign_aug_[b][c].fill(0.0);
+          }
         if (sleep_on) {
           std::fill(wake_.begin() + i0, wake_.begin() + i1, std::uint8_t{0});
           std::fill(wake_foreign_[b].begin(), wake_foreign_[b].end(), std::uint8_t{0});
         }
         std::size_t c_local = 0, w_local = 0;
         double ov_pairs = 0.0, ov_walls = 0.0;
-        pair_forces(b, i0, i1, G, c_local, ov_pairs);
+        pair_forces(b, i0, i1, G, GA, c_local, ov_pairs);
         wall_forces(i0, i1, w_local, ov_walls);
         contacts += c_local;
         wall_contacts += w_local;
@@ -96,6 +114,12 @@ void System::forces_and_integrate() {
             const double* g = foreign_[s][c].data();
             for (std::uint32_t j = j0; j < j1; ++j) F[c][j] += g[j - base];
           }
+          if (implicit)
+            for (int c = 0; c < kAugChannels; ++c) {
+              const double* g = foreign_aug_[s][c].data();
+              double* a = aug_[c].data();
+              for (std::uint32_t j = j0; j < j1; ++j) a[j] += g[j - base];
+            }
           if (sleep_on) {
             const std::uint8_t* wf = wake_foreign_[s].data();
             for (std::uint32_t j = j0; j < j1; ++j) wake_[j] |= wf[j - base];

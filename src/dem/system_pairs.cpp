@@ -30,9 +30,10 @@ struct PairLawArrays {
   LawParticles p;
   double* h[6];    // per list entry: tangential history, then epsd2 rolling history (or null)
   double* out[9];  // per touching entry: force on i, torque on i, torque on j
+  double* aug[5];  // per touching entry, implicit damping only: a_t, a_n − a_t, the normal n
 };
 
-template <ph::RollingModel kRolling>
+template <ph::RollingModel kRolling, bool kImplicit>
 double pair_law(const ph::ContactLawConstants& c, double K, bool lens, const PairLawArrays& A,
                 std::uint32_t nt) {
   double ov = 0.0;
@@ -70,14 +71,75 @@ double pair_law(const ph::ContactLawConstants& c, double K, bool lens, const Pai
     A.out[6][q] = out.tj0;
     A.out[7][q] = out.tj1;
     A.out[8][q] = out.tj2;
+    if constexpr (kImplicit) {
+      // Both partners' share of the contact's modes (docs/dem.md "Implicit contact damping"):
+      // a = dt c / 2 with c the dashpot over the mode's mass, normal (1/m*) and tangential
+      // (1/m* plus each side's lever² / I = 2.5 (l/r)² / m, the rotation the slip carries; taken
+      // at l = r, an upper bound by (r/l)² − 1 < δ/r, which keeps it stable).
+      const double half_dt_over_m = 0.5 * c.dt / m_star;
+      const double a_n = half_dt_over_m * out.damp_n;
+      const double a_t = 3.5 * half_dt_over_m * out.damp_t;
+      A.aug[0][q] = a_t;
+      A.aug[1][q] = a_n - a_t;
+      A.aug[2][q] = dx * inv_r;
+      A.aug[3][q] = dy * inv_r;
+      A.aug[4][q] = dz * inv_r;
+    }
   }
   return ov;
+}
+
+// The law pass's per-contact results, as the scatter reads them.
+struct ScatterArrays {
+  const std::uint32_t* touch;
+  const std::uint32_t* nbi;
+  const std::uint32_t* nbj;
+  const double* f[9];    // force on i, torque on i, torque on j
+  const double* aug[5];  // implicit damping: a_t, a_n − a_t, n
+};
+
+// Adds each contact's force and torques to its two particles in list order (deterministic), and
+// with implicit damping its augmentation, a_t and (a_n − a_t) n nᵀ, to both. A partner past the
+// block's end i1 goes to the block's boundary buffers G and GA, which start at i1.
+template <bool kImplicit>
+void scatter(const ScatterArrays& A, std::uint32_t nt, std::uint32_t i1, double* const* F,
+             double* const* G, double* const* AU, double* const* GA) {
+  for (std::uint32_t q = 0; q < nt; ++q) {
+    const std::uint32_t k = A.touch[q];
+    const std::uint32_t i = A.nbi[k], j = A.nbj[k];
+    F[0][i] += A.f[0][q];
+    F[1][i] += A.f[1][q];
+    F[2][i] += A.f[2][q];
+    F[3][i] += A.f[3][q];
+    F[4][i] += A.f[4][q];
+    F[5][i] += A.f[5][q];
+    const bool own = j < i1;
+    double* const* dst = own ? F : G;
+    const std::uint32_t jd = own ? j : j - i1;
+    dst[0][jd] -= A.f[0][q];
+    dst[1][jd] -= A.f[1][q];
+    dst[2][jd] -= A.f[2][q];
+    dst[3][jd] += A.f[6][q];
+    dst[4][jd] += A.f[7][q];
+    dst[5][jd] += A.f[8][q];
+    if constexpr (kImplicit) {
+      const double at = A.aug[0][q], w = A.aug[1][q];
+      const double e0 = A.aug[2][q], e1 = A.aug[3][q], e2 = A.aug[4][q];
+      const double t[7] = {at,          w * e0 * e0, w * e1 * e1, w * e2 * e2,
+                           w * e0 * e1, w * e0 * e2, w * e1 * e2};
+      double* const* adst = own ? AU : GA;
+      for (int c = 0; c < 7; ++c) {
+        AU[c][i] += t[c];
+        adst[c][jd] += t[c];
+      }
+    }
+  }
 }
 
 }  // namespace
 
 void System::pair_forces(int b, std::uint32_t i0, std::uint32_t i1, double* const* G,
-                         std::size_t& contacts, double& max_ov) {
+                         double* const* GA, std::size_t& contacts, double& max_ov) {
   PairScratch& sc = scratch_[omp_get_thread_num()];  // per thread: stays in its cache
   const double* x = pa_.x.data();
   const double* y = pa_.y.data();
@@ -167,6 +229,9 @@ void System::pair_forces(int b, std::uint32_t i0, std::uint32_t i1, double* cons
   // (B) the contact law over the touching entries.
   for (auto* c : {&sc.f0, &sc.f1, &sc.f2, &sc.ti0, &sc.ti1, &sc.ti2, &sc.tj0, &sc.tj1, &sc.tj2})
     c->resize_for_overwrite(nt);
+  const bool implicit = p_.implicit_damping;
+  if (implicit)
+    for (auto& c : sc.aug) c.resize_for_overwrite(nt);
   const PairLawArrays arrays{
       tl,
       nbi,
@@ -175,46 +240,32 @@ void System::pair_forces(int b, std::uint32_t i0, std::uint32_t i1, double* cons
       law_particles(pa_, p_ratio_.data()),
       {h[0], h[1], h[2], h[3], h[4], h[5]},
       {sc.f0.data(), sc.f1.data(), sc.f2.data(), sc.ti0.data(), sc.ti1.data(), sc.ti2.data(),
-       sc.tj0.data(), sc.tj1.data(), sc.tj2.data()}};
+       sc.tj0.data(), sc.tj1.data(), sc.tj2.data()},
+      {sc.aug[0].data(), sc.aug[1].data(), sc.aug[2].data(), sc.aug[3].data(), sc.aug[4].data()}};
   const bool adh = p_.adhesion.enabled && p_.adhesion.k > 0;
   const double K = adh ? p_.adhesion.k : 0.0;
   const bool lens = p_.adhesion.area == ph::AdhesionArea::kSjkrLens;
   max_ov = ph::visit_rolling(p_.rolling, [&](auto model) {
-    return pair_law<decltype(model)::value>(law_pp_, K, lens, arrays, nt);
+    return implicit ? pair_law<decltype(model)::value, true>(law_pp_, K, lens, arrays, nt)
+                    : pair_law<decltype(model)::value, false>(law_pp_, K, lens, arrays, nt);
   });
 
   // (C) scatter, in list order (deterministic).
+  const ScatterArrays out{
+      tl,
+      nbi,
+      nbj,
+      {sc.f0.data(), sc.f1.data(), sc.f2.data(), sc.ti0.data(), sc.ti1.data(), sc.ti2.data(),
+       sc.tj0.data(), sc.tj1.data(), sc.tj2.data()},
+      {sc.aug[0].data(), sc.aug[1].data(), sc.aug[2].data(), sc.aug[3].data(), sc.aug[4].data()}};
   double* F[6] = {pa_.fx.data(), pa_.fy.data(), pa_.fz.data(),
                   pa_.tx.data(), pa_.ty.data(), pa_.tz.data()};
-  const double* f0 = sc.f0.data();
-  const double* f1 = sc.f1.data();
-  const double* f2 = sc.f2.data();
-  const double* a0 = sc.ti0.data();
-  const double* a1 = sc.ti1.data();
-  const double* a2 = sc.ti2.data();
-  const double* b0 = sc.tj0.data();
-  const double* b1 = sc.tj1.data();
-  const double* b2 = sc.tj2.data();
-  for (std::uint32_t q = 0; q < nt; ++q) {
-    const std::uint32_t k = tl[q];
-    const std::uint32_t i = nbi[k], j = nbj[k];
-    F[0][i] += f0[q];
-    F[1][i] += f1[q];
-    F[2][i] += f2[q];
-    F[3][i] += a0[q];
-    F[4][i] += a1[q];
-    F[5][i] += a2[q];
-    // A partner past the block's end goes to the block's boundary buffer, which starts at i1.
-    const bool own = j < i1;
-    double* const* dst = own ? F : G;
-    const std::uint32_t jd = own ? j : j - i1;
-    dst[0][jd] -= f0[q];
-    dst[1][jd] -= f1[q];
-    dst[2][jd] -= f2[q];
-    dst[3][jd] += b0[q];
-    dst[4][jd] += b1[q];
-    dst[5][jd] += b2[q];
-  }
+  double* AU[kAugChannels];
+  for (int c = 0; c < kAugChannels; ++c) AU[c] = implicit ? aug_[c].data() : nullptr;
+  if (implicit)
+    scatter<true>(out, nt, i1, F, G, AU, GA);
+  else
+    scatter<false>(out, nt, i1, F, G, AU, GA);
 }
 
 std::uint32_t System::pair_check_sleeping(int b, std::uint32_t i0, std::uint32_t i1,

@@ -24,11 +24,12 @@ struct WallLawArrays {
   const std::uint32_t* list;  // particles touching the face
   const double* pos;          // the coordinate normal to the face
   LawParticles p;
-  double* h[6];  // the face's tangential history, then its epsd2 rolling history (or null)
-  double* F[6];  // force and torque accumulators
+  double* h[6];    // the face's tangential history, then its epsd2 rolling history (or null)
+  double* F[6];    // force and torque accumulators
+  double* aug[7];  // implicit damping's augmentation (System::aug_), or null
 };
 
-template <ph::RollingModel kRolling>
+template <ph::RollingModel kRolling, bool kImplicit>
 double wall_law(const ph::ContactLawConstants& c, double K, bool lens, int face, double box,
                 const WallLawArrays& A, std::uint32_t n) {
   const int d = face / 2;
@@ -57,6 +58,15 @@ double wall_law(const ph::ContactLawConstants& c, double K, bool lens, int face,
     A.F[3][k] += out.ti0;
     A.F[4][k] += out.ti1;
     A.F[5][k] += out.ti2;
+    if constexpr (kImplicit) {
+      // The wall is the partner at rest: the modes' masses are the grain's own (pair_law; the
+      // lever taken at r).
+      const double half_dt_over_m = 0.5 * c.dt / A.p.mass[k];
+      const double a_n = half_dt_over_m * out.damp_n;
+      const double a_t = 3.5 * half_dt_over_m * out.damp_t;
+      A.aug[0][k] += a_t;
+      A.aug[1 + d][k] += a_n - a_t;  // n nᵀ of a face normal along axis d: its diagonal entry
+    }
   }
   return ov;
 }
@@ -182,9 +192,14 @@ void System::wall_forces(std::uint32_t i0, std::uint32_t i1, std::size_t& contac
         law_particles(pa_, p_ratio_.data()),
         {history(f, 0), history(f, 1), history(f, 2), epsd2 ? history(f, 3) : nullptr,
          epsd2 ? history(f, 4) : nullptr, epsd2 ? history(f, 5) : nullptr},
-        {pa_.fx.data(), pa_.fy.data(), pa_.fz.data(), pa_.tx.data(), pa_.ty.data(), pa_.tz.data()}};
+        {pa_.fx.data(), pa_.fy.data(), pa_.fz.data(), pa_.tx.data(), pa_.ty.data(), pa_.tz.data()},
+        {aug_[0].data(), aug_[1].data(), aug_[2].data(), aug_[3].data(), aug_[4].data(),
+         aug_[5].data(), aug_[6].data()}};
+    const bool implicit = p_.implicit_damping;
     const double face_ov = ph::visit_rolling(p_.rolling, [&](auto model) {
-      return wall_law<decltype(model)::value>(law_pw_, K, lens, f, p_.box[d], A, nw[f]);
+      constexpr auto m = decltype(model)::value;
+      return implicit ? wall_law<m, true>(law_pw_, K, lens, f, p_.box[d], A, nw[f])
+                      : wall_law<m, false>(law_pw_, K, lens, f, p_.box[d], A, nw[f]);
     });
     ov = std::max(ov, face_ov);
   }

@@ -27,6 +27,8 @@ constexpr Names<DragLaw, 3> kDrag{{{DragLaw::kGidaspow, "gidaspow"},
 constexpr Names<FluidForce, 3> kFluidForce{{{FluidForce::kConsistent, "consistent"},
                                             {FluidForce::kPressureGradient, "pressure_gradient"},
                                             {FluidForce::kPaperEq5, "paper_eq5"}}};
+constexpr Names<ContactDamping, 2> kContactDamping{
+    {{ContactDamping::kExplicit, "explicit"}, {ContactDamping::kImplicit, "implicit"}}};
 constexpr Names<Objective, 2> kObjective{{{Objective::kMaxPoreVolumeRatio, "max_pore_volume_ratio"},
                                           {Objective::kMaxPoreScore, "max_pore_score"}}};
 constexpr Names<BankOutline, 2> kOutline{
@@ -90,6 +92,7 @@ FRACOPT_ENUM_NAMES(FidelityPreset, kFidelity)
 FRACOPT_ENUM_NAMES(FluidModel, kFluid)
 FRACOPT_ENUM_NAMES(DragLaw, kDrag)
 FRACOPT_ENUM_NAMES(FluidForce, kFluidForce)
+FRACOPT_ENUM_NAMES(ContactDamping, kContactDamping)
 FRACOPT_ENUM_NAMES(Objective, kObjective)
 FRACOPT_ENUM_NAMES(TimeScaling, kTimeScaling)
 FRACOPT_ENUM_NAMES(DesignVariable, kVariable)

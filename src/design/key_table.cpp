@@ -227,6 +227,15 @@ void add_model_keys(KeyBuilder& b) {
                     "parcels of k^3 grains, k grain diameters across (>= 1); null: grains. "
                     "A fidelity lever with its measured error: docs/simulation.md",
                     FRACOPT_ACC(numerics.coarse_grain));
+  b.optional_name<ContactDamping>(
+      "/numerics/contact_damping",
+      "contact dashpots at the step's start velocities (explicit) or each grain's own velocity at "
+      "its end (implicit: stable at any damping); null: the preset's. docs/dem.md",
+      FRACOPT_ACC(numerics.contact_damping));
+  b.optional_number("/numerics/adhesive_steps_per_contact", gt(0), kNone,
+                    "DEM steps per resting adhesive contact time; null: the preset's. Below the "
+                    "packing's stability floor a resting bank jitters: docs/dem.md",
+                    FRACOPT_ACC(numerics.adhesive_steps_per_contact));
   b.integer("/numerics/seed", 1, closed(0, kSeedMax), "random seed of injection and fill",
             FRACOPT_ACC(numerics.seed));
   b.integer("/numerics/threads", 0, closed(0, 4096), "OpenMP threads; 0: all cores",

@@ -58,7 +58,7 @@ const char* const kFidelityCsvHeader =
     "variant,status,preset,stiffness_scale,dem_dt_s,rayleigh_fraction,steps_per_contact,cfd_dt_s,"
     "fluid_model,pore_volume_ratio,placed_fraction,exited_fraction,injected,settled,clusters,"
     "largest_cluster,abs_dC,abs_dplaced,abs_dexited,wall_time_s,speedup_vs_reference,seed,scene,"
-    "adhesive_steps_per_contact,cpu_s,bank_height_m,baseline,sleeping,coarse_grain";
+    "adhesive_steps_per_contact,cpu_s,bank_height_m,baseline,sleeping,coarse_grain,contact_damping";
 
 std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
                               const sim::FidelityMeasurement* ref, const std::string& scene) {
@@ -74,7 +74,7 @@ std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
   std::snprintf(
       buf, sizeof buf,
       "%s,%s,%s,%g,%.4g,%g,%g,%.4g,%s,%.6f,%.6f,%.6f,%llu,%llu,%zu,%zu,%.6g,%.6g,%.6g,"
-      "%.2f,%.3g,%llu,%s,%g,%.2f,%.6g,%s,%d,%s",
+      "%.2f,%.3g,%llu,%s,%g,%.2f,%.6g,%s,%d,%s,%s",
       m.variant.name.c_str(), m.ok ? "ok" : "failed",
       std::string(design::to_string(f.preset)).c_str(), f.stiffness_scale, m.dem_dt_s,
       f.rayleigh_fraction, f.steps_per_contact, f.cfd_dt_s,
@@ -82,7 +82,8 @@ std::string fidelity_csv_line(const sim::FidelityMeasurement& m,
       static_cast<unsigned long long>(m.injected), static_cast<unsigned long long>(m.settled),
       m.clusters, m.largest, dc, dp, de, m.wall_s, speedup, static_cast<unsigned long long>(m.seed),
       scene.c_str(), f.adhesive_steps_per_contact, m.cpu_s, m.bank_height_m,
-      ref ? ref->variant.name.c_str() : "", f.sleeping ? 1 : 0, knob_cell(f.coarse_grain).c_str());
+      ref ? ref->variant.name.c_str() : "", f.sleeping ? 1 : 0, knob_cell(f.coarse_grain).c_str(),
+      std::string(design::to_string(f.contact_damping)).c_str());
   return buf;
 }
 
@@ -151,6 +152,7 @@ std::optional<std::size_t> KeptRows::find(const sim::FidelityVariant& v, std::ui
   const std::optional<std::size_t> c_adhesive = optional_column(csv, "adhesive_steps_per_contact");
   const std::optional<std::size_t> c_sleeping = optional_column(csv, "sleeping");
   const std::optional<std::size_t> c_coarse = optional_column(csv, "coarse_grain");
+  const std::optional<std::size_t> c_damping = optional_column(csv, "contact_damping");
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     const auto& cell = csv.rows[r];
     if (cell[c_name] != v.name || cell[c_status] != "ok") continue;
@@ -167,6 +169,10 @@ std::optional<std::size_t> KeptRows::find(const sim::FidelityVariant& v, std::ui
     if (adhesive != knob_cell(v.fidelity.adhesive_steps_per_contact)) continue;
     // Rows from before coarse graining ran grains: k = 1.
     if ((c_coarse ? cell[*c_coarse] : "1") != knob_cell(v.fidelity.coarse_grain)) continue;
+    // Rows from before the damping knob took the dashpot explicitly.
+    if ((c_damping ? cell[*c_damping] : "explicit") !=
+        design::to_string(v.fidelity.contact_damping))
+      continue;
     const std::string sleeping =
         c_sleeping ? cell[*c_sleeping] : sleeping_before_the_column(cell[c_name]);
     if (sleeping == (v.fidelity.sleeping ? "1" : "0")) return r;
@@ -202,11 +208,13 @@ std::vector<std::string> KeptRows::lines() const {
       const std::optional<std::size_t> c = optional_column(csv, header[k]);
       // A column the older file lacks: the adhesive step was steps_per_contact's (0), the
       // baseline was reference, sleeping was off but in the variant named for it, every
-      // element was a grain (coarse_grain 1), the CPU time and bank height were not recorded.
+      // element was a grain (coarse_grain 1), the dashpot was explicit, the CPU time and bank
+      // height were not recorded.
       const std::string value = c                                           ? cell[*c]
                                 : header[k] == "adhesive_steps_per_contact" ? "0"
                                 : header[k] == "baseline"                   ? "reference"
                                 : header[k] == "coarse_grain"               ? "1"
+                                : header[k] == "contact_damping"            ? "explicit"
                                 : header[k] == "sleeping"
                                     ? sleeping_before_the_column(cell[csv.column("variant")])
                                     : "nan";

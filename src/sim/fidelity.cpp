@@ -50,6 +50,8 @@ Fidelity make_fidelity(const design::Design& design, design::FidelityPreset pres
   if (n.dem_dt_s) f.dem_dt_s = *n.dem_dt_s;
   if (n.cfd_dt_s) f.cfd_dt_s = *n.cfd_dt_s;
   if (n.coarse_grain) f.coarse_grain = *n.coarse_grain;
+  if (n.contact_damping) f.contact_damping = *n.contact_damping;
+  if (n.adhesive_steps_per_contact) f.adhesive_steps_per_contact = *n.adhesive_steps_per_contact;
   return f;
 }
 
@@ -67,6 +69,7 @@ nlohmann::json to_json(const Fidelity& f) {
       {"rayleigh_fraction", f.rayleigh_fraction},
       {"steps_per_contact", f.steps_per_contact},
       {"adhesive_steps_per_contact", f.adhesive_steps_per_contact},
+      {"contact_damping", design::to_string(f.contact_damping)},
       {"impact_speed_factor", f.impact_speed_factor},
       {"cfd_dt_s", f.cfd_dt_s},
       {"steady_stop", f.steady_stop},

@@ -66,6 +66,23 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
                      std::to_string(static_cast<int>(screening.adhesive_steps_per_contact)),
                  f});
   }
+  // Implicit contact damping: the step it would allow (the undamped floor) measured against
+  // screening's own, and the same step with the dashpot explicit beside it above.
+  for (const double n : {5.0, 2.5, 1.5}) {
+    f = screening;
+    f.contact_damping = design::ContactDamping::kImplicit;
+    f.adhesive_steps_per_contact = n;
+    char k[16];
+    std::snprintf(k, sizeof k, "%g", n);
+    std::string tag = k;
+    std::replace(tag.begin(), tag.end(), '.', '_');
+    v.push_back({n == screening.adhesive_steps_per_contact
+                     ? std::string("screening+implicit_damping")
+                     : "screening+implicit_damping+adhesive_steps_" + tag,
+                 std::string("screening with the contact dashpots implicit (docs/dem.md) and ") +
+                     k + " steps per resting adhesive contact",
+                 f});
+  }
   f = screening;
   f.stiffness_scale = 0.05;
   v.push_back({"screening+soft_0_05",

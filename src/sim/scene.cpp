@@ -141,6 +141,8 @@ Scene make_scene(const design::Design& d, const Fidelity& f, std::uint64_t seed,
   // times as resolved (steps_per_contact steps each), the other thresholds dem::Sleep's (the
   // force thresholds scale with these two, the wake thresholds are dem::Sleep::hysteresis times
   // the sleep ones).
+  p.implicit_damping = f.contact_damping == design::ContactDamping::kImplicit;
+  if (p.implicit_damping) s.notes.push_back("contact damping implicit (docs/dem.md)");
   p.sleep.enabled = f.sleeping;
   p.sleep.speed = 0.1 * d.bank.settle_speed_m_s;
   p.sleep.dwell_s = 20.0 * f.steps_per_contact * p.dt;

@@ -111,8 +111,9 @@ TEST(AdhesiveStep, AdheredPairShearModeGoesUnstableWhereSymplecticEulerSays) {
   EXPECT_NEAR(n_crit, M_PI / (2.0 * std::sqrt(2.0)), 2e-3 * n_crit);
 
   // Largest relative tangential speed at the contact over `steps`, relative to the start.
-  const auto shear_growth = [&](double n, int steps, double restitution) {
+  const auto shear_growth = [&](double n, int steps, double restitution, bool implicit = false) {
     fd::Params p = free_space(step_at(n));
+    p.implicit_damping = implicit;
     p.pp.restitution = restitution;  // 1: undamped, the textbook limit 2/ω
     p.pp.static_friction = 1e6;      // no sliding: the spring's mode, not the cap's
     p.adhesion = calibrated_coating();
@@ -147,6 +148,13 @@ TEST(AdhesiveStep, AdheredPairShearModeGoesUnstableWhereSymplecticEulerSays) {
   EXPECT_NEAR(n_damped, 1.98, 0.01);
   EXPECT_LT(shear_growth(1.05 * n_damped, 4000, 0.3), 10.0);
   EXPECT_GT(shear_growth(0.95 * n_damped, 400, 0.3), 1e4);
+
+  // With the dashpots implicit (fd::Params::implicit_damping) the damped mode keeps the undamped
+  // limit: the step divides the contact's whole force by 1 + dt c/2, c = c_t · 7/m the mode's
+  // damping rate, and the map's trace (2 − (ω dt)²)/(1 + a) over its determinant (1 − a)/(1 + a)
+  // is stable for ω dt < 2 whatever a is (docs/dem.md "Implicit contact damping").
+  EXPECT_LT(shear_growth(1.05 * n_crit, 4000, 0.3, true), 10.0);
+  EXPECT_GT(shear_growth(0.95 * n_crit, 400, 0.3, true), 1e4);
 }
 
 namespace {
@@ -169,7 +177,8 @@ struct ClusterRun {
 // 1 mm/s (the jolt of a neighbour's arrival) and the block is run for `periods` resting-contact
 // times at `n` steps per adhesive contact, the presets' damping (e = 0.3) and epsd2 rolling.
 ClusterRun resting_cluster(double n, double periods, double restitution = 0.3,
-                           ph::RollingModel rolling = ph::RollingModel::kEpsd2) {
+                           ph::RollingModel rolling = ph::RollingModel::kEpsd2,
+                           bool implicit = false) {
   const double r_star = kR / 2;
   const double d_eq = equilibrium_overlap(e_star_pp(), r_star);
   const double dt = step_at(n);
@@ -177,6 +186,7 @@ ClusterRun resting_cluster(double n, double periods, double restitution = 0.3,
   p.adhesion = calibrated_coating();
   p.rolling = rolling;
   p.pp.restitution = restitution;
+  p.implicit_damping = implicit;
   fd::System s(p);
   const double a = 2 * kR - d_eq;
   std::mt19937_64 rng(7);
@@ -271,4 +281,36 @@ TEST(AdhesiveStep, RestingClusterIsStableDownToItsDampedFloorAndJittersBelowIt) 
         EXPECT_GT(r.ke_end, 1e2 * r.ke0) << e << " " << n;  // below the floor: it blows up
       }
     }
+}
+
+// The block with the dashpots implicit, at the presets' damping (e = 0.3): stable down to 1.1 steps
+// per adhesive contact (measured to 1.0; it blows up at 0.9), far below the explicit dashpot's
+// damped floor of 4.45 and below even the undamped explicit block's 2. The augmentation bounds the
+// damping from above (isotropic in the rotation, each contact's share by its modes' mobilities),
+// which lengthens the springs' fastest periods as well: the map is stable for dt²K < 4M +
+// dt(4Ĝ − 2D), Ĝ the augmentation and D the dashpots (docs/dem.md "Implicit contact damping").
+// Where it is stable the block rests as the explicit one does above its floor: every bond kept,
+// the equilibrium overlap within 0.1 %, the jolt damped to under 1 % of its energy (0.4 % at 20
+// steps, 0.9 % at 1.1), never more energy than the jolt's. The printed rows are docs/dem.md's
+// table.
+TEST(ImplicitDamping, RestingClusterIsStableFarBelowTheExplicitFloor) {
+  const std::size_t bonds = 5 * 6 * 4 * 2 + 6 * 6 * 3;
+  std::printf(
+      "steps/adh  dt [s]     KE_end/KE0  KE_peak/KE0  median |v| [m/s]  p90 [m/s]  overlap/d_eq  "
+      "contacts\n");
+  for (const double n : {20.0, 5.0, 4.0, 3.0, 2.5, 2.0, 1.5, 1.2, 1.1, 0.9, 0.8}) {
+    const ClusterRun r = resting_cluster(n, 40.0, 0.3, ph::RollingModel::kEpsd2, true);
+    std::printf("%9.1f  %.3e  %10.3g  %11.3g  %16.3g  %9.3g  %12.5f  %8zu%s\n", n, step_at(n),
+                r.ke_end / r.ke0, r.ke_peak / r.ke0, r.speed_median, r.speed_p90, r.overlap_ratio,
+                r.contacts, r.finite ? "" : "  (not finite)");
+    if (n >= 1.1) {
+      EXPECT_TRUE(r.finite) << n;
+      EXPECT_EQ(r.contacts, bonds) << n;
+      EXPECT_NEAR(r.overlap_ratio, 1.0, 1e-3) << n;
+      EXPECT_LT(r.ke_peak, r.ke0) << n;
+      EXPECT_LT(r.ke_end, 1e-2 * r.ke0) << n;
+    } else {
+      EXPECT_FALSE(r.finite && r.ke_end < 1e2 * r.ke0) << n;  // below it: it blows up
+    }
+  }
 }

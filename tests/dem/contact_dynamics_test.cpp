@@ -1,6 +1,9 @@
 // Collisions, friction and rolling integrated by dem::System, against closed forms, a fine-step
 // integration of the same force law, and LIGGGHTS 3.8 measurements (peers/liggghts/NOTES.md).
 #include <cmath>
+#include <cstdio>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -20,10 +23,12 @@ struct Impact {
   double momentum_error = 0;  // max |Σ m v − initial| / (m v0)
 };
 
-// Head-on pair at relative speed v; the contact lasts the steps with δ > 0.
-Impact pair_impact(double e, double v, double dt) {
+// Head-on pair at relative speed v; the contact lasts the steps with δ > 0. `implicit`: the
+// dashpots implicit (fd::Params::implicit_damping).
+Impact pair_impact(double e, double v, double dt, bool implicit = false) {
   fd::Params p = free_space(dt);
   p.pp.restitution = e;
+  p.implicit_damping = implicit;
   fd::System s(p);
   const double gap = 1e-7;
   s.add_particle(at(0.005 - kR - gap, 0.005, 0.005, 0.5 * v));
@@ -110,12 +115,18 @@ TEST(PairImpact, MomentumConservedToRoundOff) {
   EXPECT_LT(r.momentum_error, 1e-13);
 }
 
-TEST(WallImpact, RestitutionWithinThreePercent) {
-  const double v = 0.1;
-  const double m = particle_mass();
-  const double tc = ph::hertz_contact_time(e_star_pw(), kR, m, v);
-  fd::Params p = free_space(tc / 50);
+namespace {
+
+double wall_contact_time(double v) {
+  return ph::hertz_contact_time(e_star_pw(), kR, particle_mass(), v);
+}
+
+// A grain dropped normally onto the floor at v; its rebound speed over v, and the tangential
+// speed it picked up (none in a normal impact).
+std::pair<double, double> wall_impact(double v, double dt, bool implicit = false) {
+  fd::Params p = free_space(dt);
   p.open[static_cast<int>(fd::Face::kYMin)] = false;
+  p.implicit_damping = implicit;
   fd::System s(p);
   s.add_particle(at(0.005, kR + 1e-7, 0.005, 0, -v, 0));
   bool touched = false;
@@ -125,8 +136,94 @@ TEST(WallImpact, RestitutionWithinThreePercent) {
     touched |= c;
     if (touched && !c) break;
   }
-  EXPECT_NEAR(s.particles().vy[0] / v, 0.24, 0.03 * 0.24);
-  EXPECT_NEAR(s.particles().vx[0], 0.0, 1e-15);
+  return {s.particles().vy[0] / v, s.particles().vx[0]};
+}
+
+}  // namespace
+
+TEST(WallImpact, RestitutionWithinThreePercent) {
+  const auto [e, vx] = wall_impact(0.1, wall_contact_time(0.1) / 50);
+  EXPECT_NEAR(e, 0.24, 0.03 * 0.24);
+  EXPECT_NEAR(vx, 0.0, 1e-15);
+}
+
+// Implicit damping (docs/dem.md "Implicit contact damping") at the same resolutions: the head-on
+// pair and the wall impact within 3 % of their restitution at 50 steps per contact, as the explicit
+// dashpot is, and momentum conserved to round-off (both grains of a pair share the contact's
+// augmentation). The table beside it is the restitution at the presets' impact resolutions
+// (screening 4, standard 6, reference 20) at 0.4 m/s, explicit against implicit (docs/dem.md):
+// from 6 steps on, both within 0.02 of e; at 4 the implicit pair rebounds at 0.35 (explicit 0.29)
+// and the wall at 0.31 (explicit 0.30); at 3 the explicit pair and wall gain energy (0.52, 1.07)
+// and the implicit ones do not (0.35, 0.31).
+TEST(ImplicitDamping, ImpactsKeepTheirRestitution) {
+  for (double v : {0.01, 0.1, 1.0}) {
+    const Impact r = pair_impact(0.3, v, elastic_tc(v) / 50, true);
+    EXPECT_NEAR(r.restitution, 0.3, 0.03 * 0.3) << "v = " << v;
+    EXPECT_LT(r.momentum_error, 1e-13) << "v = " << v;
+    EXPECT_NEAR(wall_impact(v, wall_contact_time(v) / 50, true).first, 0.24, 0.03 * 0.24)
+        << "v = " << v;
+  }
+  std::printf("steps/contact  pair e explicit  implicit  wall e explicit  implicit\n");
+  for (const double n : {50.0, 20.0, 6.0, 4.0, 3.0}) {
+    const double v = 0.4;
+    const double pe = pair_impact(0.3, v, elastic_tc(v) / n).restitution;
+    const double pi = pair_impact(0.3, v, elastic_tc(v) / n, true).restitution;
+    const double we = wall_impact(v, wall_contact_time(v) / n).first;
+    const double wi = wall_impact(v, wall_contact_time(v) / n, true).first;
+    std::printf("%13g  %15.4f  %8.4f  %15.4f  %8.4f\n", n, pe, pi, we, wi);
+    const double tol = n >= 6.0 ? 0.02 : 0.07;
+    EXPECT_NEAR(pi, 0.3, tol) << n;
+    EXPECT_NEAR(wi, 0.24, tol) << n;
+    if (n >= 6.0) {
+      EXPECT_NEAR(pe, 0.3, tol) << n;
+      EXPECT_NEAR(we, 0.24, tol) << n;
+    }
+  }
+}
+
+// A grain touching nothing has the identity for its augmented mass: its flight, dry or under
+// drag, is the explicit one to the last bit. And a grain resting on the floor under gravity rests
+// at the same overlap: implicit damping changes how a contact moves, never where it is at rest.
+TEST(ImplicitDamping, FreeFlightIsUnchangedAndRestIsTheSameRest) {
+  const auto fly = [](bool implicit, bool coupled) {
+    fd::Params p = free_space(1e-6);
+    p.gravity = {0, -9.81, 0};
+    p.implicit_damping = implicit;
+    fd::System s(p);
+    s.add_particle(at(0.005, 0.005, 0.005, 0.1, 0.02, -0.03));
+    s.particles().wz[0] = 3.0;
+    if (coupled) {
+      s.set_coupling(true);
+      s.particles().drag_k[0] = 6.0 * M_PI * 0.02 * kR;
+      s.particles().ufx[0] = 0.27;
+    }
+    for (int k = 0; k < 2000; ++k) s.step();
+    const auto& pa = s.particles();
+    return std::vector<double>{pa.x[0],  pa.y[0],  pa.z[0],  pa.vx[0], pa.vy[0],
+                               pa.vz[0], pa.wz[0], pa.jx[0], pa.jy[0]};
+  };
+  for (const bool coupled : {false, true}) EXPECT_EQ(fly(true, coupled), fly(false, coupled));
+
+  const auto rest = [](bool implicit) {
+    fd::Params p = free_space(2e-7);
+    p.gravity = {0, -9.81, 0};
+    p.open[static_cast<int>(fd::Face::kYMin)] = false;
+    p.rolling = ph::RollingModel::kEpsd2;
+    p.implicit_damping = implicit;
+    fd::System s(p);
+    s.add_particle(at(0.005, kR + 1e-7, 0.005, 0, -0.01, 0));
+    for (int k = 0; k < 200000; ++k) s.step();
+    return std::pair{kR - s.particles().y[0], std::fabs(s.particles().vy[0])};
+  };
+  const auto [d_explicit, v_explicit] = rest(false);
+  const auto [d_implicit, v_implicit] = rest(true);
+  // Hertz at rest: 4/3 E* √R δ^{3/2} = m g.
+  const double d_hertz =
+      std::pow(0.75 * particle_mass() * 9.81 / (e_star_pw() * std::sqrt(kR)), 2.0 / 3.0);
+  EXPECT_NEAR(d_explicit / d_hertz, 1.0, 1e-6);
+  EXPECT_NEAR(d_implicit / d_hertz, 1.0, 1e-6);
+  EXPECT_LT(v_explicit, 1e-9);
+  EXPECT_LT(v_implicit, 1e-9);
 }
 
 // A particle sliding on the floor: the friction force equals μ_w F_n exactly while it slides.

@@ -9,6 +9,6 @@ target_compile_definitions(sim_checkpoint_test PRIVATE FRACOPT_EXE="$<TARGET_FIL
 add_dependencies(sim_checkpoint_test fracopt)
 # Minutes under the sanitizers (the fidelity bench runs a reference simulation per seed): the
 # sanitize leg of CI leaves the tests labelled long out (docs/robustness.md).
-fracopt_test(sim_fidelity_study_test SOURCES fidelity_study_test.cpp DEPS fracopt_sim LABELS long)
+fracopt_test(sim_fidelity_study_test SOURCES fidelity_study_test.cpp DEPS fracopt_sim fracopt_io LABELS long)
 target_compile_definitions(sim_fidelity_study_test PRIVATE FRACOPT_EXE="$<TARGET_FILE:fracopt>")
 add_dependencies(sim_fidelity_study_test fracopt)

@@ -2,6 +2,7 @@
 // reference in exactly its knob, and `fracopt bench fidelity` measures them against reference.
 #include "fracopt/sim/fidelity_study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "fracopt/design/load.hpp"
+#include "fracopt/io/fidelity_csv.hpp"
 
 #include "../common/run_command.hpp"
 
@@ -45,6 +47,14 @@ std::vector<std::string> csv_rows(const fs::path& file) {
   std::vector<std::string> rows;
   while (std::getline(csv, line)) rows.push_back(line);
   return rows;
+}
+
+// Where a named column sits in this version's fidelity.csv.
+std::size_t column(const std::string& name) {
+  const std::vector<std::string> h = cells(fracopt::io::kFidelityCsvHeader);
+  const auto it = std::find(h.begin(), h.end(), name);
+  EXPECT_NE(it, h.end()) << name;
+  return static_cast<std::size_t>(it - h.begin());
 }
 
 // Columns 20..22 of a row: speed-up, seed, scene (the columns after them came later).
@@ -98,6 +108,7 @@ int differing_knobs(const Fidelity& a, const Fidelity& b) {
   n += a.sleeping != b.sleeping;
   n += a.adhesive_steps_per_contact != b.adhesive_steps_per_contact;
   n += a.coarse_grain != b.coarse_grain;
+  n += a.contact_damping != b.contact_damping;
   return n;
 }
 
@@ -312,6 +323,17 @@ TEST(FidelityStudy, LeverVariantsAreScreeningWithTheirKnobs) {
   lever("screening+adhesive_steps_2", 0.25, 2.0);
   lever("screening+soft_0_05", 0.05, 5.0);
   lever("screening+soft_0_05+adhesive_steps_2", 0.05, 2.0);
+  // Implicit damping: screening's own count, then the counts it makes stable (docs/dem.md).
+  for (const auto& [name, n] : {std::pair{"screening+implicit_damping", 5.0},
+                                std::pair{"screening+implicit_damping+adhesive_steps_2_5", 2.5},
+                                std::pair{"screening+implicit_damping+adhesive_steps_1_5", 1.5}}) {
+    const Fidelity& f = find(name);
+    EXPECT_EQ(f.contact_damping, design::ContactDamping::kImplicit) << name;
+    EXPECT_EQ(f.adhesive_steps_per_contact, n) << name;
+    EXPECT_EQ(differing_knobs(f, scr), 1 + (n != scr.adhesive_steps_per_contact)) << name;
+  }
+  for (const char* preset : {"reference", "standard", "screening"})
+    EXPECT_EQ(find(preset).contact_damping, design::ContactDamping::kExplicit) << preset;
   const Fidelity& slept = find("screening+sleeping");
   EXPECT_TRUE(slept.sleeping);
   EXPECT_EQ(differing_knobs(slept, scr), 1);
@@ -394,17 +416,18 @@ TEST(FidelityStudy, AppendKeepsTheRowsOfAFileFromBeforeTheAdhesiveStepKnob) {
             std::string::npos);
   const std::vector<std::string> rows = csv_rows(dir / "fidelity.csv");
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0], old_row.substr(0, old_row.size() - 1) + ",0,nan,nan,reference,0,1");
+  EXPECT_EQ(rows[0], old_row.substr(0, old_row.size() - 1) + ",0,nan,nan,reference,0,1,explicit");
   const auto scr = cells(rows[1]);
   ASSERT_EQ(scr.size(), cells(rows[0]).size());
   EXPECT_EQ(scr[0], "screening");
   // |ΔC| against the kept reference's C of 0.5.
   EXPECT_NEAR(std::stod(scr[16]), std::fabs(std::stod(scr[9]) - 0.5), 2e-6);
-  EXPECT_EQ(scr.back(), "1");           // coarse_grain: grains
-  EXPECT_EQ(scr[scr.size() - 2], "0");  // sleeping
-  EXPECT_EQ(scr[scr.size() - 3], "reference");
-  EXPECT_EQ(scr[scr.size() - 6], "5");             // screening's steps per resting adhesive contact
-  EXPECT_GT(std::stod(scr[scr.size() - 5]), 0.0);  // CPU seconds of the run
+  EXPECT_EQ(scr[column("contact_damping")], "explicit");
+  EXPECT_EQ(scr[column("coarse_grain")], "1");  // grains
+  EXPECT_EQ(scr[column("sleeping")], "0");
+  EXPECT_EQ(scr[column("baseline")], "reference");
+  EXPECT_EQ(scr[column("adhesive_steps_per_contact")], "5");  // screening's own count
+  EXPECT_GT(std::stod(scr[column("cpu_s")]), 0.0);
   fs::remove_all(dir);
 }
 
@@ -425,15 +448,18 @@ TEST(FidelityStudy, RowsFromBeforeTheCoarseGrainColumnAreGrains) {
   std::string header;
   std::getline(in, header);
   in.close();
-  // The file as the build before the column wrote it: no coarse_grain column, and a row under
-  // the parcel variant's name that measured grains.
-  const auto drop_last = [](const std::string& line) { return line.substr(0, line.rfind(',')); };
-  ASSERT_EQ(header.substr(header.rfind(',') + 1), "coarse_grain");
-  std::string parcels_row = drop_last(rows[0]);
+  // The file as the build before the column wrote it: no coarse_grain column (nor the later
+  // contact_damping), and a row under the parcel variant's name that measured grains.
+  const auto drop_two = [](const std::string& line) {
+    const std::string one = line.substr(0, line.rfind(','));
+    return one.substr(0, one.rfind(','));
+  };
+  ASSERT_EQ(header.substr(drop_two(header).size()), ",coarse_grain,contact_damping");
+  std::string parcels_row = drop_two(rows[0]);
   parcels_row.replace(0, std::string("screening").size(), "screening+parcels_of_8");
   {
-    std::ofstream(dir / "fidelity.csv") << drop_last(header) << "\n"
-                                        << drop_last(rows[0]) << "\n"
+    std::ofstream(dir / "fidelity.csv") << drop_two(header) << "\n"
+                                        << drop_two(rows[0]) << "\n"
                                         << parcels_row << "\n";
   }
   ASSERT_EQ(fracopt::testing::run_command(
@@ -446,10 +472,12 @@ TEST(FidelityStudy, RowsFromBeforeTheCoarseGrainColumnAreGrains) {
   EXPECT_EQ(printed_row(out, "screening+parcels_of_8").find("kept"), std::string::npos) << out;
   rows = csv_rows(dir / "fidelity.csv");
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(cells(rows[0]).back(), "1");
-  EXPECT_EQ(cells(rows[1]).back(), "1") << "the old row stays what it measured: grains";
+  const std::size_t coarse = column("coarse_grain"), damping = column("contact_damping");
+  EXPECT_EQ(cells(rows[0])[coarse], "1");
+  EXPECT_EQ(cells(rows[1])[coarse], "1") << "the old row stays what it measured: grains";
+  EXPECT_EQ(cells(rows[1])[damping], "explicit") << "and its dashpot was explicit";
   EXPECT_EQ(cells(rows[2])[0], "screening+parcels_of_8");
-  EXPECT_EQ(cells(rows[2]).back(), "2");
+  EXPECT_EQ(cells(rows[2])[coarse], "2");
   fs::remove_all(dir);
 }
 
@@ -471,9 +499,8 @@ TEST(FidelityStudy, AnotherBaselineRunsFirstAndIsNamedInEveryRow) {
   const auto base = cells(rows[0]), lever = cells(rows[1]);
   EXPECT_EQ(base[0], "screening");
   EXPECT_EQ(lever[0], "screening+adhesive_steps_2");
-  // The last three columns: baseline, sleeping, coarse_grain.
-  EXPECT_EQ(base[base.size() - 3], "screening");
-  EXPECT_EQ(lever[lever.size() - 3], "screening");
+  EXPECT_EQ(base[column("baseline")], "screening");
+  EXPECT_EQ(lever[column("baseline")], "screening");
   EXPECT_NEAR(std::stod(lever[16]), std::fabs(std::stod(lever[9]) - std::stod(base[9])), 2e-6);
   EXPECT_EQ(fracopt::testing::run_command(bench(kTinyDesign, dir, "--baseline nonsense"), &out), 2)
       << out;

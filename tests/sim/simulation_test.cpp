@@ -218,6 +218,30 @@ TEST(Fidelity, EveryPresetHoldsARestingPackingAndTheAdhesiveStepKnobActsOnTheCoa
   })) << ::testing::PrintToString(lever.notes);
 }
 
+// numerics.contact_damping and numerics.adhesive_steps_per_contact override the preset's knobs,
+// reach the engine and are named in the summary's fidelity; without them every preset keeps the
+// dashpot explicit.
+TEST(Fidelity, ContactDampingAndTheAdhesiveCountAreDesignKeys) {
+  auto d = design::load_design_file(std::string(FRACOPT_SOURCE_DIR) +
+                                    "/designs/calibration-quarter.json");
+  for (const auto preset : {design::FidelityPreset::kReference, design::FidelityPreset::kStandard,
+                            design::FidelityPreset::kScreening}) {
+    const Fidelity f = make_fidelity(d, preset);
+    EXPECT_EQ(f.contact_damping, design::ContactDamping::kExplicit);
+    EXPECT_FALSE(make_scene(d, f, 1, 1).dem.implicit_damping);
+    EXPECT_EQ(to_json(f).at("contact_damping"), "explicit");
+  }
+  const Scene base = make_scene(d, make_fidelity(d, design::FidelityPreset::kScreening), 1, 1);
+  d.numerics.contact_damping = design::ContactDamping::kImplicit;
+  d.numerics.adhesive_steps_per_contact = 2.5;
+  const Fidelity f = make_fidelity(d, design::FidelityPreset::kScreening);
+  EXPECT_EQ(f.adhesive_steps_per_contact, 2.5);
+  EXPECT_EQ(to_json(f).at("contact_damping"), "implicit");
+  const Scene s = make_scene(d, f, 1, 1);
+  EXPECT_TRUE(s.dem.implicit_damping);
+  EXPECT_NEAR(s.dem.dt / base.dem.dt, 5.0 / 2.5, 1e-12);
+}
+
 // The paper's base case under the "resting" reading (issue 16): the scene reports its bond against
 // a grain's weight and the slurry's drag. By hand (0.4 mm grains, 2200 kg/m³, G 100 MPa, ν 0.25,
 // F_vis,max 1e-5 N, 20 mPa s water at 0.27 m/s): pull-off (4/27) F_vis,max (1 + O(δ/R*)) =

@@ -120,6 +120,12 @@ struct Params {
   std::size_t block_particles = 1024;
   int sort_every = 1;  ///< re-sort by cell every this many list rebuilds (1: every one, which
                        ///< lets the build use the forward half stencil; docs/dem.md)
+  /// Contact dashpots linearly implicit in each grain's own velocity (Jacobi): the step divides
+  /// a grain's velocity change by 1 + Σ over its contacts of dt c/2 (c the contact mode's damping
+  /// rate, normal and tangential apart), so that the damped stability floor falls to the
+  /// undamped one (docs/dem.md "Implicit contact damping"). false: the dashpot at the step's
+  /// start velocities, as symplectic Euler has it.
+  bool implicit_damping = false;
   int softening_update_steps = 100;  ///< steps between refreshes of each particle's P/P_max
   Sleep sleep{};                     ///< sleeping of grains at rest (off by default)
 };

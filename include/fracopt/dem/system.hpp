@@ -173,6 +173,7 @@ class System {
   void checkpoint_fields(Ar& ar);
 
  private:
+  static constexpr int kAugChannels = 7;  ///< aug_: a_t, then the tensor's six entries
   void rebuild(const std::vector<std::uint32_t>* drop);
   /// One parallel region per step: the threads take the blocks' contact and wall forces in
   /// turn, then (after one barrier) each block adds the boundary buffers of lower blocks in
@@ -186,9 +187,10 @@ class System {
   /// last build.
   void size_block_buffers();
   /// The particle–particle contacts of block b = [i0, i1): forces on partners beyond the block
-  /// go to `foreign`, indexed from i1.
+  /// go to `foreign`, indexed from i1, and with implicit damping their augmentation to
+  /// `foreign_aug` (aug_'s channels).
   void pair_forces(int b, std::uint32_t i0, std::uint32_t i1, double* const* foreign,
-                   std::size_t& contacts, double& max_ov);
+                   double* const* foreign_aug, std::size_t& contacts, double& max_ov);
   /// Pass (A) of pair_forces with sleeping on: pairs of two sleepers are skipped (history and
   /// live flag kept), a sleeper near a restless awake partner is marked to wake. Returns the
   /// touching entries to evaluate; `frozen` counts the skipped ones that touch.
@@ -198,6 +200,8 @@ class System {
   void wall_forces(std::uint32_t i0, std::uint32_t i1, std::size_t& contacts, double& max_ov);
   /// Symplectic Euler for particles [i0, i1); true if one moved more than skin/2 since the build.
   bool integrate_block(std::uint32_t i0, std::uint32_t i1);
+  template <bool kImplicit>
+  bool integrate_block_as(std::uint32_t i0, std::uint32_t i1);
   /// Sleeping (Params::sleep) after the block's update: counts the quiet steps, puts grains to
   /// sleep, wakes sleepers; flags the grains that move beyond the wake thresholds. Adds the
   /// sleeps and wakes to the counters given.
@@ -277,6 +281,10 @@ class System {
     // Streams of the law pass, each in its own 4 KiB offset class (see column.hpp).
     Column<double> f0{60}, f1{61}, f2{62}, ti0{63}, ti1{64}, ti2{65}, tj0{66}, tj1{67}, tj2{68};
     Column<double> dx{69}, dy{70}, dz{71};  ///< separation x_i − x_j of the touching entries
+    /// Implicit damping: per touching entry, a_t, a_n − a_t and the normal n, from which the
+    /// scatter adds its augmentation to both partners (aug_).
+    Column<double> aug[5] = {Column<double>(72), Column<double>(73), Column<double>(74),
+                             Column<double>(75), Column<double>(76)};
   };
   std::vector<PairScratch> scratch_;
 
@@ -288,6 +296,12 @@ class System {
   std::vector<std::uint32_t> block_reach_;
   std::vector<double> work_;  ///< prefix sum of the per-particle work estimate (rebuild scratch)
   std::vector<std::array<Column<double>, 6>> foreign_;
+  // Implicit damping (Params::implicit_damping): per particle, this step's augmentation of its
+  // velocity update, dt/2 × Σ contact damping rates: [0] the tangential sum a_t (isotropic part,
+  // and the rotation's), [1..6] Σ (a_n − a_t) n nᵀ as xx, yy, zz, xy, xz, yz. Zeroed where used
+  // each step (not stored); the boundary buffers like foreign_.
+  std::array<Column<double>, kAugChannels> aug_;
+  std::vector<std::array<Column<double>, kAugChannels>> foreign_aug_;
   // Per pass (forces, update), the threads' contiguous ranges of blocks: boundaries as
   // fractions of the block count (they outlive a rebuild that changes it), this step's first
   // block per thread, and the threads' seconds in the pass over the current window. Timing

@@ -156,6 +156,8 @@ struct Numerics {
   std::optional<double> cfd_dt_s;                    ///< nullopt: from stability limits
   std::optional<double> dem_dt_s;                    ///< nullopt: from the Rayleigh and Hertz times
   std::optional<double> coarse_grain;
+  std::optional<ContactDamping> contact_damping;     ///< nullopt: the preset decides
+  std::optional<double> adhesive_steps_per_contact;  ///< nullopt: the preset decides
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0: all cores
 };

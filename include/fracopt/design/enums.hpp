@@ -17,6 +17,12 @@ enum class FluidModel { kDepthAveraged, k3d, kNone };
 enum class DragLaw { kGidaspow, kGidaspowBlend, kDiFelice };
 /// The fluid force on a particle besides drag (physics/fluid_force.hpp, docs/cfd.md).
 enum class FluidForce { kConsistent, kPressureGradient, kPaperEq5 };
+/// How the contact dashpots enter the DEM step (dem::Params::implicit_damping, docs/dem.md
+/// "Implicit contact damping").
+enum class ContactDamping {
+  kExplicit,  ///< at the step's start velocities (symplectic Euler as is)
+  kImplicit,  ///< each grain's own velocity taken at the step's end (linearly implicit, Jacobi)
+};
 enum class Objective { kMaxPoreVolumeRatio, kMaxPoreScore };
 /// The bank's top outline over the columns g_L..g_R (docs/metrics.md, "Bank outline").
 enum class BankOutline {
@@ -57,6 +63,7 @@ std::string_view to_string(FidelityPreset v);
 std::string_view to_string(FluidModel v);
 std::string_view to_string(DragLaw v);
 std::string_view to_string(FluidForce v);
+std::string_view to_string(ContactDamping v);
 std::string_view to_string(Objective v);
 std::string_view to_string(TimeScaling v);
 std::string_view to_string(ReferenceOverlapRule v);
@@ -82,6 +89,8 @@ template <>
 std::optional<DragLaw> from_string<DragLaw>(std::string_view name);
 template <>
 std::optional<FluidForce> from_string<FluidForce>(std::string_view name);
+template <>
+std::optional<ContactDamping> from_string<ContactDamping>(std::string_view name);
 template <>
 std::optional<Objective> from_string<Objective>(std::string_view name);
 template <>

@@ -48,6 +48,9 @@ struct ContactForces {
   double f0, f1, f2;     ///< force on i [N] (j receives −f)
   double ti0, ti1, ti2;  ///< torque on i [N m]
   double tj0, tj1, tj2;  ///< torque on j [N m]
+  /// The dashpots acting: normal c_n, and tangential c_t while the contact sticks (0 when it
+  /// slides: the capped spring has none) [kg/s]. What implicit damping needs (docs/dem.md).
+  double damp_n, damp_t;
 };
 
 /// @brief One step of one touching contact (δ > 0).
@@ -146,6 +149,8 @@ inline ContactForces contact_law(const ContactLawConstants& c, double e0, double
   out.tj0 = -lever_j * tq0 - m0;
   out.tj1 = -lever_j * tq1 - m1;
   out.tj2 = -lever_j * tq2 - m2;
+  out.damp_n = cn;
+  out.damp_t = slide ? 0.0 : ct;
   return out;
 }
 

@@ -35,6 +35,10 @@ struct Fidelity {
   double adhesive_steps() const {
     return adhesive_steps_per_contact > 0.0 ? adhesive_steps_per_contact : steps_per_contact;
   }
+  /// How the contact dashpots enter the DEM step: explicit in every preset until measured
+  /// otherwise; implicit damping moves a resting packing's stability floor from the damped
+  /// 4.45 steps per adhesive contact to the undamped one (docs/dem.md "Implicit contact damping").
+  design::ContactDamping contact_damping = design::ContactDamping::kExplicit;
   /// Fastest expected impact, as a multiple of the slurry velocity, for the automatic step
   /// (dry scenes use the free-fall speed over the slot height instead).
   double impact_speed_factor = 1.5;
