@@ -324,3 +324,56 @@ TEST(TimeStep, RayleighAndHertzLimits) {
   p.dt = 3e-6;
   EXPECT_EQ(fd::choose_time_step(p, 2e-4, 1.0).chosen_s, 3e-6);
 }
+
+// Why implicit damping stays off in every preset (docs/dem.md "Implicit contact damping"): a
+// coated grain adhered to the floor (the calibration coating's K, face adhesion, full softening)
+// and dragged by a 20 mPa·s fluid at 0.27 m/s rolls at 0.0941 m/s with the dashpot explicit, the
+// same to 0.1 % from 3 to 40 steps per adhesive contact (at 1.5 it walks on its jitter, 0.105 m/s);
+// with it implicit the grain rolls slower, by an error of first order in the step: about 0.4 % at
+// 40 steps, 4 % at 5, 15 % at 1.5. The step changes what a rolling contact does, not only how it
+// rests, which is what moved the calibration scene's exits (reports/fidelity-levers/resting-bed). A
+// better scheme has to close this gap.
+TEST(ImplicitDamping, AnAdheredGrainRollingUnderFlowIsSlowedAtFirstOrderInTheStep) {
+  fd::Adhesion coating;
+  coating.enabled = true;
+  coating.k = 6.37e6;
+  coating.softening = false;
+  coating.wall = true;
+  const auto roll = [&](double n, bool implicit) {
+    fd::Params q;
+    q.adhesion = coating;
+    fd::Params p = free_space(fd::choose_time_step(q, kR, 1e-3, 1e3, 1e-3, n).chosen_s);
+    p.open[static_cast<int>(fd::Face::kYMin)] = false;
+    p.adhesion = coating;
+    p.rolling = ph::RollingModel::kEpsd2;
+    p.pw = {0.24, 0.194, 0.005};
+    p.implicit_damping = implicit;
+    fd::System s(p);
+    s.add_particle(at(0.002, kR - 6.5e-7, 0.005));
+    s.set_coupling(true);
+    auto& pa = s.particles();
+    const auto steps = static_cast<int>(5e-3 / p.dt);
+    for (int k = 0; k < steps; ++k) {
+      pa.drag_k[0] = 6.0 * M_PI * 0.02 * kR;
+      pa.ufx[0] = 0.27;
+      s.step();
+    }
+    return pa.vx[0];
+  };
+  const double v = roll(5.0, false);
+  EXPECT_NEAR(v, 0.0941, 5e-4);
+  std::printf("steps/adh  explicit [m/s]  implicit [m/s]\n");
+  for (const double n : {40.0, 20.0, 5.0, 3.0, 1.5}) {
+    const double ve = roll(n, false), vi = roll(n, true);
+    std::printf("%9g  %14.5f  %14.5f\n", n, ve, vi);
+    EXPECT_LT(vi, v) << n;
+    if (n >= 3.0) {
+      EXPECT_NEAR(ve / v, 1.0, 1e-3) << n;  // below, the explicit grain walks on its jitter
+    }
+    if (n >= 40.0) {
+      EXPECT_NEAR(vi / v, 1.0, 0.01) << n;
+    } else if (n <= 5.0) {
+      EXPECT_LT(vi / v, 0.98) << n;
+    }
+  }
+}
