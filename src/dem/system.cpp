@@ -152,15 +152,35 @@ void System::step() {
 
 namespace {
 
-// Implicit damping's velocity update (Params::implicit_damping): the change dv the explicit
-// update would make, divided by the grain's augmented mass over its mass, 1 + a_t + Σ (a_n − a_t)
-// n nᵀ, a symmetric 3 × 3 solved by its adjugate; the drag impulse J likewise (the fluid gets
-// the impulse the grain felt). A grain touching nothing has the identity, and dv and J come out
-// unchanged to the last bit.
-struct Augmented {
+// Implicit damping's update (Params::implicit_damping, docs/dem.md "Implicit contact damping"):
+// the velocity and spin changes dv, dω the explicit update would make are replaced by the
+// solution of (M + G) [dv'; dω'] = M [dv; dω], M the grain's mass and inertia and G its block
+// of its contacts' dashpots (System::aug_): [[S_t I + W, [b×]], [−[b×], S_r I]]. The spin is
+// eliminated, dω' = (dω + b × dv' / I) / (1 + S_r / I), leaving a symmetric 3 × 3 for dv' (its
+// Schur complement over m), solved by its adjugate. The drag impulse J is divided by the same
+// 3 × 3 (the fluid gets the impulse the grain felt). A grain touching nothing has G = 0: dv, dω
+// and J come out unchanged to the last bit.
+struct BlockStep {
   double c00, c01, c02, c11, c12, c22, inv_det;
-  Augmented(double s, double xx, double yy, double zz, double xy, double xz, double yz) {
-    const double m00 = 1.0 + s + xx, m11 = 1.0 + s + yy, m22 = 1.0 + s + zz;
+  double bm0, bm1, bm2;  // b / m
+  double bi0, bi1, bi2;  // b / I
+  double inv_c;          // 1 / (1 + S_r / I)
+  BlockStep(const double* const* au, std::size_t i, double m, double inertia) {
+    const double inv_m = 1.0 / m, inv_i = 1.0 / inertia;
+    inv_c = 1.0 / (1.0 + au[10][i] * inv_i);
+    const double b0 = au[7][i], b1 = au[8][i], b2 = au[9][i];
+    bm0 = b0 * inv_m, bm1 = b1 * inv_m, bm2 = b2 * inv_m;
+    bi0 = b0 * inv_i, bi1 = b1 * inv_i, bi2 = b2 * inv_i;
+    // (1 + S_t/m) I + W/m + (b bᵀ − |b|² I) / (m I (1 + S_r/I))
+    const double qs = inv_c;  // q qᵀ = (b/m)(b/I)ᵀ · inv_c
+    const double q00 = bm0 * bi0 * qs, q11 = bm1 * bi1 * qs, q22 = bm2 * bi2 * qs;
+    const double d = 1.0 + au[0][i] * inv_m - (q00 + q11 + q22);
+    const double m00 = d + au[1][i] * inv_m + q00;
+    const double m11 = d + au[2][i] * inv_m + q11;
+    const double m22 = d + au[3][i] * inv_m + q22;
+    const double xy = au[4][i] * inv_m + bm0 * bi1 * qs;
+    const double xz = au[5][i] * inv_m + bm0 * bi2 * qs;
+    const double yz = au[6][i] * inv_m + bm1 * bi2 * qs;
     c00 = m11 * m22 - yz * yz;
     c01 = xz * yz - xy * m22;
     c02 = xy * yz - xz * m11;
@@ -176,6 +196,16 @@ struct Augmented {
     v0 = a;
     v1 = b;
     v2 = c;
+  }
+  // dv, dω: the explicit changes in, the implicit ones out.
+  void step(double& v0, double& v1, double& v2, double& w0, double& w1, double& w2) const {
+    v0 -= (bm1 * w2 - bm2 * w1) * inv_c;
+    v1 -= (bm2 * w0 - bm0 * w2) * inv_c;
+    v2 -= (bm0 * w1 - bm1 * w0) * inv_c;
+    solve(v0, v1, v2);
+    w0 = (w0 + (bi1 * v2 - bi2 * v1)) * inv_c;
+    w1 = (w1 + (bi2 * v0 - bi0 * v2)) * inv_c;
+    w2 = (w2 + (bi0 * v1 - bi1 * v0)) * inv_c;
   }
 };
 
@@ -255,16 +285,16 @@ bool System::integrate_block_as(std::uint32_t i0, std::uint32_t i1) {
       double dj0 = mi * (fx1 - v0x) - Fx * dt;
       double dj1 = mi * (fy1 - v0y) - Fy * dt;
       double dj2 = mi * (fz1 - v0z) - Fz * dt;
-      double rot = 1.0;
+      const double inv_i = dt / (0.4 * mi * rad[i] * rad[i]);
+      double dw0 = tx[i] * inv_i, dw1 = ty[i] * inv_i, dw2 = tz[i] * inv_i;
       if constexpr (kImplicit) {
-        const Augmented M(au[0][i], au[1][i], au[2][i], au[3][i], au[4][i], au[5][i], au[6][i]);
+        const BlockStep G(au, i, mi, 0.4 * mi * rad[i] * rad[i]);
         double d0 = fx1 - v0x, d1 = fy1 - v0y, d2 = fz1 - v0z;
-        M.solve(d0, d1, d2);
-        M.solve(dj0, dj1, dj2);
+        G.step(d0, d1, d2, dw0, dw1, dw2);
+        G.solve(dj0, dj1, dj2);
         fx1 = v0x + d0;
         fy1 = v0y + d1;
         fz1 = v0z + d2;
-        rot = 1.0 / (1.0 + au[0][i]);
       }
       const double v1x = awake ? fx1 : 0.0;
       const double v1y = awake ? fy1 : 0.0;
@@ -281,10 +311,9 @@ bool System::integrate_block_as(std::uint32_t i0, std::uint32_t i1) {
       x[i] += awake ? v1x * dt : 0.0;
       y[i] += awake ? v1y * dt : 0.0;
       z[i] += awake ? v1z * dt : 0.0;
-      const double inv_i = rot * dt / (0.4 * mi * rad[i] * rad[i]);
-      wx[i] = awake ? wx[i] + tx[i] * inv_i : 0.0;
-      wy[i] = awake ? wy[i] + ty[i] * inv_i : 0.0;
-      wz[i] = awake ? wz[i] + tz[i] * inv_i : 0.0;
+      wx[i] = awake ? wx[i] + dw0 : 0.0;
+      wy[i] = awake ? wy[i] + dw1 : 0.0;
+      wz[i] = awake ? wz[i] + dw2 : 0.0;
       const double dx = x[i] - xr[i], dy = y[i] - yr[i], dz = z[i] - zr[i];
       moved |= (dx * dx + dy * dy + dz * dz > half_skin2) ? 1 : 0;
     }
@@ -301,11 +330,14 @@ bool System::integrate_block_as(std::uint32_t i0, std::uint32_t i1) {
       double d0 = (fx[i] + mi * gx) * dt / mi;
       double d1 = (fy[i] + mi * gy) * dt / mi;
       double d2 = (fz[i] + mi * gz) * dt / mi;
-      double rot = 1.0;
+      const double inv_i = awake * dt / (0.4 * mi * rad[i] * rad[i]);
+      double dw0 = tx[i] * inv_i, dw1 = ty[i] * inv_i, dw2 = tz[i] * inv_i;
       if constexpr (kImplicit) {
-        const Augmented M(au[0][i], au[1][i], au[2][i], au[3][i], au[4][i], au[5][i], au[6][i]);
-        M.solve(d0, d1, d2);
-        rot = 1.0 / (1.0 + au[0][i]);
+        const BlockStep G(au, i, mi, 0.4 * mi * rad[i] * rad[i]);
+        G.step(d0, d1, d2, dw0, dw1, dw2);
+        dw0 *= awake;  // a sleeper's dv feeds no spin
+        dw1 *= awake;
+        dw2 *= awake;
       }
       const double v1x = awake * (vx[i] + d0);
       const double v1y = awake * (vy[i] + d1);
@@ -316,10 +348,9 @@ bool System::integrate_block_as(std::uint32_t i0, std::uint32_t i1) {
       x[i] += v1x * dt;
       y[i] += v1y * dt;
       z[i] += v1z * dt;
-      const double inv_i = awake * rot * dt / (0.4 * mi * rad[i] * rad[i]);
-      wx[i] = awake * wx[i] + tx[i] * inv_i;
-      wy[i] = awake * wy[i] + ty[i] * inv_i;
-      wz[i] = awake * wz[i] + tz[i] * inv_i;
+      wx[i] = awake * wx[i] + dw0;
+      wy[i] = awake * wy[i] + dw1;
+      wz[i] = awake * wz[i] + dw2;
       const double dx = x[i] - xr[i], dy = y[i] - yr[i], dz = z[i] - zr[i];
       moved |= (dx * dx + dy * dy + dz * dz > half_skin2) ? 1 : 0;
     }

@@ -13,7 +13,7 @@
 namespace fracopt::dem {
 
 namespace {
-constexpr std::size_t kSystemSize = 8176;
+constexpr std::size_t kSystemSize = 8336;
 }  // namespace
 
 template <class Ar>

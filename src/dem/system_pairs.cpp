@@ -30,7 +30,7 @@ struct PairLawArrays {
   LawParticles p;
   double* h[6];    // per list entry: tangential history, then epsd2 rolling history (or null)
   double* out[9];  // per touching entry: force on i, torque on i, torque on j
-  double* aug[5];  // per touching entry, implicit damping only: a_t, a_n − a_t, the normal n
+  double* aug[7];  // per touching entry, implicit damping only: dt c_n, dt c_t, n, l_i, l_j
 };
 
 template <ph::RollingModel kRolling, bool kImplicit>
@@ -72,18 +72,14 @@ double pair_law(const ph::ContactLawConstants& c, double K, bool lens, const Pai
     A.out[7][q] = out.tj1;
     A.out[8][q] = out.tj2;
     if constexpr (kImplicit) {
-      // Both partners' share of the contact's modes (docs/dem.md "Implicit contact damping"):
-      // a = dt c / 2 with c the dashpot over the mode's mass, normal (1/m*) and tangential
-      // (1/m* plus each side's lever² / I = 2.5 (l/r)² / m, the rotation the slip carries; taken
-      // at l = r, an upper bound by (r/l)² − 1 < δ/r, which keeps it stable).
-      const double half_dt_over_m = 0.5 * c.dt / m_star;
-      const double a_n = half_dt_over_m * out.damp_n;
-      const double a_t = 3.5 * half_dt_over_m * out.damp_t;
-      A.aug[0][q] = a_t;
-      A.aug[1][q] = a_n - a_t;
+      // What each partner's block needs (docs/dem.md "Implicit contact damping").
+      A.aug[0][q] = c.dt * out.damp_n;
+      A.aug[1][q] = c.dt * out.damp_t;
       A.aug[2][q] = dx * inv_r;
       A.aug[3][q] = dy * inv_r;
       A.aug[4][q] = dz * inv_r;
+      A.aug[5][q] = ri - 0.5 * delta;
+      A.aug[6][q] = rj - 0.5 * delta;
     }
   }
   return ov;
@@ -95,11 +91,11 @@ struct ScatterArrays {
   const std::uint32_t* nbi;
   const std::uint32_t* nbj;
   const double* f[9];    // force on i, torque on i, torque on j
-  const double* aug[5];  // implicit damping: a_t, a_n − a_t, n
+  const double* aug[7];  // implicit damping: dt c_n, dt c_t, n, l_i, l_j
 };
 
 // Adds each contact's force and torques to its two particles in list order (deterministic), and
-// with implicit damping its augmentation, a_t and (a_n − a_t) n nᵀ, to both. A partner past the
+// with implicit damping its block (System::aug_) to both. A partner past the
 // block's end i1 goes to the block's boundary buffers G and GA, which start at i1.
 template <bool kImplicit>
 void scatter(const ScatterArrays& A, std::uint32_t nt, std::uint32_t i1, double* const* F,
@@ -123,15 +119,28 @@ void scatter(const ScatterArrays& A, std::uint32_t nt, std::uint32_t i1, double*
     dst[4][jd] += A.f[7][q];
     dst[5][jd] += A.f[8][q];
     if constexpr (kImplicit) {
-      const double at = A.aug[0][q], w = A.aug[1][q];
+      // The pair's block for each side: dt c_t I + dt (c_n − c_t) n nᵀ, b = dt c_t l n (n from the
+      // partner to the side), dt c_t l² (κ = 1: the Jacobi step over a pair, docs/dem.md).
+      const double gn = A.aug[0][q], gt = A.aug[1][q];
       const double e0 = A.aug[2][q], e1 = A.aug[3][q], e2 = A.aug[4][q];
-      const double t[7] = {at,          w * e0 * e0, w * e1 * e1, w * e2 * e2,
+      const double li = A.aug[5][q], lj = A.aug[6][q];
+      const double w = gn - gt;
+      const double t[7] = {gt,          w * e0 * e0, w * e1 * e1, w * e2 * e2,
                            w * e0 * e1, w * e0 * e2, w * e1 * e2};
       double* const* adst = own ? AU : GA;
       for (int c = 0; c < 7; ++c) {
         AU[c][i] += t[c];
         adst[c][jd] += t[c];
       }
+      const double bi = gt * li, bj = -gt * lj;
+      AU[7][i] += bi * e0;
+      AU[8][i] += bi * e1;
+      AU[9][i] += bi * e2;
+      AU[10][i] += gt * li * li;
+      adst[7][jd] += bj * e0;
+      adst[8][jd] += bj * e1;
+      adst[9][jd] += bj * e2;
+      adst[10][jd] += gt * lj * lj;
     }
   }
 }
@@ -241,7 +250,8 @@ void System::pair_forces(int b, std::uint32_t i0, std::uint32_t i1, double* cons
       {h[0], h[1], h[2], h[3], h[4], h[5]},
       {sc.f0.data(), sc.f1.data(), sc.f2.data(), sc.ti0.data(), sc.ti1.data(), sc.ti2.data(),
        sc.tj0.data(), sc.tj1.data(), sc.tj2.data()},
-      {sc.aug[0].data(), sc.aug[1].data(), sc.aug[2].data(), sc.aug[3].data(), sc.aug[4].data()}};
+      {sc.aug[0].data(), sc.aug[1].data(), sc.aug[2].data(), sc.aug[3].data(), sc.aug[4].data(),
+       sc.aug[5].data(), sc.aug[6].data()}};
   const bool adh = p_.adhesion.enabled && p_.adhesion.k > 0;
   const double K = adh ? p_.adhesion.k : 0.0;
   const bool lens = p_.adhesion.area == ph::AdhesionArea::kSjkrLens;
@@ -251,13 +261,13 @@ void System::pair_forces(int b, std::uint32_t i0, std::uint32_t i1, double* cons
   });
 
   // (C) scatter, in list order (deterministic).
-  const ScatterArrays out{
-      tl,
-      nbi,
-      nbj,
-      {sc.f0.data(), sc.f1.data(), sc.f2.data(), sc.ti0.data(), sc.ti1.data(), sc.ti2.data(),
-       sc.tj0.data(), sc.tj1.data(), sc.tj2.data()},
-      {sc.aug[0].data(), sc.aug[1].data(), sc.aug[2].data(), sc.aug[3].data(), sc.aug[4].data()}};
+  const ScatterArrays out{tl,
+                          nbi,
+                          nbj,
+                          {sc.f0.data(), sc.f1.data(), sc.f2.data(), sc.ti0.data(), sc.ti1.data(),
+                           sc.ti2.data(), sc.tj0.data(), sc.tj1.data(), sc.tj2.data()},
+                          {sc.aug[0].data(), sc.aug[1].data(), sc.aug[2].data(), sc.aug[3].data(),
+                           sc.aug[4].data(), sc.aug[5].data(), sc.aug[6].data()}};
   double* F[6] = {pa_.fx.data(), pa_.fy.data(), pa_.fz.data(),
                   pa_.tx.data(), pa_.ty.data(), pa_.tz.data()};
   double* AU[kAugChannels];

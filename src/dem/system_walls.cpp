@@ -24,9 +24,9 @@ struct WallLawArrays {
   const std::uint32_t* list;  // particles touching the face
   const double* pos;          // the coordinate normal to the face
   LawParticles p;
-  double* h[6];    // the face's tangential history, then its epsd2 rolling history (or null)
-  double* F[6];    // force and torque accumulators
-  double* aug[7];  // implicit damping's augmentation (System::aug_), or null
+  double* h[6];     // the face's tangential history, then its epsd2 rolling history (or null)
+  double* F[6];     // force and torque accumulators
+  double* aug[11];  // implicit damping's block (System::aug_), or null
 };
 
 template <ph::RollingModel kRolling, bool kImplicit>
@@ -59,13 +59,14 @@ double wall_law(const ph::ContactLawConstants& c, double K, bool lens, int face,
     A.F[4][k] += out.ti1;
     A.F[5][k] += out.ti2;
     if constexpr (kImplicit) {
-      // The wall is the partner at rest: the modes' masses are the grain's own (pair_law; the
-      // lever taken at r).
-      const double half_dt_over_m = 0.5 * c.dt / A.p.mass[k];
-      const double a_n = half_dt_over_m * out.damp_n;
-      const double a_t = 3.5 * half_dt_over_m * out.damp_t;
-      A.aug[0][k] += a_t;
-      A.aug[1 + d][k] += a_n - a_t;  // n nᵀ of a face normal along axis d: its diagonal entry
+      // The wall is the partner at rest: the grain's block of the contact at κ = ½ (the
+      // dashpot's own half, the bound that keeps it stable, docs/dem.md); n nᵀ of a face normal
+      // along axis d is its diagonal entry, n is ±e_d.
+      const double gn = 0.5 * c.dt * out.damp_n, gt = 0.5 * c.dt * out.damp_t;
+      A.aug[0][k] += gt;
+      A.aug[1 + d][k] += gn - gt;
+      A.aug[7 + d][k] += sgn * gt * dist;
+      A.aug[10][k] += gt * dist * dist;
     }
   }
   return ov;
@@ -194,7 +195,8 @@ void System::wall_forces(std::uint32_t i0, std::uint32_t i1, std::size_t& contac
          epsd2 ? history(f, 4) : nullptr, epsd2 ? history(f, 5) : nullptr},
         {pa_.fx.data(), pa_.fy.data(), pa_.fz.data(), pa_.tx.data(), pa_.ty.data(), pa_.tz.data()},
         {aug_[0].data(), aug_[1].data(), aug_[2].data(), aug_[3].data(), aug_[4].data(),
-         aug_[5].data(), aug_[6].data()}};
+         aug_[5].data(), aug_[6].data(), aug_[7].data(), aug_[8].data(), aug_[9].data(),
+         aug_[10].data()}};
     const bool implicit = p_.implicit_damping;
     const double face_ov = ph::visit_rolling(p_.rolling, [&](auto model) {
       constexpr auto m = decltype(model)::value;

@@ -283,27 +283,26 @@ TEST(AdhesiveStep, RestingClusterIsStableDownToItsDampedFloorAndJittersBelowIt) 
     }
 }
 
-// The block with the dashpots implicit, at the presets' damping (e = 0.3): stable down to 1.1 steps
-// per adhesive contact (measured to 1.0; it blows up at 0.9), far below the explicit dashpot's
-// damped floor of 4.45 and below even the undamped explicit block's 2. The augmentation bounds the
-// damping from above (isotropic in the rotation, each contact's share by its modes' mobilities),
-// which lengthens the springs' fastest periods as well: the map is stable for dt²K < 4M +
-// dt(4Ĝ − 2D), Ĝ the augmentation and D the dashpots (docs/dem.md "Implicit contact damping").
-// Where it is stable the block rests as the explicit one does above its floor: every bond kept,
-// the equilibrium overlap within 0.1 %, the jolt damped to under 1 % of its energy (0.4 % at 20
-// steps, 0.9 % at 1.1), never more energy than the jolt's. The printed rows are docs/dem.md's
-// table.
+// The block with the dashpots implicit, at the presets' damping (e = 0.3): stable down to 1.5 steps
+// per adhesive contact (it blows up at 1.2), far below the explicit dashpot's damped floor of 4.45
+// and below the undamped explicit block's 2: each grain's block of its contacts' dashpots bounds
+// their damping from above (the spin's part isotropic), which lengthens the springs' fastest
+// periods as well; the map is stable for dt²K < 4M + dt(4Ĝ − 2D), Ĝ the blocks and D the dashpots
+// (docs/dem.md "Implicit contact damping"). Where it is stable the block rests as the explicit one
+// does above its floor: every bond kept, the equilibrium overlap within 0.1 %, the jolt damped to
+// under 1 % of its energy (0.4 % at 20 steps, 0.6 % at 1.5), never more energy than the jolt's.
+// The printed rows are docs/dem.md's table.
 TEST(ImplicitDamping, RestingClusterIsStableFarBelowTheExplicitFloor) {
   const std::size_t bonds = 5 * 6 * 4 * 2 + 6 * 6 * 3;
   std::printf(
       "steps/adh  dt [s]     KE_end/KE0  KE_peak/KE0  median |v| [m/s]  p90 [m/s]  overlap/d_eq  "
       "contacts\n");
-  for (const double n : {20.0, 5.0, 4.0, 3.0, 2.5, 2.0, 1.5, 1.2, 1.1, 0.9, 0.8}) {
+  for (const double n : {20.0, 5.0, 4.0, 3.0, 2.5, 2.0, 1.5, 1.2, 0.9}) {
     const ClusterRun r = resting_cluster(n, 40.0, 0.3, ph::RollingModel::kEpsd2, true);
     std::printf("%9.1f  %.3e  %10.3g  %11.3g  %16.3g  %9.3g  %12.5f  %8zu%s\n", n, step_at(n),
                 r.ke_end / r.ke0, r.ke_peak / r.ke0, r.speed_median, r.speed_p90, r.overlap_ratio,
                 r.contacts, r.finite ? "" : "  (not finite)");
-    if (n >= 1.1) {
+    if (n >= 1.5) {
       EXPECT_TRUE(r.finite) << n;
       EXPECT_EQ(r.contacts, bonds) << n;
       EXPECT_NEAR(r.overlap_ratio, 1.0, 1e-3) << n;

@@ -325,15 +325,15 @@ TEST(TimeStep, RayleighAndHertzLimits) {
   EXPECT_EQ(fd::choose_time_step(p, 2e-4, 1.0).chosen_s, 3e-6);
 }
 
-// Why implicit damping stays off in every preset (docs/dem.md "Implicit contact damping"): a
-// coated grain adhered to the floor (the calibration coating's K, face adhesion, full softening)
-// and dragged by a 20 mPa·s fluid at 0.27 m/s rolls at 0.0941 m/s with the dashpot explicit, the
-// same to 0.1 % from 3 to 40 steps per adhesive contact (at 1.5 it walks on its jitter, 0.105 m/s);
-// with it implicit the grain rolls slower, by an error of first order in the step: about 0.4 % at
-// 40 steps, 4 % at 5, 15 % at 1.5. The step changes what a rolling contact does, not only how it
-// rests, which is what moved the calibration scene's exits (reports/fidelity-levers/resting-bed). A
-// better scheme has to close this gap.
-TEST(ImplicitDamping, AnAdheredGrainRollingUnderFlowIsSlowedAtFirstOrderInTheStep) {
+// A coated grain adhered to the floor (the calibration coating's K, face adhesion, full
+// softening) and dragged by a 20 mPa·s fluid at 0.27 m/s rolls at 0.0941 m/s with the dashpot
+// explicit, the same to 0.1 % from 3 to 40 steps per adhesive contact (at 1.5 the explicit grain
+// walks on its jitter, 0.105 m/s). With it implicit it rolls at that speed at every step, 1.5
+// included: rolling without slip is the motion the tangential dashpot does not resist, and each
+// grain's block (translation and spin coupled through the slip) leaves it alone. The diagonal
+// augmentation of 82c80ff held it back at first order in the step (0.0906 m/s at 5 steps, 0.0804
+// at 1.5), which moved the calibration scene's transport (docs/dem.md "Implicit contact damping").
+TEST(ImplicitDamping, AnAdheredGrainRollingUnderFlowRollsAtTheExplicitSpeed) {
   fd::Adhesion coating;
   coating.enabled = true;
   coating.k = 6.37e6;
@@ -366,14 +366,9 @@ TEST(ImplicitDamping, AnAdheredGrainRollingUnderFlowIsSlowedAtFirstOrderInTheSte
   for (const double n : {40.0, 20.0, 5.0, 3.0, 1.5}) {
     const double ve = roll(n, false), vi = roll(n, true);
     std::printf("%9g  %14.5f  %14.5f\n", n, ve, vi);
-    EXPECT_LT(vi, v) << n;
+    EXPECT_NEAR(vi / v, 1.0, 1e-3) << n;
     if (n >= 3.0) {
-      EXPECT_NEAR(ve / v, 1.0, 1e-3) << n;  // below, the explicit grain walks on its jitter
-    }
-    if (n >= 40.0) {
-      EXPECT_NEAR(vi / v, 1.0, 0.01) << n;
-    } else if (n <= 5.0) {
-      EXPECT_LT(vi / v, 0.98) << n;
+      EXPECT_NEAR(ve / v, 1.0, 1e-3) << n;
     }
   }
 }

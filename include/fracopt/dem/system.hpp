@@ -173,7 +173,8 @@ class System {
   void checkpoint_fields(Ar& ar);
 
  private:
-  static constexpr int kAugChannels = 7;  ///< aug_: a_t, then the tensor's six entries
+  /// aug_: S_t, the tensor's six entries, the coupling vector b, S_r (implicit damping)
+  static constexpr int kAugChannels = 11;
   void rebuild(const std::vector<std::uint32_t>* drop);
   /// One parallel region per step: the threads take the blocks' contact and wall forces in
   /// turn, then (after one barrier) each block adds the boundary buffers of lower blocks in
@@ -281,10 +282,11 @@ class System {
     // Streams of the law pass, each in its own 4 KiB offset class (see column.hpp).
     Column<double> f0{60}, f1{61}, f2{62}, ti0{63}, ti1{64}, ti2{65}, tj0{66}, tj1{67}, tj2{68};
     Column<double> dx{69}, dy{70}, dz{71};  ///< separation x_i − x_j of the touching entries
-    /// Implicit damping: per touching entry, a_t, a_n − a_t and the normal n, from which the
-    /// scatter adds its augmentation to both partners (aug_).
-    Column<double> aug[5] = {Column<double>(72), Column<double>(73), Column<double>(74),
-                             Column<double>(75), Column<double>(76)};
+    /// Implicit damping: per touching entry, dt c_n, dt c_t, the normal n and both levers, from
+    /// which the scatter adds the contact's block to both partners (aug_).
+    Column<double> aug[7] = {Column<double>(72), Column<double>(73), Column<double>(74),
+                             Column<double>(75), Column<double>(76), Column<double>(77),
+                             Column<double>(78)};
   };
   std::vector<PairScratch> scratch_;
 
@@ -296,10 +298,12 @@ class System {
   std::vector<std::uint32_t> block_reach_;
   std::vector<double> work_;  ///< prefix sum of the per-particle work estimate (rebuild scratch)
   std::vector<std::array<Column<double>, 6>> foreign_;
-  // Implicit damping (Params::implicit_damping): per particle, this step's augmentation of its
-  // velocity update, dt/2 × Σ contact damping rates: [0] the tangential sum a_t (isotropic part,
-  // and the rotation's), [1..6] Σ (a_n − a_t) n nᵀ as xx, yy, zz, xy, xz, yz. Zeroed where used
-  // each step (not stored); the boundary buffers like foreign_.
+  // Implicit damping (Params::implicit_damping): per particle, this step's block dt Σ κ J_cᵀ c J_c
+  // of its contacts' dashpots over its own velocity and spin (κ = 1 for a pair, ½ for a wall):
+  // [0] S_t = Σ dt κ c_t, [1..6] Σ dt κ (c_n − c_t) n nᵀ as xx, yy, zz, xy, xz, yz (the
+  // translation's part with S_t I), [7..9] b = Σ dt κ c_t l n (the coupling of translation and
+  // spin through the slip, n from the partner to the grain), [10] S_r = Σ dt κ c_t l² (the spin's,
+  // isotropic). Zeroed where used each step (not stored); the boundary buffers like foreign_.
   std::array<Column<double>, kAugChannels> aug_;
   std::vector<std::array<Column<double>, kAugChannels>> foreign_aug_;
   // Per pass (forces, update), the threads' contiguous ranges of blocks: boundaries as
