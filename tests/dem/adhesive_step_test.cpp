@@ -313,3 +313,36 @@ TEST(ImplicitDamping, RestingClusterIsStableFarBelowTheExplicitFloor) {
     }
   }
 }
+
+// What implicit damping still gets wrong, and why no preset takes it (docs/dem.md "Implicit contact
+// damping"): each grain's block treats its partners as fixed for the step, so a cluster moving as
+// one body is held back. Two grains adhered at δ_eq, falling freely in vacuum, keep their bond and
+// fall at exactly g with the dashpot explicit; implicit they fall at 0.93 g at 5 steps per adhesive
+// contact and 0.86 g at 2.5, whichever way the bond points (measured: 0.928/0.923 and 0.865/0.857
+// for a bond across and along gravity). A scheme that closes this gap has to bring the partners'
+// motion into the step.
+TEST(ImplicitDamping, AFreeAdheredDoubletFallsSlowerThanGravity) {
+  const double d_eq = equilibrium_overlap(e_star_pp(), kR / 2);
+  const auto fall = [&](double n, bool implicit, bool along) {
+    fd::Params p = free_space(step_at(n));
+    p.adhesion = calibrated_coating();
+    p.gravity = {0, -9.81, 0};
+    p.rolling = ph::RollingModel::kEpsd2;
+    p.implicit_damping = implicit;
+    fd::System s(p);
+    const double h = kR - 0.5 * d_eq;
+    s.add_particle(along ? at(0.005, 0.005 - h, 0.005) : at(0.005 - h, 0.005, 0.005));
+    s.add_particle(along ? at(0.005, 0.005 + h, 0.005) : at(0.005 + h, 0.005, 0.005));
+    const auto steps = static_cast<int>(2e-4 / p.dt);
+    for (int k = 0; k < steps; ++k) s.step();
+    const auto& pa = s.particles();
+    EXPECT_EQ(s.contact_count(), 1u);
+    EXPECT_NEAR(pa.vy[0], pa.vy[1], 1e-12);
+    return pa.vy[0] / (-9.81 * steps * p.dt);
+  };
+  for (const bool along : {false, true}) {
+    EXPECT_NEAR(fall(5.0, false, along), 1.0, 1e-6) << along;
+    EXPECT_NEAR(fall(5.0, true, along), 0.925, 0.01) << along;
+    EXPECT_NEAR(fall(2.5, true, along), 0.86, 0.01) << along;
+  }
+}
