@@ -48,6 +48,11 @@ void System::size_block_buffers() {
     foreign_.emplace_back();
     for (int c = 0; c < 6; ++c) foreign_[b][c] = Column<double>(48 + 6 * b + c);
   }
+  for (std::size_t b = foreign_aug_.size(); b < nb; ++b) {
+    foreign_aug_.emplace_back();
+    for (int c = 0; c < kAugChannels; ++c)
+      foreign_aug_[b][c] = Column<double>(200 + kAugChannels * b + c);
+  }
 }
 
 void System::update_pair_constants() {
@@ -285,10 +290,11 @@ bool System::integrate_block_as(std::uint32_t i0, std::uint32_t i1) {
       double dj0 = mi * (fx1 - v0x) - Fx * dt;
       double dj1 = mi * (fy1 - v0y) - Fy * dt;
       double dj2 = mi * (fz1 - v0z) - Fz * dt;
-      const double inv_i = dt / (0.4 * mi * rad[i] * rad[i]);
+      const double inertia = 0.4 * mi * rad[i] * rad[i];
+      const double inv_i = dt / inertia;
       double dw0 = tx[i] * inv_i, dw1 = ty[i] * inv_i, dw2 = tz[i] * inv_i;
       if constexpr (kImplicit) {
-        const BlockStep G(au, i, mi, 0.4 * mi * rad[i] * rad[i]);
+        const BlockStep G(au, i, mi, inertia);
         double d0 = fx1 - v0x, d1 = fy1 - v0y, d2 = fz1 - v0z;
         G.step(d0, d1, d2, dw0, dw1, dw2);
         G.solve(dj0, dj1, dj2);
@@ -330,10 +336,11 @@ bool System::integrate_block_as(std::uint32_t i0, std::uint32_t i1) {
       double d0 = (fx[i] + mi * gx) * dt / mi;
       double d1 = (fy[i] + mi * gy) * dt / mi;
       double d2 = (fz[i] + mi * gz) * dt / mi;
-      const double inv_i = awake * dt / (0.4 * mi * rad[i] * rad[i]);
+      const double inertia = 0.4 * mi * rad[i] * rad[i];
+      const double inv_i = awake * dt / inertia;
       double dw0 = tx[i] * inv_i, dw1 = ty[i] * inv_i, dw2 = tz[i] * inv_i;
       if constexpr (kImplicit) {
-        const BlockStep G(au, i, mi, 0.4 * mi * rad[i] * rad[i]);
+        const BlockStep G(au, i, mi, inertia);
         G.step(d0, d1, d2, dw0, dw1, dw2);
         dw0 *= awake;  // a sleeper's dv feeds no spin
         dw1 *= awake;

@@ -31,11 +31,6 @@ void System::forces_and_integrate() {
   const bool implicit = p_.implicit_damping;
   if (implicit) {
     for (auto& c : aug_) c.resize_for_overwrite(n);  // zeroed per block below
-    for (std::size_t b = foreign_aug_.size(); b < static_cast<std::size_t>(blocks); ++b) {
-      foreign_aug_.emplace_back();
-      for (int c = 0; c < kAugChannels; ++c)
-        foreign_aug_[b][c] = Column<double>(200 + kAugChannels * b + c);
-    }
     for (int b = 0; b < blocks; ++b)
       for (auto& c : foreign_aug_[b]) c.resize_for_overwrite(block_reach_[b] - block_[b + 1]);
   }

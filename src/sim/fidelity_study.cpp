@@ -66,8 +66,8 @@ std::vector<FidelityVariant> fidelity_variants(const design::Design& design) {
                      std::to_string(static_cast<int>(screening.adhesive_steps_per_contact)),
                  f});
   }
-  // Implicit contact damping: the step it would allow (the undamped floor) measured against
-  // screening's own, and the same step with the dashpot explicit beside it above.
+  // Implicit contact damping (docs/dem.md): at screening's own adhesive count, and at the two
+  // smaller counts it holds a resting packing at.
   for (const double n : {5.0, 2.5, 1.5}) {
     f = screening;
     f.contact_damping = design::ContactDamping::kImplicit;
